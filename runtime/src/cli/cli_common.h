@@ -1,0 +1,39 @@
+// Shared pieces of the somod subcommands: exit codes, resources, file kinds, printing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "somod/formats/diagnostics.h"
+#include "somod/formats/postures.h"
+
+namespace somod::cli {
+
+/// Exit codes of every subcommand.
+enum Exit : int { kOk = 0, kFailed = 1, kUsage = 2 };
+
+/// The folder holding schema/, gestures/, bodies/...: $SOMOD_RESOURCE_DIR, else the
+/// installed share/somod beside the executable, else the source tree's resources/.
+std::string resourceDir();
+
+/// The default gesture library plus $SOMOD_POSTURES (colon-separated extra files).
+const formats::PostureLibrary& postureLibrary();
+
+/// What a path holds, judged by its name.
+enum class FileKind { Object, World, Mission, Unknown };
+FileKind kindOf(const std::string& path);
+
+/// Writes each diagnostic to stderr in compiler form.
+void printDiagnostics(const formats::Diagnostics& diagnostics);
+
+/// Whether any diagnostic says the file could not be read at all (exit 2 territory).
+bool unreadable(const formats::Diagnostics& diagnostics);
+
+/// Each subcommand registers itself and sets *exitCode when it runs.
+void addValidate(CLI::App& app, int* exitCode);
+void addPrint(CLI::App& app, int* exitCode);
+void addFmt(CLI::App& app, int* exitCode);
+
+}  // namespace somod::cli

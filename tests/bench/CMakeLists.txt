@@ -1,0 +1,11 @@
+# Google Benchmark suite; scripts/bench builds and runs it. ctest only checks that each
+# benchmark binary runs (one short repetition), never its timings.
+find_package(benchmark REQUIRED)
+
+add_executable(formats_bench formats_bench.cpp)
+target_link_libraries(formats_bench PRIVATE somod::formats benchmark::benchmark)
+target_compile_definitions(formats_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}"
+  SOMOD_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}")
+somod_warnings(formats_bench)
+add_test(NAME bench.formats_smoke COMMAND formats_bench --benchmark_min_time=0.001)
+set_tests_properties(bench.formats_smoke PROPERTIES LABELS bench)
