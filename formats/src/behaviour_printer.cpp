@@ -42,14 +42,6 @@ std::string conditionText(const Condition& c, bool nested) {
   return "";
 }
 
-// Comments are single lines; a newline inside one (possible from JSON) would end it early.
-std::string oneLineComment(const std::string& text) {
-  std::string out = text;
-  for (char& c : out)
-    if (c == '\n' || c == '\r') c = ' ';
-  return out;
-}
-
 std::string handSuffix(Hand hand) {
   return hand == Hand::Any ? std::string() : std::string(" hand ") + handName(hand);
 }
@@ -96,9 +88,9 @@ std::string printInstruction(const Instruction& in) {
       out += handSuffix(in.hand);
       break;
     case Op::Rest: out = "rest" + handSuffix(in.hand); break;
-    case Op::Comment: return in.comment.empty() ? "#" : "# " + oneLineComment(in.comment);
+    case Op::Comment: return in.comment.empty() ? "#" : "# " + detail::oneLineComment(in.comment);
   }
-  if (!in.comment.empty()) out += "  # " + oneLineComment(in.comment);
+  if (!in.comment.empty()) out += "  # " + detail::oneLineComment(in.comment);
   return out;
 }
 
@@ -114,7 +106,7 @@ std::string printBehaviour(const Behaviour& b) {
   if (b.capacity != 1) out += " capacity " + std::to_string(b.capacity);
   if (!b.description.empty()) out += " description " + valueToText(Value(b.description));
   if (b.precondition) out += " when " + printCondition(*b.precondition);
-  if (!b.comment.empty()) out += "  # " + oneLineComment(b.comment);
+  if (!b.comment.empty()) out += "  # " + detail::oneLineComment(b.comment);
   out += "\n";
   out += printInstructions(b.instructions, 2);
   out += "end\n";

@@ -142,10 +142,12 @@ std::string optionalNumber(const char* word, const std::optional<double>& v) {
 }
 
 std::string commentLine(const std::string& text, const std::string& pad) {
-  return pad + (text.empty() ? "#" : "# " + text) + "\n";
+  return pad + (text.empty() ? "#" : "# " + detail::oneLineComment(text)) + "\n";
 }
 
-std::string trailing(const std::string& text) { return text.empty() ? "" : "  # " + text; }
+std::string trailing(const std::string& text) {
+  return text.empty() ? "" : "  # " + detail::oneLineComment(text);
+}
 
 }  // namespace
 

@@ -59,7 +59,11 @@ std::vector<Token> tokenize(std::string_view text, const std::string& file, int 
       std::size_t end = text.find('\n', i);
       if (end == std::string_view::npos) end = text.size();
       std::string body(text.substr(i + 1, end - i - 1));
-      while (!body.empty() && (body.back() == '\r' || body.back() == ' ')) body.pop_back();
+      if (!body.empty() && body.back() == '\r') body.pop_back();  // CRLF line ends
+      // A comment is one line of text: other control characters read as spaces (the
+      // printer writes them so too), and one space after '#' is the separator.
+      for (char& ch : body)
+        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t') ch = ' ';
       if (!body.empty() && body[0] == ' ') body.erase(0, 1);
       t.kind = Tok::Comment;
       t.text = std::move(body);
@@ -186,6 +190,13 @@ std::string describe(const Token& token) {
     case Tok::End: return "the end of the text";
   }
   return "something else";
+}
+
+std::string oneLineComment(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') c = ' ';
+  return out;
 }
 
 bool isReservedLiteral(std::string_view word) {

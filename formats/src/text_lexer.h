@@ -85,6 +85,10 @@ class TokenCursor {
 /// How a token is described in "expected X, found Y" messages.
 std::string describe(const Token& token);
 
+/// A comment as the printers write it: one line, control characters as spaces (what the
+/// lexer reads back from any printed comment).
+std::string oneLineComment(const std::string& text);
+
 /// Words that cannot be bare enum literals because they mean something else.
 bool isReservedLiteral(std::string_view word);
 

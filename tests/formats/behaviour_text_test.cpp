@@ -164,6 +164,18 @@ TEST(BehaviourText, RecoversAtTheNextLine) {
   EXPECT_EQ(p.instructions[1].op, Op::Wait);
 }
 
+TEST(BehaviourText, CommentsAreOneLineWhateverTheyHold) {
+  // Found by the fuzzer: a carriage return inside a comment once broke the round trip.
+  InstructionsParse p = parseInstructions("goto x  # a\rb\t c\r\n# \x01" "d\n");
+  ASSERT_TRUE(p.ok());
+  ASSERT_EQ(p.instructions.size(), 2u);
+  EXPECT_EQ(p.instructions[0].comment, "a b\t c");
+  EXPECT_EQ(p.instructions[1].comment, " d");
+  const std::string printed = printInstructions(p.instructions);
+  EXPECT_EQ(printed, "goto x  # a b\t c\n#  d\n");
+  EXPECT_EQ(parseInstructions(printed).instructions, p.instructions);
+}
+
 TEST(BehaviourText, MissingEndIsReportedWithTheStartLine) {
   BehavioursParse p = parseBehaviours("behaviour a\n  goto x\nbehaviour b\n  wait 1\nend\n");
   ASSERT_FALSE(p.ok());
