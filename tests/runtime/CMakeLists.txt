@@ -1,0 +1,11 @@
+add_executable(runtime_tests
+  geometry_test.cpp
+)
+target_link_libraries(runtime_tests PRIVATE somod::runtime GTest::gtest_main)
+target_compile_definitions(runtime_tests PRIVATE
+  SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}"
+  SOMOD_TESTS_DIR="${SOMOD_TESTS_DIR}"
+  SOMOD_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}")
+target_include_directories(runtime_tests PRIVATE ${SOMOD_TESTS_DIR}/formats)
+somod_warnings(runtime_tests)
+gtest_discover_tests(runtime_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS runtime)
