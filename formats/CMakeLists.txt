@@ -5,6 +5,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_library(somod_formats ${SOMOD_LIBRARY_TYPE}
   src/behaviour.cpp
+  src/body.cpp
   src/behaviour_json.cpp
   src/behaviour_parser.cpp
   src/behaviour_printer.cpp

@@ -2,11 +2,31 @@
 # perception, reasoning, missions) — and the somod command line.
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
+  src/agent/arm.cpp
+  src/agent/gaze.cpp
+  src/agent/hands.cpp
+  src/agent/planner.cpp
+  src/agent/walk.cpp
   src/geometry/import.cpp
   src/geometry/mesh.cpp
   src/geometry/primitives.cpp
+  src/io/top_view.cpp
+  src/io/trace.cpp
+  src/mission/mission_runner.cpp
+  src/model/compile_agent.cpp
+  src/model/compile_object.cpp
+  src/model/compile_world.cpp
+  src/model/resources.cpp
+  src/perception/oracle.cpp
+  src/reasoning/interpreter.cpp
+  src/reasoning/queries.cpp
+  src/state/near.cpp
+  src/state/state.cpp
+  src/step.cpp
 )
 add_library(somod::runtime ALIAS somod_runtime)
 generate_export_header(somod_runtime
@@ -18,7 +38,11 @@ target_include_directories(somod_runtime
     $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src)
-target_link_libraries(somod_runtime PUBLIC somod::formats PRIVATE assimp::assimp)
+target_link_libraries(somod_runtime PUBLIC somod::formats
+  PRIVATE assimp::assimp opencv_core opencv_imgproc opencv_imgcodecs OpenMP::OpenMP_CXX)
+target_compile_definitions(somod_runtime PRIVATE
+  SOMOD_SOURCE_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
+  SOMOD_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/somod")
 set_target_properties(somod_runtime PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
@@ -33,11 +57,9 @@ add_executable(somod
   src/cli/validate.cpp
   src/cli/print.cpp
   src/cli/fmt.cpp
+  src/cli/run.cpp
 )
 target_link_libraries(somod PRIVATE somod::runtime CLI11::CLI11)
-target_compile_definitions(somod PRIVATE
-  SOMOD_SOURCE_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
-  SOMOD_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/somod"
-  SOMOD_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(somod PRIVATE SOMOD_VERSION="${PROJECT_VERSION}")
 somod_warnings(somod)
 install(TARGETS somod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

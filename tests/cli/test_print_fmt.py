@@ -6,7 +6,7 @@ import shutil
 def test_print_shows_every_feature_class(somod, samples):
     r = somod("print", os.path.join(samples, "objects", "door.smobj"))
     assert r.returncode == 0, r.stderr
-    for heading in ("Parts (3)", "Actions (1)", "Commands (4)", "Positions (2)", "Gestures (1)",
+    for heading in ("Parts (3)", "Actions (1)", "Commands (4)", "Positions (2)", "Gestures (2)",
                     "Variables (2)", "Behaviours (2)"):
         assert heading in r.stdout
     assert "behaviour open when state == closed and locked == false" in r.stdout

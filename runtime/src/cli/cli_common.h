@@ -14,11 +14,8 @@ namespace somod::cli {
 /// Exit codes of every subcommand.
 enum Exit : int { kOk = 0, kFailed = 1, kUsage = 2 };
 
-/// The folder holding schema/, gestures/, bodies/...: $SOMOD_RESOURCE_DIR, else the
-/// installed share/somod beside the executable, else the source tree's resources/.
-std::string resourceDir();
-
-/// The default gesture library plus $SOMOD_POSTURES (colon-separated extra files).
+/// The default gesture library plus $SOMOD_POSTURES (colon-separated extra files); problems
+/// with the library files are printed once.
 const formats::PostureLibrary& postureLibrary();
 
 /// What a path holds, judged by its name.
@@ -35,5 +32,6 @@ bool unreadable(const formats::Diagnostics& diagnostics);
 void addValidate(CLI::App& app, int* exitCode);
 void addPrint(CLI::App& app, int* exitCode);
 void addFmt(CLI::App& app, int* exitCode);
+void addRun(CLI::App& app, int* exitCode);
 
 }  // namespace somod::cli

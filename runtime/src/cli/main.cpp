@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   somod::cli::addValidate(app, &exitCode);
   somod::cli::addPrint(app, &exitCode);
   somod::cli::addFmt(app, &exitCode);
+  somod::cli::addRun(app, &exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

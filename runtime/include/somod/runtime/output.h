@@ -1,0 +1,40 @@
+// What a run leaves behind: the JSON Lines trace (docs/trace.md) and top-view pictures
+// like the paper's Figure 3.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "somod/formats/diagnostics.h"
+#include "somod/runtime/export.h"
+#include "somod/runtime/model.h"
+#include "somod/runtime/state.h"
+
+namespace somod::runtime {
+
+/// Writes one JSON line per agent per tick, and one per instance whenever it changed (every
+/// instance on the first record). Deterministic: the same run gives the same bytes.
+class SOMOD_RUNTIME_EXPORT TraceWriter {
+ public:
+  explicit TraceWriter(std::ostream& out) : out_(out) {}
+  /// Records the state as it is now.
+  void write(const Model& model, const State& state);
+
+ private:
+  std::ostream& out_;
+  bool first_ = true;
+};
+
+/// How a top view is drawn.
+struct TopViewOptions {
+  int width = 900;            ///< pixels; the height follows the world's aspect
+  double margin = 1.0;        ///< metres around the world's bounds
+};
+
+/// Draws the world from above (objects, positions, agents with their eyes' view cones and
+/// arms, what each perceives) and writes it as a PNG.
+SOMOD_RUNTIME_EXPORT formats::Diagnostics writeTopView(const Model& model, const State& state,
+                                                       const std::string& path,
+                                                       const TopViewOptions& options = {});
+
+}  // namespace somod::runtime

@@ -1,0 +1,275 @@
+// The mission runner: the paper's global plan. Tasks run in order; a more important task
+// whose object enters the dexterous workspace preempts the current one.
+#include <cmath>
+#include <sstream>
+
+#include "../agent/agent.h"
+#include "../reasoning/reasoning.h"
+#include "../state/internal.h"
+#include "mission.h"
+#include "somod/runtime/perceiver.h"
+#include "somod/runtime/queries.h"
+
+namespace somod::runtime::detail {
+
+namespace {
+
+using Kind = formats::MissionStep::Kind;
+enum class Result { Done, Blocked, Failed };
+
+constexpr double kSearchRate = 0.8;     // rad/s the gaze sweeps round while searching
+constexpr double kSearchTilt = -0.35;   // radians: look a little down while searching
+constexpr double kWorkspaceMargin = 0.5;  // metres beyond the arms' reach and the body
+
+std::string fixed(double x, int digits = 1) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << std::fixed << x;
+  return s.str();
+}
+
+double workspace(const AgentModel& am) {
+  double reach = 0;
+  for (const ArmModel& arm : am.body.arms) reach = std::max(reach, arm.reach + arm.shoulder.head<2>().norm());
+  return reach + kWorkspaceMargin;
+}
+
+bool hasTag(const Model& model, int instance, const std::string& tag) {
+  if (tag.empty()) return true;
+  const auto& tags = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(instance)].object)]
+                         .definition->description.tags;
+  return std::find(tags.begin(), tags.end(), tag) != tags.end();
+}
+
+std::string describe(const Model& model, const Percept& p) {
+  return model.classes[static_cast<std::size_t>(p.classIndex)] + " (" +
+         model.instances[static_cast<std::size_t>(p.instance)].name + ") " + fixed(p.distance) + " m away, " +
+         (p.whole ? "whole" : "part") + ", confidence " + fixed(p.confidence, 2);
+}
+
+struct Runner {
+  const Model& model;
+  State& state;
+  int agent;
+  const AgentModel& am;
+  AgentState& a;
+  MissionState& m;
+
+  void fail(const std::string& why) {
+    m.status = MissionState::Status::Failed;
+    m.failure = "task '" + am.tasks[static_cast<std::size_t>(m.task)].name + "': " + why;
+    stopRun(model, state, agent, "failed", "the mission failed");
+    a.walk.active = false;
+    emit(state, agent, "mission-failed", "mission " + am.missionName + " failed: " + m.failure);
+  }
+
+  void enterStep(int step) {
+    m.step = step;
+    m.stepBegun = false;
+    m.stepStart = state.time;
+  }
+
+  // The next step wants this behaviour: prefer candidates that can serve it now.
+  std::string nextBehaviour() const {
+    const TaskModel& task = am.tasks[static_cast<std::size_t>(m.task)];
+    const std::size_t next = static_cast<std::size_t>(m.step) + 1;
+    return next < task.steps.size() && task.steps[next].kind == Kind::Use ? task.steps[next].behaviour : "";
+  }
+
+  Result find(const StepModel& s) {
+    if (!m.stepBegun) {
+      m.stepBegun = true;
+      m.searchClock = 0;
+      emit(state, agent, "searching", "looking for a " + s.className + (s.tag.empty() ? "" : " tagged " + s.tag));
+    }
+    // The nearest match, preferring one whose behaviour (for the next 'use') is available
+    // now; an unavailable one still counts: 'use' then says why and waits its turn.
+    const std::string wanted = nextBehaviour();
+    const Percept* best = nullptr;
+    bool bestAvailable = false;
+    for (const Percept& p : a.percepts) {
+      if (p.classIndex != s.classIndex || p.instance < 0 || p.distance > s.within || !hasTag(model, p.instance, s.tag)) continue;
+      bool available = true;
+      if (!wanted.empty()) {
+        const ObjectModel& om = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(p.instance)].object)];
+        const int b = om.findBehaviour(wanted);
+        if (b < 0) continue;
+        available = claimRefusal(model, state, -1, p.instance, b).empty();
+      }
+      if (best == nullptr || (available && !bestAvailable) || (available == bestAvailable && p.distance < best->distance)) {
+        best = &p;
+        bestAvailable = available;
+      }
+    }
+    if (best != nullptr) {
+      m.target = best->instance;
+      a.gazeActive = false;
+      emit(state, agent, "object-found", "found " + describe(model, *best));
+      return Result::Done;
+    }
+    if (s.timeout && state.time - m.stepStart > *s.timeout) {
+      m.failure = "did not find a " + s.className + " within " + fixed(*s.timeout) + " s";
+      return Result::Failed;
+    }
+    // Search: the gaze sweeps round; beyond the neck's range the body turns with it.
+    m.searchClock += model.timeStep;
+    const EyePoses eyes = eyePoses(model, state, agent);
+    const double heading = a.yaw + a.pan + kSearchRate * model.timeStep * 8.0;
+    const Vec3 dir(std::cos(heading) * std::cos(kSearchTilt), std::sin(heading) * std::cos(kSearchTilt), std::sin(kSearchTilt));
+    lookAt(state, agent, eyes.center + 3.0 * dir);
+    return Result::Blocked;
+  }
+
+  Result use(const StepModel& s) {
+    if (m.target < 0) {
+      m.failure = "'use " + s.behaviour + "' has no object: no find before it found one";
+      return Result::Failed;
+    }
+    const ObjectModel& om = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(m.target)].object)];
+    const int b = om.findBehaviour(s.behaviour);
+    if (!m.stepBegun) {
+      if (b < 0) {
+        m.failure = model.instances[static_cast<std::size_t>(m.target)].name + " has no behaviour '" + s.behaviour + "'";
+        return Result::Failed;
+      }
+      const std::string refusal = startBehaviour(model, state, agent, m.target, b);
+      if (!refusal.empty()) {
+        if (refusal != m.lastRefusal) emit(state, agent, "claim-refused", "claim refused: " + refusal);
+        m.lastRefusal = refusal;
+        if (s.timeout && state.time - m.stepStart > *s.timeout) {
+          m.failure = "could not use " + behaviourName(model, m.target, b) + " within " + fixed(*s.timeout) + " s: " + refusal;
+          return Result::Failed;
+        }
+        return Result::Blocked;
+      }
+      m.lastRefusal.clear();
+      m.stepBegun = true;
+      return Result::Blocked;
+    }
+    if (a.run.active) {
+      if (s.timeout && state.time - m.stepStart > *s.timeout) {
+        stopRun(model, state, agent, "failed", "timed out");
+        m.failure = behaviourName(model, m.target, b) + " took longer than " + fixed(*s.timeout) + " s";
+        return Result::Failed;
+      }
+      return Result::Blocked;
+    }
+    if (a.run.outcome == "completed") return Result::Done;
+    m.failure = behaviourName(model, m.target, b) + " " + a.run.outcome + ": " + a.run.reason;
+    return Result::Failed;
+  }
+
+  Result go(const StepModel& s) {
+    if (!m.stepBegun) {
+      m.stepBegun = true;
+      startWalk(model, state, agent, s.point, s.heading, Vec3::Zero(), -1);
+    }
+    if (a.walk.arrived) return Result::Done;
+    if (!a.walk.failure.empty()) {
+      m.failure = "cannot go to " + (s.place.empty() ? "(" + fixed(s.point.x(), 2) + ", " + fixed(s.point.y(), 2) + ")" : s.place) +
+                  ": " + a.walk.failure;
+      return Result::Failed;
+    }
+    if (s.timeout && state.time - m.stepStart > *s.timeout) {
+      a.walk.active = false;
+      m.failure = "did not arrive within " + fixed(*s.timeout) + " s";
+      return Result::Failed;
+    }
+    return Result::Blocked;
+  }
+
+  Result run(const StepModel& s) {
+    switch (s.kind) {
+      case Kind::Find: return find(s);
+      case Kind::Use: return use(s);
+      case Kind::Goto: return go(s);
+      case Kind::Wait:
+        m.stepBegun = true;
+        return state.time - m.stepStart >= s.seconds - 1e-9 ? Result::Done : Result::Blocked;
+      case Kind::Comment: return Result::Done;
+    }
+    return Result::Done;
+  }
+
+  void preempt() {
+    const TaskModel& current = am.tasks[static_cast<std::size_t>(m.task)];
+    const double radius = workspace(am);
+    for (std::size_t j = 0; j < am.tasks.size(); ++j) {
+      const TaskModel& t = am.tasks[j];
+      if (static_cast<int>(j) == m.task || m.taskDone[j] != 0 || t.priority <= current.priority) continue;
+      if (t.steps.empty() || t.steps[0].kind != Kind::Find) continue;
+      for (const Percept& p : a.percepts) {
+        if (p.classIndex != t.steps[0].classIndex || p.instance < 0 || p.distance > radius || !hasTag(model, p.instance, t.steps[0].tag))
+          continue;
+        emit(state, agent, "task-preempted", "task '" + t.name + "' (priority " + std::to_string(t.priority) +
+                                                 ") preempts '" + current.name + "': " + describe(model, p) +
+                                                 " entered the workspace");
+        stopRun(model, state, agent, "preempted", "preempted by task '" + t.name + "'");
+        a.walk.active = false;
+        if (current.onPreempt == formats::PreemptPolicy::Resume && m.suspended < 0) {
+          m.suspended = m.task;
+        } else {
+          m.taskDone[static_cast<std::size_t>(m.task)] = 2;
+          emit(state, agent, "task-abandoned", "task '" + current.name + "' abandoned");
+        }
+        m.task = static_cast<int>(j);
+        m.target = p.instance;
+        emit(state, agent, "task-started", "task '" + t.name + "' started");
+        emit(state, agent, "object-found", "found " + describe(model, p));
+        enterStep(1);
+        return;
+      }
+    }
+  }
+
+  void advance() {
+    if (m.status != MissionState::Status::Running) return;
+    preempt();
+    for (int guard = 0; guard < 64 && m.status == MissionState::Status::Running; ++guard) {
+      if (m.task >= static_cast<int>(am.tasks.size())) {
+        m.status = MissionState::Status::Completed;
+        emit(state, agent, "mission-completed", "mission " + am.missionName + " completed");
+        return;
+      }
+      const TaskModel& task = am.tasks[static_cast<std::size_t>(m.task)];
+      if (m.taskDone[static_cast<std::size_t>(m.task)] != 0) {
+        ++m.task;
+        enterStep(0);
+        continue;
+      }
+      if (m.step >= static_cast<int>(task.steps.size())) {
+        m.taskDone[static_cast<std::size_t>(m.task)] = 1;
+        emit(state, agent, "task-completed", "task '" + task.name + "' completed");
+        if (m.suspended >= 0) {
+          m.task = m.suspended;
+          m.suspended = -1;
+          emit(state, agent, "task-resumed", "task '" + am.tasks[static_cast<std::size_t>(m.task)].name + "' resumed");
+        } else {
+          ++m.task;
+        }
+        m.target = -1;
+        enterStep(0);
+        continue;
+      }
+      if (m.step == 0 && !m.stepBegun) emit(state, agent, "task-started", "task '" + task.name + "' started");
+      const Result r = run(task.steps[static_cast<std::size_t>(m.step)]);
+      if (r == Result::Blocked) return;
+      if (r == Result::Failed) {
+        const std::string why = m.failure;
+        fail(why);
+        return;
+      }
+      enterStep(m.step + 1);
+    }
+  }
+};
+
+}  // namespace
+
+void advanceMission(const Model& model, State& state, int agent) {
+  Runner r{model, state, agent, model.agents[static_cast<std::size_t>(agent)], state.agents[static_cast<std::size_t>(agent)],
+           state.agents[static_cast<std::size_t>(agent)].mission};
+  r.advance();
+}
+
+}  // namespace somod::runtime::detail

@@ -1,0 +1,151 @@
+// One tick of the runtime (the paper's Figure 2): near objects, sensing, reasoning, acting,
+// objects. Agent-local phases run in parallel; everything that touches shared objects runs
+// in a fixed order, so a seed gives the same run on any number of threads.
+#include <algorithm>
+#include <numeric>
+
+#include "agent/agent.h"
+#include "mission/mission.h"
+#include "reasoning/reasoning.h"
+#include "somod/runtime/step.h"
+#include "state/internal.h"
+#include "state/near.h"
+
+namespace somod::runtime {
+
+namespace {
+
+constexpr std::uint64_t kOdometryStream = 1ULL << 40;  // keeps odometry draws apart from perception's
+constexpr int kParallelAgents = 16;  // fewer agents than this: threads cost more than they give
+
+void advanceObjects(const Model& model, State& state, double dt) {
+  for (std::size_t i = 0; i < state.instances.size(); ++i) {
+    InstanceState& is = state.instances[i];
+    for (Play& p : is.plays) {
+      if (p.done) continue;
+      bool reached = true;
+      for (std::size_t k = 0; k < p.targets.size(); ++k) {
+        const auto [action, target] = p.targets[k];
+        const int owner = is.actionOwner[static_cast<std::size_t>(action)];
+        double& value = is.actions[static_cast<std::size_t>(action)];
+        if (owner == p.id) {
+          value = detail::approach(value, target, p.speeds[k] * dt);
+          is.changed = true;
+          if (value == target) is.actionOwner[static_cast<std::size_t>(action)] = -1;
+        }
+        // A later play toward the same target carries this one along; toward another target
+        // (or stopped) it interrupts it: the move counts as over.
+        const auto driver = std::find_if(is.plays.begin(), is.plays.end(), [&](const Play& q) { return q.id == owner; });
+        bool sameTarget = false;
+        if (owner != p.id && driver != is.plays.end())
+          for (const auto& [a2, t2] : driver->targets) sameTarget |= a2 == action && t2 == target;
+        if (value != target && (owner == p.id || sameTarget)) reached = false;
+      }
+      p.done = reached;
+    }
+    is.plays.erase(std::remove_if(is.plays.begin(), is.plays.end(), [](const Play& p) { return p.done; }), is.plays.end());
+  }
+  // Attached parts follow the palms.
+  for (std::size_t k = 0; k < state.agents.size(); ++k) {
+    AgentState& a = state.agents[k];
+    const BodyModel& body = model.agents[k].body;
+    for (std::size_t arm = 0; arm < a.arms.size(); ++arm) {
+      const ArmState& s = a.arms[arm];
+      if (s.attachedPart < 0) continue;
+      InstanceState& is = state.instances[static_cast<std::size_t>(s.attachedInstance)];
+      is.placed[static_cast<std::size_t>(s.attachedPart)] =
+          detail::palmPose(body.arms[arm], detail::bodyPose(a), s.joints) * s.attachOffset;
+      is.changed = true;
+    }
+  }
+  for (std::size_t i = 0; i < state.instances.size(); ++i)
+    if (state.instances[i].changed) detail::updateInstancePoses(model, state, static_cast<int>(i));
+  // Agents standing on a moving position ride with it; haptics.
+  for (std::size_t k = 0; k < state.agents.size(); ++k) {
+    AgentState& a = state.agents[k];
+    if (a.standingInstance >= 0 && !a.walk.active) {
+      const Vec3 p = detail::positionPose(model, state, a.standingInstance, a.standingPosition, a.standingSlot).translation();
+      a.x = p.x();
+      a.y = p.y();
+      a.z = p.z();
+    }
+    a.contact = false;
+    a.heldMass = 0.0;
+    for (const ArmState& s : a.arms) {
+      if (s.mode == ArmState::Mode::Holding || s.attachedPart >= 0) a.contact = true;
+      if (s.attachedPart < 0) continue;
+      const ObjectModel& om = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(s.attachedInstance)].object)];
+      std::vector<int> stack{s.attachedPart};
+      while (!stack.empty()) {
+        const int part = stack.back();
+        stack.pop_back();
+        a.heldMass += om.parts[static_cast<std::size_t>(part)].mass;
+        for (int child : om.parts[static_cast<std::size_t>(part)].children) stack.push_back(child);
+      }
+    }
+  }
+}
+
+void flushNotes(State& state) {
+  for (std::size_t k = 0; k < state.agents.size(); ++k) {
+    for (std::string& note : state.agents[k].notes) detail::emit(state, static_cast<int>(k), "note", std::move(note));
+    state.agents[k].notes.clear();
+  }
+}
+
+}  // namespace
+
+void step(const Model& model, State& state, Perceiver& perceiver) {
+  state.events.clear();
+  const double dt = model.timeStep;
+  const int n = static_cast<int>(state.agents.size());
+  for (InstanceState& is : state.instances) is.changed = false;
+
+  detail::SpatialGrid grid;
+  grid.build(state);
+#pragma omp parallel for schedule(static) if (n >= kParallelAgents)
+  for (int i = 0; i < n; ++i) detail::updateNear(model, state, grid, i);
+
+  std::vector<std::vector<Percept>> percepts(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(dynamic, 4) if (n >= kParallelAgents)
+  for (int i = 0; i < n; ++i) {
+    Rng rng = Rng::stream(state.seed, state.tick, static_cast<std::uint64_t>(i));
+    perceiver.perceive(model, state, i, rng, percepts[static_cast<std::size_t>(i)]);
+  }
+  for (int i = 0; i < n; ++i) state.agents[static_cast<std::size_t>(i)].percepts = std::move(percepts[static_cast<std::size_t>(i)]);
+
+  // Reasoning touches shared objects: one agent after another, the more important first.
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  auto priority = [&](int i) {
+    const AgentState& a = state.agents[static_cast<std::size_t>(i)];
+    const auto& tasks = model.agents[static_cast<std::size_t>(i)].tasks;
+    return a.mission.task < static_cast<int>(tasks.size()) ? tasks[static_cast<std::size_t>(a.mission.task)].priority : 0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return priority(x) > priority(y); });
+  for (int i : order) {
+    detail::replanWalk(model, state, i);
+    detail::advanceMission(model, state, i);
+    detail::advanceRun(model, state, i);
+  }
+
+#pragma omp parallel for schedule(dynamic, 4) if (n >= kParallelAgents)
+  for (int i = 0; i < n; ++i) {
+    Rng rng = Rng::stream(state.seed, state.tick, kOdometryStream + static_cast<std::uint64_t>(i));
+    detail::walkStep(model, state, i, dt, rng);
+    detail::gazeStep(model, state, i, dt);
+    for (std::size_t arm = 0; arm < state.agents[static_cast<std::size_t>(i)].arms.size(); ++arm)
+      detail::armStep(model, state, i, static_cast<int>(arm), dt);
+  }
+  flushNotes(state);
+  advanceObjects(model, state, dt);
+  ++state.tick;
+  state.time = static_cast<double>(state.tick) * dt;
+}
+
+bool missionsEnded(const State& state) {
+  return std::all_of(state.agents.begin(), state.agents.end(),
+                     [](const AgentState& a) { return a.mission.status != MissionState::Status::Running; });
+}
+
+}  // namespace somod::runtime
