@@ -2,7 +2,8 @@
 # perception, reasoning, missions) — and the somod command line.
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
@@ -14,10 +15,12 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/geometry/import.cpp
   src/geometry/mesh.cpp
   src/geometry/primitives.cpp
+  src/io/png.cpp
   src/io/top_view.cpp
   src/io/trace.cpp
   src/mission/mission_runner.cpp
   src/model/compile_agent.cpp
+  src/model/compile_checks.cpp
   src/model/compile_object.cpp
   src/model/compile_world.cpp
   src/model/resources.cpp
@@ -39,7 +42,7 @@ target_include_directories(somod_runtime
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src)
 target_link_libraries(somod_runtime PUBLIC somod::formats
-  PRIVATE assimp::assimp opencv_core opencv_imgproc opencv_imgcodecs OpenMP::OpenMP_CXX)
+  PRIVATE assimp::assimp opencv_core opencv_imgproc PNG::PNG OpenMP::OpenMP_CXX)
 target_compile_definitions(somod_runtime PRIVATE
   SOMOD_SOURCE_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
   SOMOD_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/somod")

@@ -15,7 +15,8 @@ namespace somod::runtime {
 
 namespace {
 
-constexpr std::uint64_t kOdometryStream = 1ULL << 40;  // keeps odometry draws apart from perception's
+constexpr std::uint64_t kOdometryStream = 1ULL
+                                          << 40;  // keeps odometry draws apart from perception's
 constexpr int kParallelAgents = 16;  // fewer agents than this: threads cost more than they give
 
 void advanceObjects(const Model& model, State& state, double dt) {
@@ -35,7 +36,8 @@ void advanceObjects(const Model& model, State& state, double dt) {
         }
         // A later play toward the same target carries this one along; toward another target
         // (or stopped) it interrupts it: the move counts as over.
-        const auto driver = std::find_if(is.plays.begin(), is.plays.end(), [&](const Play& q) { return q.id == owner; });
+        const auto driver = std::find_if(is.plays.begin(), is.plays.end(),
+                                         [&](const Play& q) { return q.id == owner; });
         bool sameTarget = false;
         if (owner != p.id && driver != is.plays.end())
           for (const auto& [a2, t2] : driver->targets) sameTarget |= a2 == action && t2 == target;
@@ -43,7 +45,9 @@ void advanceObjects(const Model& model, State& state, double dt) {
       }
       p.done = reached;
     }
-    is.plays.erase(std::remove_if(is.plays.begin(), is.plays.end(), [](const Play& p) { return p.done; }), is.plays.end());
+    is.plays.erase(
+        std::remove_if(is.plays.begin(), is.plays.end(), [](const Play& p) { return p.done; }),
+        is.plays.end());
   }
   // Attached parts follow the palms.
   for (std::size_t k = 0; k < state.agents.size(); ++k) {
@@ -64,7 +68,9 @@ void advanceObjects(const Model& model, State& state, double dt) {
   for (std::size_t k = 0; k < state.agents.size(); ++k) {
     AgentState& a = state.agents[k];
     if (a.standingInstance >= 0 && !a.walk.active) {
-      const Vec3 p = detail::positionPose(model, state, a.standingInstance, a.standingPosition, a.standingSlot).translation();
+      const Vec3 p =
+          detail::positionPose(model, state, a.standingInstance, a.standingPosition, a.standingSlot)
+              .translation();
       a.x = p.x();
       a.y = p.y();
       a.z = p.z();
@@ -74,7 +80,8 @@ void advanceObjects(const Model& model, State& state, double dt) {
     for (const ArmState& s : a.arms) {
       if (s.mode == ArmState::Mode::Holding || s.attachedPart >= 0) a.contact = true;
       if (s.attachedPart < 0) continue;
-      const ObjectModel& om = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(s.attachedInstance)].object)];
+      const ObjectModel& om = model.objects[static_cast<std::size_t>(
+          model.instances[static_cast<std::size_t>(s.attachedInstance)].object)];
       std::vector<int> stack{s.attachedPart};
       while (!stack.empty()) {
         const int part = stack.back();
@@ -88,7 +95,8 @@ void advanceObjects(const Model& model, State& state, double dt) {
 
 void flushNotes(State& state) {
   for (std::size_t k = 0; k < state.agents.size(); ++k) {
-    for (std::string& note : state.agents[k].notes) detail::emit(state, static_cast<int>(k), "note", std::move(note));
+    for (std::string& note : state.agents[k].notes)
+      detail::emit(state, static_cast<int>(k), "note", std::move(note));
     state.agents[k].notes.clear();
   }
 }
@@ -112,7 +120,9 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
     Rng rng = Rng::stream(state.seed, state.tick, static_cast<std::uint64_t>(i));
     perceiver.perceive(model, state, i, rng, percepts[static_cast<std::size_t>(i)]);
   }
-  for (int i = 0; i < n; ++i) state.agents[static_cast<std::size_t>(i)].percepts = std::move(percepts[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < n; ++i)
+    state.agents[static_cast<std::size_t>(i)].percepts =
+        std::move(percepts[static_cast<std::size_t>(i)]);
 
   // Reasoning touches shared objects: one agent after another, the more important first.
   std::vector<int> order(static_cast<std::size_t>(n));
@@ -120,9 +130,12 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
   auto priority = [&](int i) {
     const AgentState& a = state.agents[static_cast<std::size_t>(i)];
     const auto& tasks = model.agents[static_cast<std::size_t>(i)].tasks;
-    return a.mission.task < static_cast<int>(tasks.size()) ? tasks[static_cast<std::size_t>(a.mission.task)].priority : 0;
+    return a.mission.task < static_cast<int>(tasks.size())
+               ? tasks[static_cast<std::size_t>(a.mission.task)].priority
+               : 0;
   };
-  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return priority(x) > priority(y); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int x, int y) { return priority(x) > priority(y); });
   for (int i : order) {
     detail::replanWalk(model, state, i);
     detail::advanceMission(model, state, i);
@@ -144,8 +157,9 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
 }
 
 bool missionsEnded(const State& state) {
-  return std::all_of(state.agents.begin(), state.agents.end(),
-                     [](const AgentState& a) { return a.mission.status != MissionState::Status::Running; });
+  return std::all_of(state.agents.begin(), state.agents.end(), [](const AgentState& a) {
+    return a.mission.status != MissionState::Status::Running;
+  });
 }
 
 }  // namespace somod::runtime

@@ -9,3 +9,12 @@ target_compile_definitions(formats_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMP
 somod_warnings(formats_bench)
 add_test(NAME bench.formats_smoke COMMAND formats_bench --benchmark_min_time=0.001)
 set_tests_properties(bench.formats_smoke PROPERTIES LABELS bench)
+
+if(TARGET somod::runtime)
+  add_executable(runtime_bench runtime_bench.cpp)
+  target_link_libraries(runtime_bench PRIVATE somod::runtime benchmark::benchmark)
+  target_compile_definitions(runtime_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
+  somod_warnings(runtime_bench)
+  add_test(NAME bench.runtime_smoke COMMAND runtime_bench --benchmark_min_time=0.001 --benchmark_filter=BM_Tick/10$)
+  set_tests_properties(bench.runtime_smoke PROPERTIES LABELS bench)
+endif()

@@ -32,11 +32,13 @@ objects = load_schema("smobj.schema.json")
 worlds = load_schema("world.schema.json")
 failures = []
 
-def somod_ok(path, structure_only):
-    cmd = [args.somod, "validate", "-q", "--no-files", path]
+def somod_verdicts(paths, structure_only):
+    """Whether somod validate accepts each file; one process for all of them."""
+    cmd = [args.somod, "validate", "--format", "json", "--no-files"]
     if structure_only:
-        cmd.insert(3, "--structure-only")
-    return subprocess.run(cmd, capture_output=True, text=True).returncode == 0
+        cmd.append("--structure-only")
+    report = json.loads(subprocess.run(cmd + paths, capture_output=True, text=True).stdout)
+    return {f["file"]: f["valid"] for f in report["files"]}
 
 def schema_errors(validator, doc):
     return [e.message for e in validator.iter_errors(doc)]
@@ -50,13 +52,7 @@ for path in sorted(glob.glob(os.path.join(args.samples, "worlds", "*.world.json"
     if errs:
         failures.append("%s: sample not valid under the schema: %s" % (path, errs[0]))
 
-def check_agreement(path, doc):
-    schema_ok = not schema_errors(objects, doc)
-    if not somod_ok(path, True) and schema_ok:
-        failures.append("%s: the reader refuses it but the schema accepts it" % path)
-    if not schema_ok and somod_ok(path, False):
-        failures.append("%s: the schema refuses it but somod validate accepts it: %s"
-                        % (path, schema_errors(objects, doc)[0]))
+cases = []  # (label, path, doc)
 
 def depth(node):
     if isinstance(node, dict):
@@ -79,43 +75,43 @@ for path in sorted(glob.glob(os.path.join(args.invalid, "*.smobj"))):
         continue  # not JSON a schema can judge (syntax, encoding, duplicate keys)
     if depth(doc) > 64:
         continue  # the reader's nesting limit is a safety bound, not part of the format
-    check_agreement(path, doc)
-    checked += 1
+    cases.append((path, path, doc))
 
 # Mutations: put values of the wrong kind at every member of two samples.
 replacements = [None, True, -1, 0, 2.5, "x", [], {}, [1, 2, 3]]
-with tempfile.TemporaryDirectory() as tmp:
-    for sample in ("cone", "door"):
-        base = json.load(open(os.path.join(args.samples, "objects", sample + ".smobj")))
-        def paths(node, prefix=()):
-            yield prefix
-            if isinstance(node, dict):
-                for k, v in node.items():
-                    yield from paths(v, prefix + (k,))
-            elif isinstance(node, list):
-                for i, v in enumerate(node):
-                    yield from paths(v, prefix + (i,))
-        all_paths = [p for p in paths(base) if p and p[0] not in ("format", "version")]
-        for n, p in enumerate(all_paths):
-            if n % 3:
-                continue  # a third of the members keeps the run short and still covers each kind
-            for r in replacements:
-                doc = copy.deepcopy(base)
-                node = doc
-                for k in p[:-1]:
-                    node = node[k]
-                node[p[-1]] = r
-                path = os.path.join(tmp, "m.smobj")
-                with open(path, "w") as f:
-                    json.dump(doc, f)
-                schema_ok = not schema_errors(objects, doc)
-                where = "%s/%s = %r" % (sample, "/".join(map(str, p)), r)
-                if not somod_ok(path, True) and schema_ok:
-                    failures.append("%s: the reader refuses it but the schema accepts it" % where)
-                if not schema_ok and somod_ok(path, False):
-                    failures.append("%s: the schema refuses it but somod validate accepts it: %s"
-                                    % (where, schema_errors(objects, doc)[0]))
-                checked += 1
+tmp = tempfile.TemporaryDirectory()
+for sample in ("cone", "door"):
+    base = json.load(open(os.path.join(args.samples, "objects", sample + ".smobj")))
+    def paths(node, prefix=()):
+        yield prefix
+        if isinstance(node, dict):
+            for k, v in node.items():
+                yield from paths(v, prefix + (k,))
+        elif isinstance(node, list):
+            for i, v in enumerate(node):
+                yield from paths(v, prefix + (i,))
+    for p in [p for p in paths(base) if p and p[0] not in ("format", "version")]:
+        for r in replacements:
+            doc = copy.deepcopy(base)
+            node = doc
+            for k in p[:-1]:
+                node = node[k]
+            node[p[-1]] = r
+            path = os.path.join(tmp.name, "m%05d.smobj" % len(cases))
+            with open(path, "w") as f:
+                json.dump(doc, f)
+            cases.append(("%s/%s = %r" % (sample, "/".join(map(str, p)), r), path, doc))
+
+structure = somod_verdicts([c[1] for c in cases], True)
+full = somod_verdicts([c[1] for c in cases], False)
+for label, path, doc in cases:
+    schema_ok = not schema_errors(objects, doc)
+    if not structure[path] and schema_ok:
+        failures.append("%s: the reader refuses it but the schema accepts it" % label)
+    if not schema_ok and full[path]:
+        failures.append("%s: the schema refuses it but somod validate accepts it: %s"
+                        % (label, schema_errors(objects, doc)[0]))
+    checked += 1
 
 if failures:
     print("\n".join(failures[:40]))

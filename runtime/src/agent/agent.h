@@ -22,15 +22,16 @@ using runtime::reachStep;
 void armStep(const Model& model, State& state, int agent, int arm, double dt);
 
 /// Starts a gesture with an arm; returns a reason when it cannot start.
-std::string startGesture(const Model& model, State& state, int agent, int arm, int instance, int gesture);
+std::string startGesture(const Model& model, State& state, int agent, int arm, int instance,
+                         int gesture);
 
 /// The arm a gesture should use (hand rule of docs/behaviour-language.md), or -1 with why.
-int chooseArm(const Model& model, const State& state, int agent, Hand wanted, int instance, int gesture,
-              std::string& why);
+int chooseArm(const Model& model, const State& state, int agent, Hand wanted, int instance,
+              int gesture, std::string& why);
 
 /// Starts walking to (x, y) with an optional final heading and approach direction.
-void startWalk(const Model& model, State& state, int agent, const Vec3& goal, std::optional<double> yaw,
-               const Vec3& approach, int ignoreInstance);
+void startWalk(const Model& model, State& state, int agent, const Vec3& goal,
+               std::optional<double> yaw, const Vec3& approach, int ignoreInstance);
 
 /// Advances walking (odometry drifts with the agent's odometry noise); sets walk.arrived or
 /// walk.failure.

@@ -37,7 +37,8 @@ void gazeStep(const Model& model, State& state, int agent, double dt) {
   a.pan = approach(a.pan, pan, h.speed * dt);
   a.tilt = approach(a.tilt, tilt, h.speed * dt);
   a.vergence = approach(a.vergence, vergence, h.vergenceSpeed * dt);
-  a.gazeOnTarget = std::abs(wantPan - a.pan) < kOnTarget && std::abs(wantTilt - a.tilt) < kOnTarget &&
+  a.gazeOnTarget = std::abs(wantPan - a.pan) < kOnTarget &&
+                   std::abs(wantTilt - a.tilt) < kOnTarget &&
                    std::abs(wantVergence - a.vergence) < kOnTarget;
 }
 

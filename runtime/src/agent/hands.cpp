@@ -10,12 +10,12 @@ namespace somod::runtime::detail {
 
 namespace {
 
-constexpr double kPreGrasp = 0.12;       // metres before the site, along the approach
-constexpr double kSiteTolerance = 0.02;  // metres
-constexpr double kPointingCos = 0.96;    // palm direction within ~16 degrees of the approach
+constexpr double kPreGrasp = 0.12;         // metres before the site, along the approach
+constexpr double kSiteTolerance = 0.02;    // metres
+constexpr double kPointingCos = 0.96;      // palm direction within ~16 degrees of the approach
 constexpr double kFingerTolerance = 0.05;  // radians
 constexpr double kStallSeconds = 1.5;
-constexpr double kSlipDistance = 0.08;   // metres off the site while holding
+constexpr double kSlipDistance = 0.08;  // metres off the site while holding
 constexpr double kSlipSeconds = 0.5;
 
 std::string metres(double x) {
@@ -32,19 +32,26 @@ Vec3 capped(const Vec3& v, double length) {
 
 bool fingersReached(const ArmState& s) {
   for (int k = 0; k < kFingerJoints; ++k)
-    if (std::abs(s.fingers[static_cast<std::size_t>(k)] - s.fingerTarget[static_cast<std::size_t>(k)]) > kFingerTolerance) return false;
+    if (std::abs(s.fingers[static_cast<std::size_t>(k)] -
+                 s.fingerTarget[static_cast<std::size_t>(k)]) > kFingerTolerance)
+      return false;
   return true;
 }
 
-const char* sideName(Hand h) { return h == Hand::Left ? "left" : "right"; }
+const char* sideName(Hand h) {
+  return h == Hand::Left ? "left" : "right";
+}
 
 }  // namespace
 
-int chooseArm(const Model& model, const State& state, int agent, Hand wanted, int instance, int gesture, std::string& why) {
+int chooseArm(const Model& model, const State& state, int agent, Hand wanted, int instance,
+              int gesture, std::string& why) {
   const BodyModel& body = model.agents[static_cast<std::size_t>(agent)].body;
   const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
-  const GestureModel& g =
-      model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(instance)].object)].gestures[static_cast<std::size_t>(gesture)];
+  const GestureModel& g = model
+                              .objects[static_cast<std::size_t>(
+                                  model.instances[static_cast<std::size_t>(instance)].object)]
+                              .gestures[static_cast<std::size_t>(gesture)];
   Hand hand = wanted != Hand::Any ? wanted : g.hand;
   auto busy = [&](int arm) { return a.arms[static_cast<std::size_t>(arm)].attachedPart >= 0; };
   if (hand != Hand::Any) {
@@ -68,7 +75,8 @@ int chooseArm(const Model& model, const State& state, int agent, Hand wanted, in
   for (std::size_t i = 0; i < body.arms.size(); ++i) {
     if (busy(static_cast<int>(i))) continue;
     const Vec3 side = pose.linear() * Vec3(0, body.arms[i].side == Hand::Left ? 1.0 : -1.0, 0);
-    const double score = (pose * body.arms[i].shoulder - site).norm() + 0.3 * std::max(0.0, dir.dot(side));
+    const double score =
+        (pose * body.arms[i].shoulder - site).norm() + 0.3 * std::max(0.0, dir.dot(side));
     if (score < bestScore) {
       bestScore = score;
       best = static_cast<int>(i);
@@ -78,19 +86,23 @@ int chooseArm(const Model& model, const State& state, int agent, Hand wanted, in
   return best;
 }
 
-std::string startGesture(const Model& model, State& state, int agent, int armIndex, int instance, int gesture) {
-  const ArmModel& arm = model.agents[static_cast<std::size_t>(agent)].body.arms[static_cast<std::size_t>(armIndex)];
+std::string startGesture(const Model& model, State& state, int agent, int armIndex, int instance,
+                         int gesture) {
+  const ArmModel& arm =
+      model.agents[static_cast<std::size_t>(agent)].body.arms[static_cast<std::size_t>(armIndex)];
   AgentState& a = state.agents[static_cast<std::size_t>(agent)];
   ArmState& s = a.arms[static_cast<std::size_t>(armIndex)];
   Vec3 site, dir;
   gestureSite(model, state, instance, gesture, site, dir);
   const double distance = (bodyPose(a) * arm.shoulder - site).norm();
   if (distance > 0.99 * arm.reach) {
-    return std::string("out of reach: the grasp site is ") + metres(distance) + " from the " + sideName(arm.side) +
-           " shoulder and the arm reaches " + metres(arm.reach);
+    return std::string("out of reach: the grasp site is ") + metres(distance) + " from the " +
+           sideName(arm.side) + " shoulder and the arm reaches " + metres(arm.reach);
   }
-  const GestureModel& g =
-      model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(instance)].object)].gestures[static_cast<std::size_t>(gesture)];
+  const GestureModel& g = model
+                              .objects[static_cast<std::size_t>(
+                                  model.instances[static_cast<std::size_t>(instance)].object)]
+                              .gestures[static_cast<std::size_t>(gesture)];
   s.mode = ArmState::Mode::Reaching;
   s.gripInstance = instance;
   s.gripGesture = gesture;
@@ -104,7 +116,8 @@ std::string startGesture(const Model& model, State& state, int agent, int armInd
 }
 
 void armStep(const Model& model, State& state, int agent, int armIndex, double dt) {
-  const ArmModel& arm = model.agents[static_cast<std::size_t>(agent)].body.arms[static_cast<std::size_t>(armIndex)];
+  const ArmModel& arm =
+      model.agents[static_cast<std::size_t>(agent)].body.arms[static_cast<std::size_t>(armIndex)];
   AgentState& a = state.agents[static_cast<std::size_t>(agent)];
   ArmState& s = a.arms[static_cast<std::size_t>(armIndex)];
   for (int k = 0; k < kFingerJoints; ++k) {
@@ -113,7 +126,8 @@ void armStep(const Model& model, State& state, int agent, int armIndex, double d
   }
   const Iso3 body = bodyPose(a);
   switch (s.mode) {
-    case ArmState::Mode::Idle: break;
+    case ArmState::Mode::Idle:
+      break;
     case ArmState::Mode::Resting: {
       bool reached = true;
       for (std::size_t i = 0; i < s.joints.size(); ++i) {

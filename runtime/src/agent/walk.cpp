@@ -10,7 +10,7 @@ namespace somod::runtime::detail {
 
 namespace {
 
-constexpr double kApproachLength = 0.5;  // metres walked straight along the approach
+constexpr double kApproachLength = 0.5;      // metres walked straight along the approach
 constexpr double kWaypointTolerance = 0.04;  // metres
 constexpr double kHeadingTolerance = 0.05;   // radians
 constexpr double kStallSeconds = 3.0;
@@ -33,7 +33,7 @@ double remaining(const WalkState& w, const AgentState& a) {
   return total;
 }
 
-void plan(const Model& model, State& state, int agent) {
+std::string plan(const Model& model, State& state, int agent) {
   AgentState& a = state.agents[static_cast<std::size_t>(agent)];
   WalkState& w = a.walk;
   const double radius = model.agents[static_cast<std::size_t>(agent)].body.spec.radius;
@@ -47,17 +47,19 @@ void plan(const Model& model, State& state, int agent) {
       if (!first.empty()) {
         w.path = std::move(first);
         w.path.push_back(w.goal);
-        return;
+        return "";
       }
     }
   }
-  w.path = planPath(model, state, agent, here, w.goal, radius, w.ignoreInstance);
+  std::string why;
+  w.path = planPath(model, state, agent, here, w.goal, radius, w.ignoreInstance, &why);
+  return why;
 }
 
 }  // namespace
 
-void startWalk(const Model& model, State& state, int agent, const Vec3& goal, std::optional<double> yaw,
-               const Vec3& approach, int ignoreInstance) {
+void startWalk(const Model& model, State& state, int agent, const Vec3& goal,
+               std::optional<double> yaw, const Vec3& approach, int ignoreInstance) {
   AgentState& a = state.agents[static_cast<std::size_t>(agent)];
   WalkState& w = a.walk;
   w = WalkState();
@@ -70,10 +72,10 @@ void startWalk(const Model& model, State& state, int agent, const Vec3& goal, st
   a.standingInstance = -1;
   a.standingPosition = -1;
   a.standingSlot = -1;
-  plan(model, state, agent);
+  const std::string why = plan(model, state, agent);
   if (w.path.empty() && (Vec3(a.x, a.y, 0) - w.goal).norm() > kWaypointTolerance) {
     w.active = false;
-    w.failure = "no path to " + where(goal.x(), goal.y()) + ": it is inside an object or walled in";
+    w.failure = "no path from " + where(a.x, a.y) + " to " + where(goal.x(), goal.y()) + ": " + why;
   }
   w.best = remaining(w, a);
 }
@@ -83,11 +85,12 @@ void replanWalk(const Model& model, State& state, int agent) {
   WalkState& w = a.walk;
   if (!w.replan || !w.active) return;
   w.replan = false;
-  plan(model, state, agent);
+  const std::string why = plan(model, state, agent);
   w.best = remaining(w, a);
   if (w.path.empty()) {
     w.active = false;
-    w.failure = "no path from " + where(a.x, a.y) + " to " + where(w.goal.x(), w.goal.y());
+    w.failure =
+        "no path from " + where(a.x, a.y) + " to " + where(w.goal.x(), w.goal.y()) + ": " + why;
   }
 }
 
@@ -126,7 +129,8 @@ void walkStep(const Model& model, State& state, int agent, double dt, Rng& rng) 
   }
   // Odometry integrates the true stride with drift proportional to the distance walked.
   const double moved = std::hypot(a.x - x0, a.y - y0);
-  const double sigma = model.agents[static_cast<std::size_t>(agent)].perception.odometryNoise * moved;
+  const double sigma =
+      model.agents[static_cast<std::size_t>(agent)].perception.odometryNoise * moved;
   a.odometry.x() += a.x - x0 + (sigma > 0 ? sigma * rng.normal() : 0.0);
   a.odometry.y() += a.y - y0 + (sigma > 0 ? sigma * rng.normal() : 0.0);
   a.odometry.z() += a.yaw - yaw0 + (sigma > 0 ? sigma * rng.normal() : 0.0);

@@ -19,7 +19,8 @@ const formats::PostureLibrary& postureLibrary() {
 
 FileKind kindOf(const std::string& path) {
   auto ends = [&](const std::string& suffix) {
-    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return path.size() >= suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   if (ends(".smobj")) return FileKind::Object;
   if (ends(".world.json")) return FileKind::World;

@@ -26,7 +26,9 @@ std::string vec(const formats::Vec3& v) {
   return "[" + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + "]";
 }
 
-std::string degrees(double radians) { return num(radians * 180.0 / M_PI) + "°"; }
+std::string degrees(double radians) {
+  return num(radians * 180.0 / M_PI) + "°";
+}
 
 std::string pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
@@ -37,12 +39,17 @@ std::string geometry(const formats::Geometry& g) {
   if (g.kind == formats::Geometry::Kind::Mesh)
     return "mesh " + g.mesh + (g.node.empty() ? "" : "#" + g.node);
   switch (g.primitive) {
-    case PrimitiveKind::Box: return "box " + num(g.size.x()) + " x " + num(g.size.y()) + " x " + num(g.size.z()) + " m";
-    case PrimitiveKind::Sphere: return "sphere r " + num(g.radius) + " m";
-    case PrimitiveKind::Cylinder: return "cylinder r " + num(g.radius) + " m, h " + num(g.height) + " m";
-    case PrimitiveKind::Cone: return "cone r " + num(g.radius) + " m, h " + num(g.height) + " m";
+    case PrimitiveKind::Box:
+      return "box " + num(g.size.x()) + " x " + num(g.size.y()) + " x " + num(g.size.z()) + " m";
+    case PrimitiveKind::Sphere:
+      return "sphere r " + num(g.radius) + " m";
+    case PrimitiveKind::Cylinder:
+      return "cylinder r " + num(g.radius) + " m, h " + num(g.height) + " m";
+    case PrimitiveKind::Cone:
+      return "cone r " + num(g.radius) + " m, h " + num(g.height) + " m";
     case PrimitiveKind::Prism:
-      return std::to_string(g.sides) + "-sided prism r " + num(g.radius) + " m, h " + num(g.height) + " m";
+      return std::to_string(g.sides) + "-sided prism r " + num(g.radius) + " m, h " +
+             num(g.height) + " m";
   }
   return "";
 }
@@ -61,7 +68,8 @@ void printObject(const formats::SmartObject& o, const std::string& path) {
   if (!d.perceptible) std::cout << "  not perceptible\n";
   std::cout << "\nParts (" << o.parts.size() << ")\n";
   for (const formats::Part& p : o.parts) {
-    std::cout << "  " << pad(p.name, 14) << pad(geometry(p.geometry), 34) << "at " << vec(p.transform.translation);
+    std::cout << "  " << pad(p.name, 14) << pad(geometry(p.geometry), 34) << "at "
+              << vec(p.transform.translation);
     if (!p.parent.empty()) std::cout << " in " << p.parent;
     std::cout << ", " << num(p.mass) << " kg\n";
   }
@@ -70,8 +78,9 @@ void printObject(const formats::SmartObject& o, const std::string& path) {
     const bool rot = a.type == formats::ActionType::Rotation;
     std::cout << "  " << pad(a.name, 14) << (rot ? "rotates " : "slides ") << a.part
               << (rot ? " about " : " along ") << vec(a.axis) << " through [" << num(a.min) << ", "
-              << num(a.max) << "] " << (rot ? "rad (" + degrees(a.min) + " to " + degrees(a.max) + ")" : "m")
-              << " at " << num(a.speed) << (rot ? " rad/s" : " m/s") << "\n";
+              << num(a.max) << "] "
+              << (rot ? "rad (" + degrees(a.min) + " to " + degrees(a.max) + ")" : "m") << " at "
+              << num(a.speed) << (rot ? " rad/s" : " m/s") << "\n";
   }
   std::cout << "\nCommands (" << o.commands.size() << ")\n";
   for (const formats::Command& c : o.commands) {
@@ -80,7 +89,8 @@ void printObject(const formats::SmartObject& o, const std::string& path) {
       std::cout << "(" << p.name << " in [" << num(p.min) << ", " << num(p.max) << "]) ";
     for (std::size_t i = 0; i < c.moves.size(); ++i) {
       const formats::CommandMove& m = c.moves[i];
-      std::cout << (i ? ", " : "") << m.action << " -> " << (m.toParameter.empty() ? num(m.to.value_or(0)) : m.toParameter);
+      std::cout << (i ? ", " : "") << m.action << " -> "
+                << (m.toParameter.empty() ? num(m.to.value_or(0)) : m.toParameter);
     }
     if (!c.description.empty()) std::cout << "  — " << c.description;
     std::cout << "\n";
@@ -94,8 +104,10 @@ void printObject(const formats::SmartObject& o, const std::string& path) {
   std::cout << "\nGestures (" << o.gestures.size() << ")\n";
   for (const formats::Gesture& g : o.gestures) {
     std::cout << "  " << pad(g.name, 14) << formats::handName(g.hand) << " hand, posture "
-              << (g.posture.name.empty() ? std::to_string(g.posture.joints.size()) + " joint angles" : g.posture.name)
-              << ", at " << g.part << " " << vec(g.site) << ", approach " << vec(g.approach) << "\n";
+              << (g.posture.name.empty() ? std::to_string(g.posture.joints.size()) + " joint angles"
+                                         : g.posture.name)
+              << ", at " << g.part << " " << vec(g.site) << ", approach " << vec(g.approach)
+              << "\n";
   }
   std::cout << "\nVariables (" << o.variables.size() << ")\n";
   for (const formats::Variable& v : o.variables) {
@@ -105,9 +117,13 @@ void printObject(const formats::SmartObject& o, const std::string& path) {
       for (std::size_t i = 0; i < v.values.size(); ++i) std::cout << (i ? ", " : "") << v.values[i];
       std::cout << "}";
     }
-    if (v.min || v.max) std::cout << " in [" << num(v.min.value_or(0)) << ", " << num(v.max.value_or(0)) << "]";
-    const bool bare = v.type == formats::VarType::Enum && std::holds_alternative<std::string>(v.initial);
-    std::cout << " = " << (bare ? std::get<std::string>(v.initial) : formats::valueToText(v.initial)) << "\n";
+    if (v.min || v.max)
+      std::cout << " in [" << num(v.min.value_or(0)) << ", " << num(v.max.value_or(0)) << "]";
+    const bool bare =
+        v.type == formats::VarType::Enum && std::holds_alternative<std::string>(v.initial);
+    std::cout << " = "
+              << (bare ? std::get<std::string>(v.initial) : formats::valueToText(v.initial))
+              << "\n";
   }
   std::cout << "\nBehaviours (" << o.behaviours.size() << ")\n";
   for (const formats::Behaviour& b : o.behaviours) {
@@ -117,16 +133,20 @@ void printObject(const formats::SmartObject& o, const std::string& path) {
 }
 
 void printWorld(const formats::WorldSpec& w, const std::string& path) {
-  std::cout << (w.name.empty() ? "world" : w.name) << "  " << path << "\n  time step " << num(w.timeStep)
-            << " s, seed " << w.seed << ", " << w.lights.size() << " light(s)\n";
+  std::cout << (w.name.empty() ? "world" : w.name) << "  " << path << "\n  time step "
+            << num(w.timeStep) << " s, seed " << w.seed << ", " << w.lights.size() << " light(s)\n";
   std::cout << "\nObjects (" << w.objects.size() << ")\n";
   for (const formats::ObjectInstance& o : w.objects)
-    std::cout << "  " << pad(o.name, 14) << pad(o.file, 34) << "at " << vec(o.pose.translation) << "\n";
+    std::cout << "  " << pad(o.name, 14) << pad(o.file, 34) << "at " << vec(o.pose.translation)
+              << "\n";
   std::cout << "\nAgents (" << w.agents.size() << ")\n";
   for (const formats::AgentSpec& a : w.agents)
-    std::cout << "  " << pad(a.name, 14) << pad(a.body.is_string() ? a.body.get<std::string>() : a.body.value("preset", std::string("custom")), 20)
-              << "at " << vec(a.pose.translation) << ", " << a.perception.perceiver << " perception, mission "
-              << (a.mission.empty() ? "(none)" : a.mission) << "\n";
+    std::cout << "  " << pad(a.name, 14)
+              << pad(a.body.is_string() ? a.body.get<std::string>()
+                                        : a.body.value("preset", std::string("custom")),
+                     20)
+              << "at " << vec(a.pose.translation) << ", " << a.perception.perceiver
+              << " perception, mission " << (a.mission.empty() ? "(none)" : a.mission) << "\n";
 }
 
 int run(const std::string& path) {
@@ -152,7 +172,8 @@ int run(const std::string& path) {
       std::cout << formats::printMission(parse.mission);
       return kOk;
     }
-    case FileKind::Unknown: break;
+    case FileKind::Unknown:
+      break;
   }
   std::cerr << path << ": not a somod file: expected .smobj, .world.json or .mission\n";
   return kUsage;
@@ -162,7 +183,8 @@ int run(const std::string& path) {
 
 void addPrint(CLI::App& app, int* exitCode) {
   auto path = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand("print", "Print a readable summary of an object, world or mission");
+  CLI::App* cmd =
+      app.add_subcommand("print", "Print a readable summary of an object, world or mission");
   cmd->add_option("file", *path, "File to print")->required();
   cmd->callback([path, exitCode] { *exitCode = run(*path); });
 }

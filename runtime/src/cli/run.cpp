@@ -30,7 +30,8 @@ struct Options {
 std::string line(const runtime::Model& model, const runtime::Event& e) {
   char time[32];
   std::snprintf(time, sizeof time, "%8.2f s", e.time);
-  const std::string who = e.agent >= 0 ? model.agents[static_cast<std::size_t>(e.agent)].name : "world";
+  const std::string who =
+      e.agent >= 0 ? model.agents[static_cast<std::size_t>(e.agent)].name : "world";
   return std::string(time) + "  " + who + "  " + e.message;
 }
 
@@ -68,7 +69,8 @@ int run(const Options& o) {
   auto writeFrame = [&] {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05d.png", frame++);
-    const formats::Diagnostics d = runtime::writeTopView(model, state, (std::filesystem::path(o.frames) / name).string());
+    const formats::Diagnostics d =
+        runtime::writeTopView(model, state, (std::filesystem::path(o.frames) / name).string());
     printDiagnostics(d);
     return !d.hasErrors();
   };
@@ -77,9 +79,12 @@ int run(const Options& o) {
     std::filesystem::create_directories(o.frames, ec);
     if (!writeFrame()) return kUsage;
   }
-  const std::int64_t limit = o.ticks > 0 ? o.ticks
-                                         : static_cast<std::int64_t>(std::ceil((o.seconds > 0 ? o.seconds : 600.0) / model.timeStep));
-  const std::int64_t frameTicks = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::lround(o.frameEvery / model.timeStep)));
+  const std::int64_t limit =
+      o.ticks > 0 ? o.ticks
+                  : static_cast<std::int64_t>(
+                        std::ceil((o.seconds > 0 ? o.seconds : 600.0) / model.timeStep));
+  const std::int64_t frameTicks = std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(std::lround(o.frameEvery / model.timeStep)));
   const auto started = std::chrono::steady_clock::now();
   while (state.tick < limit && !runtime::missionsEnded(state)) {
     runtime::step(model, state, oracle);
@@ -89,25 +94,37 @@ int run(const Options& o) {
     if (!o.frames.empty() && state.tick % frameTicks == 0) writeFrame();
   }
   if (!o.frames.empty() && state.tick % frameTicks != 0) writeFrame();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   int completed = 0, failed = 0, unfinished = 0;
   for (std::size_t i = 0; i < state.agents.size(); ++i) {
     const runtime::MissionState& m = state.agents[i].mission;
     switch (m.status) {
-      case runtime::MissionState::Status::Completed: ++completed; break;
-      case runtime::MissionState::Status::Failed: ++failed; break;
+      case runtime::MissionState::Status::Completed:
+        ++completed;
+        break;
+      case runtime::MissionState::Status::Failed:
+        ++failed;
+        break;
       case runtime::MissionState::Status::Running:
         ++unfinished;
-        std::cout << model.agents[i].name << ": mission " << model.agents[i].missionName << " unfinished at the time limit\n";
+        std::cout << model.agents[i].name << ": mission " << model.agents[i].missionName
+                  << " unfinished at the time limit\n";
         break;
-      case runtime::MissionState::Status::Idle: break;
+      case runtime::MissionState::Status::Idle:
+        break;
     }
   }
   char summary[256];
   std::snprintf(summary, sizeof summary,
-                "summary: %lld ticks (%.2f s simulated) in %.2f s; %zu agent(s): %d completed, %d failed, %d unfinished",
-                static_cast<long long>(state.tick), state.time, wall, state.agents.size(), completed, failed, unfinished);
-  std::cout << summary << (frame > 0 ? "; " + std::to_string(frame) + " frame(s) in " + o.frames : std::string()) << "\n";
+                "summary: %lld ticks (%.2f s simulated) in %.2f s; %zu agent(s): %d completed, %d "
+                "failed, %d unfinished",
+                static_cast<long long>(state.tick), state.time, wall, state.agents.size(),
+                completed, failed, unfinished);
+  std::cout << summary
+            << (frame > 0 ? "; " + std::to_string(frame) + " frame(s) in " + o.frames
+                          : std::string())
+            << "\n";
   return failed > 0 || unfinished > 0 ? kFailed : kOk;
 }
 
@@ -117,16 +134,22 @@ void addRun(CLI::App& app, int* exitCode) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("run", "Run a world's agents and their missions");
   cmd->add_option("world", o->world, "World file (.world.json)")->required();
-  auto* seconds = cmd->add_option("--seconds", o->seconds, "Simulated seconds at most (default 600)")->check(CLI::PositiveNumber);
-  cmd->add_option("--ticks", o->ticks, "Ticks at most")->check(CLI::PositiveNumber)->excludes(seconds);
+  auto* seconds =
+      cmd->add_option("--seconds", o->seconds, "Simulated seconds at most (default 600)")
+          ->check(CLI::PositiveNumber);
+  cmd->add_option("--ticks", o->ticks, "Ticks at most")
+      ->check(CLI::PositiveNumber)
+      ->excludes(seconds);
   cmd->add_option("--seed", o->seed, "Seed of the run's random numbers (default: the world's)");
   cmd->add_option("--trace", o->trace, "Write a JSON Lines trace (docs/trace.md)");
   cmd->add_option("--frames", o->frames, "Write top-view PNG frames into this folder");
-  cmd->add_option("--frame-every", o->frameEvery, "Seconds between frames (default 0.5)")->check(CLI::PositiveNumber);
+  cmd->add_option("--frame-every", o->frameEvery, "Seconds between frames (default 0.5)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--perceiver", o->perceiver, "Perceiver for every agent, overriding the world")
       ->check(CLI::IsMember({"oracle", "retina"}));
   cmd->add_flag("-q,--quiet", o->quiet, "Only the summary");
-  cmd->footer("Exit status: 0 every mission completed, 1 one failed or did not finish, 2 bad input.");
+  cmd->footer(
+      "Exit status: 0 every mission completed, 1 one failed or did not finish, 2 bad input.");
   cmd->callback([o, exitCode] { *exitCode = run(*o); });
 }
 

@@ -7,6 +7,7 @@
 #include "somod/formats/io.h"
 #include "somod/formats/mission.h"
 #include "somod/formats/validator.h"
+#include "somod/runtime/compile.h"
 
 namespace somod::cli {
 
@@ -34,8 +35,17 @@ formats::Diagnostics check(const std::string& path, const Options& options) {
       }
       break;
     }
-    case FileKind::World: out.append(formats::readWorldFile(path).diagnostics); break;
-    case FileKind::Mission: out.append(formats::readMissionFile(path).diagnostics); break;
+    case FileKind::World: {
+      // A world is checked as far as `somod run` would: its objects, bodies and missions.
+      formats::WorldRead read = formats::readWorldFile(path);
+      out.append(read.diagnostics);
+      if (read.ok() && !options.structureOnly)
+        out.append(runtime::compileWorld(*read.world).diagnostics);
+      break;
+    }
+    case FileKind::Mission:
+      out.append(formats::readMissionFile(path).diagnostics);
+      break;
     case FileKind::Unknown: {
       formats::Diagnostic d;
       d.code = "unreadable";
@@ -60,9 +70,10 @@ int run(const Options& options) {
     if (d.hasErrors()) ++bad;
     if (unreadable(d)) anyUnreadable = true;
     if (options.format == "json") {
-      report.push_back({{"file", path},
-                        {"valid", !d.hasErrors()},
-                        {"diagnostics", nlohmann::ordered_json::parse(formats::diagnosticsToJson(d.items()))}});
+      report.push_back(
+          {{"file", path},
+           {"valid", !d.hasErrors()},
+           {"diagnostics", nlohmann::ordered_json::parse(formats::diagnosticsToJson(d.items()))}});
     } else {
       printDiagnostics(d);
     }
@@ -71,9 +82,9 @@ int run(const Options& options) {
     nlohmann::ordered_json out = {{"files", report}, {"errors", errors}, {"warnings", warnings}};
     std::cout << out.dump(2) << "\n";
   } else if (!options.quiet) {
-    std::cout << "checked " << options.files.size() << " file(s): "
-              << options.files.size() - bad << " valid, " << bad << " with errors ("
-              << errors << " error(s), " << warnings << " warning(s))\n";
+    std::cout << "checked " << options.files.size() << " file(s): " << options.files.size() - bad
+              << " valid, " << bad << " with errors (" << errors << " error(s), " << warnings
+              << " warning(s))\n";
   }
   if (anyUnreadable) return kUsage;
   return errors > 0 ? kFailed : kOk;
@@ -83,15 +94,18 @@ int run(const Options& options) {
 
 void addValidate(CLI::App& app, int* exitCode) {
   auto options = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand(
-      "validate", "Check object (.smobj), world (.world.json) and mission (.mission) files");
+  CLI::App* cmd =
+      app.add_subcommand("validate",
+                         "Check object (.smobj), world (.world.json) and mission (.mission) files; "
+                         "a world is checked with everything it uses");
   cmd->add_option("files", options->files, "Files to check")->required();
   cmd->add_option("--format", options->format, "Diagnostics as text (stderr) or json (stdout)")
       ->check(CLI::IsMember({"text", "json"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No summary line");
   cmd->add_flag("--no-files", options->noFiles, "Do not check that referenced mesh files exist");
-  cmd->add_flag("--structure-only", options->structureOnly,
-                "Only read the files (syntax, member types, required members); skip semantic checks");
+  cmd->add_flag(
+      "--structure-only", options->structureOnly,
+      "Only read the files (syntax, member types, required members); skip semantic checks");
   cmd->footer("Exit status: 0 no errors (warnings allowed), 1 errors, 2 usage or unreadable file.");
   cmd->callback([options, exitCode] { *exitCode = run(*options); });
 }

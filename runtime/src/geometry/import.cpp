@@ -1,8 +1,8 @@
 // Mesh files through assimp: every node's meshes baked into file coordinates, per node and
 // for the whole file; parts of objects reference nodes by name.
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <filesystem>
 #include <functional>
@@ -46,7 +46,8 @@ Mesh fromAssimp(const aiMesh& m) {
   out.triangles.reserve(m.mNumFaces);
   for (unsigned f = 0; f < m.mNumFaces; ++f) {
     const aiFace& face = m.mFaces[f];
-    if (face.mNumIndices == 3) out.triangles.push_back({face.mIndices[0], face.mIndices[1], face.mIndices[2]});
+    if (face.mNumIndices == 3)
+      out.triangles.push_back({face.mIndices[0], face.mIndices[1], face.mIndices[2]});
   }
   return out;
 }
@@ -65,7 +66,8 @@ std::shared_ptr<const MeshFile> MeshFile::load(const std::string& path, formats:
   if (options.joinVertices) flags |= aiProcess_JoinIdenticalVertices;
   if (options.generateNormals) flags |= aiProcess_GenSmoothNormals;
   const aiScene* scene = importer.ReadFile(path, flags);
-  if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+  if (scene == nullptr || scene->mRootNode == nullptr ||
+      (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     out.add(fileError(path, std::string("cannot import: ") + importer.GetErrorString()));
     return nullptr;
   }

@@ -31,7 +31,8 @@ void Mesh::append(const Mesh& other, const Eigen::Isometry3d& t) {
                                                : Eigen::Vector3f::UnitZ());
   }
   triangles.reserve(triangles.size() + other.triangles.size());
-  for (const auto& tri : other.triangles) triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+  for (const auto& tri : other.triangles)
+    triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
 }
 
 double Mesh::area() const {

@@ -16,7 +16,9 @@ class Builder {
     mesh.normals.push_back(n.normalized());
     return static_cast<std::uint32_t>(mesh.vertices.size() - 1);
   }
-  void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) { mesh.triangles.push_back({a, b, c}); }
+  void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    mesh.triangles.push_back({a, b, c});
+  }
   void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
     triangle(a, b, c);
     triangle(a, c, d);
@@ -34,7 +36,9 @@ class Builder {
   Mesh mesh;
 };
 
-float angle(int k, int n) { return static_cast<float>(2.0 * M_PI * k / n); }
+float angle(int k, int n) {
+  return static_cast<float>(2.0 * M_PI * k / n);
+}
 
 Mesh box(const Vec3& size) {
   Builder b;
@@ -91,11 +95,15 @@ void side(Builder& b, float bottomRadius, float topRadius, float halfHeight, int
     const float a0 = angle(k, segments), a1 = angle(k + 1, segments);
     const float am = 0.5f * (a0 + a1);
     auto n = [&](float a) { return V3(std::cos(a), std::sin(a), slope); };
-    const std::uint32_t p0 = b.vertex(V3(bottomRadius * std::cos(a0), bottomRadius * std::sin(a0), -halfHeight), n(a0));
-    const std::uint32_t p1 = b.vertex(V3(bottomRadius * std::cos(a1), bottomRadius * std::sin(a1), -halfHeight), n(a1));
+    const std::uint32_t p0 =
+        b.vertex(V3(bottomRadius * std::cos(a0), bottomRadius * std::sin(a0), -halfHeight), n(a0));
+    const std::uint32_t p1 =
+        b.vertex(V3(bottomRadius * std::cos(a1), bottomRadius * std::sin(a1), -halfHeight), n(a1));
     if (topRadius > 0) {
-      const std::uint32_t q1 = b.vertex(V3(topRadius * std::cos(a1), topRadius * std::sin(a1), halfHeight), n(a1));
-      const std::uint32_t q0 = b.vertex(V3(topRadius * std::cos(a0), topRadius * std::sin(a0), halfHeight), n(a0));
+      const std::uint32_t q1 =
+          b.vertex(V3(topRadius * std::cos(a1), topRadius * std::sin(a1), halfHeight), n(a1));
+      const std::uint32_t q0 =
+          b.vertex(V3(topRadius * std::cos(a0), topRadius * std::sin(a0), halfHeight), n(a0));
       b.quad(p0, p1, q1, q0);
     } else {
       b.triangle(p0, p1, b.vertex(V3(0, 0, halfHeight), n(am)));
@@ -143,11 +151,16 @@ Mesh prism(double radius, double height, int sides) {
 Mesh tessellate(const formats::Geometry& g, int segments) {
   segments = std::max(segments, 3);
   switch (g.primitive) {
-    case formats::PrimitiveKind::Box: return box(g.size);
-    case formats::PrimitiveKind::Sphere: return sphere(g.radius, segments);
-    case formats::PrimitiveKind::Cylinder: return roundSolid(g.radius, g.height, segments, false);
-    case formats::PrimitiveKind::Cone: return roundSolid(g.radius, g.height, segments, true);
-    case formats::PrimitiveKind::Prism: return prism(g.radius, g.height, std::max(3, g.sides));
+    case formats::PrimitiveKind::Box:
+      return box(g.size);
+    case formats::PrimitiveKind::Sphere:
+      return sphere(g.radius, segments);
+    case formats::PrimitiveKind::Cylinder:
+      return roundSolid(g.radius, g.height, segments, false);
+    case formats::PrimitiveKind::Cone:
+      return roundSolid(g.radius, g.height, segments, true);
+    case formats::PrimitiveKind::Prism:
+      return prism(g.radius, g.height, std::max(3, g.sides));
   }
   return {};
 }

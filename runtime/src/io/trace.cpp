@@ -13,17 +13,23 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // Six decimals keep the trace readable and small; equal runs print equal bytes.
-double r6(double x) { return std::round(x * 1e6) / 1e6; }
+double r6(double x) {
+  return std::round(x * 1e6) / 1e6;
+}
 
-Json vec(const Vec3& v) { return Json::array({r6(v.x()), r6(v.y()), r6(v.z())}); }
+Json vec(const Vec3& v) {
+  return Json::array({r6(v.x()), r6(v.y()), r6(v.z())});
+}
 
 Json pose(const Iso3& t) {
   const Eigen::Quaterniond q(t.linear());
-  return Json::array({r6(t.translation().x()), r6(t.translation().y()), r6(t.translation().z()), r6(q.w()), r6(q.x()),
-                      r6(q.y()), r6(q.z())});
+  return Json::array({r6(t.translation().x()), r6(t.translation().y()), r6(t.translation().z()),
+                      r6(q.w()), r6(q.x()), r6(q.y()), r6(q.z())});
 }
 
-Json value(const Value& v) { return std::visit([](const auto& x) { return Json(x); }, v); }
+Json value(const Value& v) {
+  return std::visit([](const auto& x) { return Json(x); }, v);
+}
 
 Json agentRecord(const Model& model, const State& state, std::size_t i) {
   const AgentState& a = state.agents[i];
@@ -49,7 +55,10 @@ Json agentRecord(const Model& model, const State& state, std::size_t i) {
     arm["mode"] = kModes[static_cast<int>(s.mode)];
     if (s.attachedPart >= 0) {
       const InstanceModel& im = model.instances[static_cast<std::size_t>(s.attachedInstance)];
-      arm["attached"] = im.name + "." + model.objects[static_cast<std::size_t>(im.object)].parts[static_cast<std::size_t>(s.attachedPart)].name;
+      arm["attached"] = im.name + "." +
+                        model.objects[static_cast<std::size_t>(im.object)]
+                            .parts[static_cast<std::size_t>(s.attachedPart)]
+                            .name;
     }
     arms[formats::handName(am.body.arms[k].side)] = arm;
   }
@@ -80,8 +89,11 @@ Json agentRecord(const Model& model, const State& state, std::size_t i) {
   Json seen = Json::array();
   for (const Percept& p : a.percepts) {
     Json x;
-    x["class"] = p.classIndex >= 0 ? Json(model.classes[static_cast<std::size_t>(p.classIndex)]) : Json("unknown");
-    x["instance"] = p.instance >= 0 ? Json(model.instances[static_cast<std::size_t>(p.instance)].name) : Json(nullptr);
+    x["class"] = p.classIndex >= 0 ? Json(model.classes[static_cast<std::size_t>(p.classIndex)])
+                                   : Json("unknown");
+    x["instance"] = p.instance >= 0
+                        ? Json(model.instances[static_cast<std::size_t>(p.instance)].name)
+                        : Json(nullptr);
     x["whole"] = p.whole;
     x["position"] = vec(p.position);
     x["confidence"] = r6(p.confidence);
@@ -103,10 +115,12 @@ Json instanceRecord(const Model& model, const State& state, std::size_t i) {
   j["time"] = r6(state.time);
   j["object"] = im.name;
   Json vars = Json::object();
-  for (std::size_t k = 0; k < om.variables.size(); ++k) vars[om.variables[k].name] = value(is.variables[k]);
+  for (std::size_t k = 0; k < om.variables.size(); ++k)
+    vars[om.variables[k].name] = value(is.variables[k]);
   j["variables"] = vars;
   Json actions = Json::object();
-  for (std::size_t k = 0; k < om.actions.size(); ++k) actions[om.actions[k].name] = r6(is.actions[k]);
+  for (std::size_t k = 0; k < om.actions.size(); ++k)
+    actions[om.actions[k].name] = r6(is.actions[k]);
   j["actions"] = actions;
   Json parts = Json::object();
   for (std::size_t k = 0; k < om.parts.size(); ++k) parts[om.parts[k].name] = pose(is.partWorld[k]);
@@ -115,7 +129,8 @@ Json instanceRecord(const Model& model, const State& state, std::size_t i) {
   for (std::size_t k = 0; k < om.behaviours.size(); ++k) {
     if (is.behaviourUsers[k].empty()) continue;
     Json list = Json::array();
-    for (int a : is.behaviourUsers[k]) list.push_back(model.agents[static_cast<std::size_t>(a)].name);
+    for (int a : is.behaviourUsers[k])
+      list.push_back(model.agents[static_cast<std::size_t>(a)].name);
     users[om.behaviours[k].name] = list;
   }
   j["users"] = users;
@@ -125,9 +140,33 @@ Json instanceRecord(const Model& model, const State& state, std::size_t i) {
 }  // namespace
 
 void TraceWriter::write(const Model& model, const State& state) {
-  for (std::size_t i = 0; i < state.agents.size(); ++i) out_ << agentRecord(model, state, i).dump() << '\n';
+  for (std::size_t i = 0; i < state.agents.size(); ++i)
+    out_ << agentRecord(model, state, i).dump() << '\n';
   for (std::size_t i = 0; i < state.instances.size(); ++i)
-    if (first_ || state.instances[i].changed) out_ << instanceRecord(model, state, i).dump() << '\n';
+    if (first_ || state.instances[i].changed)
+      out_ << instanceRecord(model, state, i).dump() << '\n';
+  reported_.resize(state.instances.size());
+  for (std::size_t i = 0; i < state.instances.size(); ++i) {
+    const std::vector<HistoryEntry>& history = state.instances[i].history;
+    reported_[i].resize(history.size(), false);
+    for (std::size_t k = 0; k < history.size(); ++k) {
+      const HistoryEntry& h = history[k];
+      if (reported_[i][k] || h.endTick < 0) continue;
+      reported_[i][k] = true;
+      const ObjectModel& om = model.objects[static_cast<std::size_t>(model.instances[i].object)];
+      Json j;
+      j["tick"] = state.tick;
+      j["time"] = r6(state.time);
+      j["interaction"] = model.instances[i].name;
+      j["agent"] = model.agents[static_cast<std::size_t>(h.agent)].name;
+      j["behaviour"] = om.behaviours[static_cast<std::size_t>(h.behaviour)].name;
+      j["start_tick"] = h.startTick;
+      j["end_tick"] = h.endTick;
+      j["outcome"] = h.outcome;
+      if (!h.reason.empty()) j["reason"] = h.reason;
+      out_ << j.dump() << '\n';
+    }
+  }
   first_ = false;
 }
 

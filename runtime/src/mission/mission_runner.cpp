@@ -17,8 +17,8 @@ namespace {
 using Kind = formats::MissionStep::Kind;
 enum class Result { Done, Blocked, Failed };
 
-constexpr double kSearchRate = 0.8;     // rad/s the gaze sweeps round while searching
-constexpr double kSearchTilt = -0.35;   // radians: look a little down while searching
+constexpr double kSearchRate = 0.8;       // rad/s the gaze sweeps round while searching
+constexpr double kSearchTilt = -0.35;     // radians: look a little down while searching
 constexpr double kWorkspaceMargin = 0.5;  // metres beyond the arms' reach and the body
 
 std::string fixed(double x, int digits = 1) {
@@ -30,21 +30,24 @@ std::string fixed(double x, int digits = 1) {
 
 double workspace(const AgentModel& am) {
   double reach = 0;
-  for (const ArmModel& arm : am.body.arms) reach = std::max(reach, arm.reach + arm.shoulder.head<2>().norm());
+  for (const ArmModel& arm : am.body.arms)
+    reach = std::max(reach, arm.reach + arm.shoulder.head<2>().norm());
   return reach + kWorkspaceMargin;
 }
 
 bool hasTag(const Model& model, int instance, const std::string& tag) {
   if (tag.empty()) return true;
-  const auto& tags = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(instance)].object)]
+  const auto& tags = model
+                         .objects[static_cast<std::size_t>(
+                             model.instances[static_cast<std::size_t>(instance)].object)]
                          .definition->description.tags;
   return std::find(tags.begin(), tags.end(), tag) != tags.end();
 }
 
 std::string describe(const Model& model, const Percept& p) {
   return model.classes[static_cast<std::size_t>(p.classIndex)] + " (" +
-         model.instances[static_cast<std::size_t>(p.instance)].name + ") " + fixed(p.distance) + " m away, " +
-         (p.whole ? "whole" : "part") + ", confidence " + fixed(p.confidence, 2);
+         model.instances[static_cast<std::size_t>(p.instance)].name + ") " + fixed(p.distance) +
+         " m away, " + (p.whole ? "whole" : "part") + ", confidence " + fixed(p.confidence, 2);
 }
 
 struct Runner {
@@ -73,14 +76,17 @@ struct Runner {
   std::string nextBehaviour() const {
     const TaskModel& task = am.tasks[static_cast<std::size_t>(m.task)];
     const std::size_t next = static_cast<std::size_t>(m.step) + 1;
-    return next < task.steps.size() && task.steps[next].kind == Kind::Use ? task.steps[next].behaviour : "";
+    return next < task.steps.size() && task.steps[next].kind == Kind::Use
+               ? task.steps[next].behaviour
+               : "";
   }
 
   Result find(const StepModel& s) {
     if (!m.stepBegun) {
       m.stepBegun = true;
       m.searchClock = 0;
-      emit(state, agent, "searching", "looking for a " + s.className + (s.tag.empty() ? "" : " tagged " + s.tag));
+      emit(state, agent, "searching",
+           "looking for a " + s.className + (s.tag.empty() ? "" : " tagged " + s.tag));
     }
     // The nearest match, preferring one whose behaviour (for the next 'use') is available
     // now; an unavailable one still counts: 'use' then says why and waits its turn.
@@ -88,15 +94,19 @@ struct Runner {
     const Percept* best = nullptr;
     bool bestAvailable = false;
     for (const Percept& p : a.percepts) {
-      if (p.classIndex != s.classIndex || p.instance < 0 || p.distance > s.within || !hasTag(model, p.instance, s.tag)) continue;
+      if (p.classIndex != s.classIndex || p.instance < 0 || p.distance > s.within ||
+          !hasTag(model, p.instance, s.tag))
+        continue;
       bool available = true;
       if (!wanted.empty()) {
-        const ObjectModel& om = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(p.instance)].object)];
+        const ObjectModel& om = model.objects[static_cast<std::size_t>(
+            model.instances[static_cast<std::size_t>(p.instance)].object)];
         const int b = om.findBehaviour(wanted);
         if (b < 0) continue;
         available = claimRefusal(model, state, -1, p.instance, b).empty();
       }
-      if (best == nullptr || (available && !bestAvailable) || (available == bestAvailable && p.distance < best->distance)) {
+      if (best == nullptr || (available && !bestAvailable) ||
+          (available == bestAvailable && p.distance < best->distance)) {
         best = &p;
         bestAvailable = available;
       }
@@ -115,7 +125,8 @@ struct Runner {
     m.searchClock += model.timeStep;
     const EyePoses eyes = eyePoses(model, state, agent);
     const double heading = a.yaw + a.pan + kSearchRate * model.timeStep * 8.0;
-    const Vec3 dir(std::cos(heading) * std::cos(kSearchTilt), std::sin(heading) * std::cos(kSearchTilt), std::sin(kSearchTilt));
+    const Vec3 dir(std::cos(heading) * std::cos(kSearchTilt),
+                   std::sin(heading) * std::cos(kSearchTilt), std::sin(kSearchTilt));
     lookAt(state, agent, eyes.center + 3.0 * dir);
     return Result::Blocked;
   }
@@ -125,19 +136,23 @@ struct Runner {
       m.failure = "'use " + s.behaviour + "' has no object: no find before it found one";
       return Result::Failed;
     }
-    const ObjectModel& om = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(m.target)].object)];
+    const ObjectModel& om = model.objects[static_cast<std::size_t>(
+        model.instances[static_cast<std::size_t>(m.target)].object)];
     const int b = om.findBehaviour(s.behaviour);
     if (!m.stepBegun) {
       if (b < 0) {
-        m.failure = model.instances[static_cast<std::size_t>(m.target)].name + " has no behaviour '" + s.behaviour + "'";
+        m.failure = model.instances[static_cast<std::size_t>(m.target)].name +
+                    " has no behaviour '" + s.behaviour + "'";
         return Result::Failed;
       }
       const std::string refusal = startBehaviour(model, state, agent, m.target, b);
       if (!refusal.empty()) {
-        if (refusal != m.lastRefusal) emit(state, agent, "claim-refused", "claim refused: " + refusal);
+        if (refusal != m.lastRefusal)
+          emit(state, agent, "claim-refused", "claim refused: " + refusal);
         m.lastRefusal = refusal;
         if (s.timeout && state.time - m.stepStart > *s.timeout) {
-          m.failure = "could not use " + behaviourName(model, m.target, b) + " within " + fixed(*s.timeout) + " s: " + refusal;
+          m.failure = "could not use " + behaviourName(model, m.target, b) + " within " +
+                      fixed(*s.timeout) + " s: " + refusal;
           return Result::Failed;
         }
         return Result::Blocked;
@@ -149,7 +164,8 @@ struct Runner {
     if (a.run.active) {
       if (s.timeout && state.time - m.stepStart > *s.timeout) {
         stopRun(model, state, agent, "failed", "timed out");
-        m.failure = behaviourName(model, m.target, b) + " took longer than " + fixed(*s.timeout) + " s";
+        m.failure =
+            behaviourName(model, m.target, b) + " took longer than " + fixed(*s.timeout) + " s";
         return Result::Failed;
       }
       return Result::Blocked;
@@ -166,8 +182,11 @@ struct Runner {
     }
     if (a.walk.arrived) return Result::Done;
     if (!a.walk.failure.empty()) {
-      m.failure = "cannot go to " + (s.place.empty() ? "(" + fixed(s.point.x(), 2) + ", " + fixed(s.point.y(), 2) + ")" : s.place) +
-                  ": " + a.walk.failure;
+      m.failure =
+          "cannot go to " +
+          (s.place.empty() ? "(" + fixed(s.point.x(), 2) + ", " + fixed(s.point.y(), 2) + ")"
+                           : s.place) +
+          ": " + a.walk.failure;
       return Result::Failed;
     }
     if (s.timeout && state.time - m.stepStart > *s.timeout) {
@@ -180,13 +199,17 @@ struct Runner {
 
   Result run(const StepModel& s) {
     switch (s.kind) {
-      case Kind::Find: return find(s);
-      case Kind::Use: return use(s);
-      case Kind::Goto: return go(s);
+      case Kind::Find:
+        return find(s);
+      case Kind::Use:
+        return use(s);
+      case Kind::Goto:
+        return go(s);
       case Kind::Wait:
         m.stepBegun = true;
         return state.time - m.stepStart >= s.seconds - 1e-9 ? Result::Done : Result::Blocked;
-      case Kind::Comment: return Result::Done;
+      case Kind::Comment:
+        return Result::Done;
     }
     return Result::Done;
   }
@@ -196,14 +219,16 @@ struct Runner {
     const double radius = workspace(am);
     for (std::size_t j = 0; j < am.tasks.size(); ++j) {
       const TaskModel& t = am.tasks[j];
-      if (static_cast<int>(j) == m.task || m.taskDone[j] != 0 || t.priority <= current.priority) continue;
+      if (static_cast<int>(j) == m.task || m.taskDone[j] != 0 || t.priority <= current.priority)
+        continue;
       if (t.steps.empty() || t.steps[0].kind != Kind::Find) continue;
       for (const Percept& p : a.percepts) {
-        if (p.classIndex != t.steps[0].classIndex || p.instance < 0 || p.distance > radius || !hasTag(model, p.instance, t.steps[0].tag))
+        if (p.classIndex != t.steps[0].classIndex || p.instance < 0 || p.distance > radius ||
+            !hasTag(model, p.instance, t.steps[0].tag))
           continue;
-        emit(state, agent, "task-preempted", "task '" + t.name + "' (priority " + std::to_string(t.priority) +
-                                                 ") preempts '" + current.name + "': " + describe(model, p) +
-                                                 " entered the workspace");
+        emit(state, agent, "task-preempted",
+             "task '" + t.name + "' (priority " + std::to_string(t.priority) + ") preempts '" +
+                 current.name + "': " + describe(model, p) + " entered the workspace");
         stopRun(model, state, agent, "preempted", "preempted by task '" + t.name + "'");
         a.walk.active = false;
         if (current.onPreempt == formats::PreemptPolicy::Resume && m.suspended < 0) {
@@ -243,7 +268,8 @@ struct Runner {
         if (m.suspended >= 0) {
           m.task = m.suspended;
           m.suspended = -1;
-          emit(state, agent, "task-resumed", "task '" + am.tasks[static_cast<std::size_t>(m.task)].name + "' resumed");
+          emit(state, agent, "task-resumed",
+               "task '" + am.tasks[static_cast<std::size_t>(m.task)].name + "' resumed");
         } else {
           ++m.task;
         }
@@ -251,7 +277,8 @@ struct Runner {
         enterStep(0);
         continue;
       }
-      if (m.step == 0 && !m.stepBegun) emit(state, agent, "task-started", "task '" + task.name + "' started");
+      if (m.step == 0 && !m.stepBegun)
+        emit(state, agent, "task-started", "task '" + task.name + "' started");
       const Result r = run(task.steps[static_cast<std::size_t>(m.step)]);
       if (r == Result::Blocked) return;
       if (r == Result::Failed) {
@@ -267,7 +294,11 @@ struct Runner {
 }  // namespace
 
 void advanceMission(const Model& model, State& state, int agent) {
-  Runner r{model, state, agent, model.agents[static_cast<std::size_t>(agent)], state.agents[static_cast<std::size_t>(agent)],
+  Runner r{model,
+           state,
+           agent,
+           model.agents[static_cast<std::size_t>(agent)],
+           state.agents[static_cast<std::size_t>(agent)],
            state.agents[static_cast<std::size_t>(agent)].mission};
   r.advance();
 }

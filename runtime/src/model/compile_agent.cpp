@@ -74,7 +74,8 @@ std::vector<TaskModel> compileMission(const formats::Mission& mission, const std
           step.tag = s.tag;
           step.within = s.within.value_or(defaultRange);
           if (step.classIndex < 0) {
-            error(s.span, "no object of class '" + s.className + "' in the world", formats::didYouMean(s.className, model.classes));
+            error(s.span, "no object of class '" + s.className + "' in the world",
+                  formats::didYouMean(s.className, model.classes));
           }
           lastClass = step.classIndex;
           break;
@@ -83,8 +84,11 @@ std::vector<TaskModel> compileMission(const formats::Mission& mission, const std
           if (lastClass < 0) {
             // No find before it, or a find of an unknown class (reported there already).
             bool anyFind = false;
-            for (const StepModel& earlier : task.steps) anyFind |= earlier.kind == formats::MissionStep::Kind::Find;
-            if (!anyFind) error(s.span, "'use " + s.behaviour + "' needs a 'find' before it in task '" + t.name + "'");
+            for (const StepModel& earlier : task.steps)
+              anyFind |= earlier.kind == formats::MissionStep::Kind::Find;
+            if (!anyFind)
+              error(s.span,
+                    "'use " + s.behaviour + "' needs a 'find' before it in task '" + t.name + "'");
             break;
           }
           std::vector<std::string> names;
@@ -97,8 +101,9 @@ std::vector<TaskModel> compileMission(const formats::Mission& mission, const std
             }
           }
           if (!found)
-            error(s.span, "objects of class '" + model.classes[static_cast<std::size_t>(lastClass)] +
-                              "' have no behaviour '" + s.behaviour + "'",
+            error(s.span,
+                  "objects of class '" + model.classes[static_cast<std::size_t>(lastClass)] +
+                      "' have no behaviour '" + s.behaviour + "'",
                   formats::didYouMean(s.behaviour, names));
           break;
         }
@@ -118,14 +123,17 @@ std::vector<TaskModel> compileMission(const formats::Mission& mission, const std
                 found = true;
               }
             }
-            if (!found) error(s.span, "the world has no place '" + s.place + "'", formats::didYouMean(s.place, names));
+            if (!found)
+              error(s.span, "the world has no place '" + s.place + "'",
+                    formats::didYouMean(s.place, names));
           }
           break;
         case formats::MissionStep::Kind::Wait:
           step.seconds = s.seconds;
           if (!(s.seconds >= 0)) error(s.span, "wait must be >= 0 s");
           break;
-        case formats::MissionStep::Kind::Comment: break;
+        case formats::MissionStep::Kind::Comment:
+          break;
       }
       task.steps.push_back(std::move(step));
     }

@@ -49,26 +49,38 @@ InstrModel compileInstruction(const formats::Instruction& in, const formats::Sma
     return i < 0 ? -1 : partIndex[static_cast<std::size_t>(i)];
   };
   switch (in.op) {
-    case Op::Set: out.target = indexOf(o.variables, in.target); break;
+    case Op::Set:
+      out.target = indexOf(o.variables, in.target);
+      break;
     case Op::Play: {
       out.target = indexOf(o.commands, in.target);
       if (out.target >= 0) {
         const formats::Command& c = o.commands[static_cast<std::size_t>(out.target)];
-        for (const formats::Argument& a : in.arguments) out.arguments.emplace_back(indexOf(c.parameters, a.name), a.value);
+        for (const formats::Argument& a : in.arguments)
+          out.arguments.emplace_back(indexOf(c.parameters, a.name), a.value);
       }
       break;
     }
-    case Op::Call: out.target = indexOf(o.behaviours, in.target); break;
-    case Op::Goto: out.target = indexOf(o.positions, in.target); break;
+    case Op::Call:
+      out.target = indexOf(o.behaviours, in.target);
+      break;
+    case Op::Goto:
+      out.target = indexOf(o.positions, in.target);
+      break;
     case Op::Look:
       out.target = part(in.target);
       out.lookAtPart = out.target >= 0;
       if (!out.lookAtPart) out.target = indexOf(o.positions, in.target);
       break;
-    case Op::Gesture: out.target = indexOf(o.gestures, in.target); break;
+    case Op::Gesture:
+      out.target = indexOf(o.gestures, in.target);
+      break;
     case Op::Attach:
-    case Op::Release: out.target = in.target.empty() ? -1 : part(in.target); break;
-    default: break;
+    case Op::Release:
+      out.target = in.target.empty() ? -1 : part(in.target);
+      break;
+    default:
+      break;
   }
   return out;
 }
@@ -103,7 +115,8 @@ std::optional<ObjectModel> compileObject(std::shared_ptr<const formats::SmartObj
     partIndex[static_cast<std::size_t>(i)] = static_cast<int>(order.size());
     order.push_back(i);
     for (std::size_t k = 0; k < o.parts.size(); ++k)
-      if (o.parts[k].parent == o.parts[static_cast<std::size_t>(i)].name) visit(static_cast<int>(k));
+      if (o.parts[k].parent == o.parts[static_cast<std::size_t>(i)].name)
+        visit(static_cast<int>(k));
   };
   for (std::size_t i = 0; i < o.parts.size(); ++i)
     if (o.parts[i].parent.empty()) visit(static_cast<int>(i));
@@ -112,7 +125,8 @@ std::optional<ObjectModel> compileObject(std::shared_ptr<const formats::SmartObj
     const formats::Part& p = o.parts[static_cast<std::size_t>(original)];
     PartModel part;
     part.name = p.name;
-    part.parent = p.parent.empty() ? -1 : partIndex[static_cast<std::size_t>(indexOf(o.parts, p.parent))];
+    part.parent =
+        p.parent.empty() ? -1 : partIndex[static_cast<std::size_t>(indexOf(o.parts, p.parent))];
     part.rest = p.transform.isometry();
     part.mass = p.mass;
     part.centerOfMass = p.centerOfMass.value_or(Vec3::Zero());
@@ -127,7 +141,8 @@ std::optional<ObjectModel> compileObject(std::shared_ptr<const formats::SmartObj
     m.parts.push_back(std::move(part));
   }
   for (std::size_t i = 0; i < m.parts.size(); ++i)
-    if (m.parts[i].parent >= 0) m.parts[static_cast<std::size_t>(m.parts[i].parent)].children.push_back(static_cast<int>(i));
+    if (m.parts[i].parent >= 0)
+      m.parts[static_cast<std::size_t>(m.parts[i].parent)].children.push_back(static_cast<int>(i));
   if (!geometryOk) return std::nullopt;
 
   for (const formats::Action& a : o.actions) {
@@ -141,7 +156,8 @@ std::optional<ObjectModel> compileObject(std::shared_ptr<const formats::SmartObj
     am.max = a.max;
     am.initial = a.initial;
     am.speed = a.speed;
-    m.parts[static_cast<std::size_t>(am.part)].actions.push_back(static_cast<int>(m.actions.size()));
+    m.parts[static_cast<std::size_t>(am.part)].actions.push_back(
+        static_cast<int>(m.actions.size()));
     m.actions.push_back(am);
   }
   for (const formats::Command& c : o.commands) {
@@ -174,7 +190,8 @@ std::optional<ObjectModel> compileObject(std::shared_ptr<const formats::SmartObj
     gm.hand = g.hand;
     const std::vector<double>& joints =
         g.posture.name.empty() ? g.posture.joints : postures.find(g.posture.name)->joints;
-    for (std::size_t k = 0; k < gm.posture.size() && k < joints.size(); ++k) gm.posture[k] = joints[k];
+    for (std::size_t k = 0; k < gm.posture.size() && k < joints.size(); ++k)
+      gm.posture[k] = joints[k];
     gm.part = partIndex[static_cast<std::size_t>(indexOf(o.parts, g.part))];
     gm.site = g.site;
     gm.approach = unit(g.approach, -Vec3::UnitZ());
@@ -197,11 +214,13 @@ std::optional<ObjectModel> compileObject(std::shared_ptr<const formats::SmartObj
   for (const ActionModel& a : m.actions) initial.push_back(a.initial);
   std::vector<Iso3> poses;
   partPoses(m, Iso3::Identity(), initial, std::vector<std::optional<Iso3>>(m.parts.size()), poses);
-  for (std::size_t i = 0; i < m.parts.size(); ++i) m.restBounds.add(m.parts[i].bounds.transformed(poses[i]));
+  for (std::size_t i = 0; i < m.parts.size(); ++i)
+    m.restBounds.add(m.parts[i].bounds.transformed(poses[i]));
   return m;
 }
 
-void partPoses(const ObjectModel& object, const Iso3& instancePose, const std::vector<double>& actionValues,
+void partPoses(const ObjectModel& object, const Iso3& instancePose,
+               const std::vector<double>& actionValues,
                const std::vector<std::optional<Iso3>>& placed, std::vector<Iso3>& out) {
   out.resize(object.parts.size());
   for (std::size_t i = 0; i < object.parts.size(); ++i) {
@@ -228,7 +247,11 @@ void partPoses(const ObjectModel& object, const Iso3& instancePose, const std::v
   }
 }
 
-int ObjectModel::findBehaviour(const std::string& name) const { return indexOf(behaviours, name); }
-int ObjectModel::findPart(const std::string& name) const { return indexOf(parts, name); }
+int ObjectModel::findBehaviour(const std::string& name) const {
+  return indexOf(behaviours, name);
+}
+int ObjectModel::findPart(const std::string& name) const {
+  return indexOf(parts, name);
+}
 
 }  // namespace somod::runtime

@@ -32,13 +32,16 @@ void WorldReporter::add(formats::Severity severity, const std::string& pointer, 
   out_.add(std::move(d));
 }
 
-void WorldReporter::error(const std::string& pointer, std::string code, std::string message, std::string suggestion) {
-  add(formats::Severity::Error, pointer, std::move(code), std::move(message), std::move(suggestion));
+void WorldReporter::error(const std::string& pointer, std::string code, std::string message,
+                          std::string suggestion) {
+  add(formats::Severity::Error, pointer, std::move(code), std::move(message),
+      std::move(suggestion));
 }
 
 void WorldReporter::warning(const std::string& pointer, std::string code, std::string message,
                             std::string suggestion) {
-  add(formats::Severity::Warning, pointer, std::move(code), std::move(message), std::move(suggestion));
+  add(formats::Severity::Warning, pointer, std::move(code), std::move(message),
+      std::move(suggestion));
 }
 
 void WorldReporter::locate(formats::Diagnostics& diagnostics) const {
@@ -61,43 +64,56 @@ namespace {
 bool fits(const formats::Variable& var, const Value& v) {
   using formats::VarType;
   switch (var.type) {
-    case VarType::Bool: return std::holds_alternative<bool>(v);
-    case VarType::Int: return std::holds_alternative<std::int64_t>(v);
-    case VarType::Float: return std::holds_alternative<double>(v) || std::holds_alternative<std::int64_t>(v);
-    case VarType::String: return std::holds_alternative<std::string>(v);
+    case VarType::Bool:
+      return std::holds_alternative<bool>(v);
+    case VarType::Int:
+      return std::holds_alternative<std::int64_t>(v);
+    case VarType::Float:
+      return std::holds_alternative<double>(v) || std::holds_alternative<std::int64_t>(v);
+    case VarType::String:
+      return std::holds_alternative<std::string>(v);
     case VarType::Enum:
       return std::holds_alternative<std::string>(v) &&
-             std::find(var.values.begin(), var.values.end(), std::get<std::string>(v)) != var.values.end();
+             std::find(var.values.begin(), var.values.end(), std::get<std::string>(v)) !=
+                 var.values.end();
   }
   return false;
 }
 
-void checkPerception(const formats::PerceptionSettings& p, const std::string& ptr, detail::WorldReporter& r) {
+void checkPerception(const formats::PerceptionSettings& p, const std::string& ptr,
+                     detail::WorldReporter& r) {
   if (p.perceiver != "retina" && p.perceiver != "oracle")
-    r.error(ptr + "/perceiver", "bad-enum", "'perceiver' is \"retina\" or \"oracle\", not \"" + p.perceiver + "\"",
+    r.error(ptr + "/perceiver", "bad-enum",
+            "'perceiver' is \"retina\" or \"oracle\", not \"" + p.perceiver + "\"",
             formats::didYouMean(p.perceiver, {"retina", "oracle"}));
   if (p.retina != "1d" && p.retina != "2d")
     r.error(ptr + "/retina", "bad-enum", "'retina' is \"1d\" or \"2d\", not \"" + p.retina + "\"");
-  if (p.width < 4 || p.width > 4096) r.error(ptr + "/width", "out-of-range", "'width' must be 4 to 4096 pixels");
-  if (p.height < 1 || p.height > 4096) r.error(ptr + "/height", "out-of-range", "'height' must be 1 to 4096 pixels");
+  if (p.width < 4 || p.width > 4096)
+    r.error(ptr + "/width", "out-of-range", "'width' must be 4 to 4096 pixels");
+  if (p.height < 1 || p.height > 4096)
+    r.error(ptr + "/height", "out-of-range", "'height' must be 1 to 4096 pixels");
   if (!(p.fieldOfView > 0.0 && p.fieldOfView < M_PI))
     r.error(ptr + "/field_of_view", "out-of-range", "'field_of_view' must be in (0, pi) radians");
   if (!(p.noise >= 0.0)) r.error(ptr + "/noise", "out-of-range", "'noise' must be >= 0");
   if (!(p.range > 0.0)) r.error(ptr + "/range", "out-of-range", "'range' must be > 0 m");
   if (!(p.confidence >= 0.0 && p.confidence <= 1.0))
     r.error(ptr + "/confidence", "out-of-range", "'confidence' must be in [0, 1]");
-  if (!(p.odometryNoise >= 0.0)) r.error(ptr + "/odometry_noise", "out-of-range", "'odometry_noise' must be >= 0");
+  if (!(p.odometryNoise >= 0.0))
+    r.error(ptr + "/odometry_noise", "out-of-range", "'odometry_noise' must be >= 0");
 }
 
 template <typename T>
-void checkUniqueNames(const std::vector<T>& items, const char* list, const char* kind, detail::WorldReporter& r) {
+void checkUniqueNames(const std::vector<T>& items, const char* list, const char* kind,
+                      detail::WorldReporter& r) {
   std::set<std::string> seen;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string ptr = std::string("/") + list + "/" + std::to_string(i) + "/name";
     if (!formats::isIdentifier(items[i].name)) {
-      r.error(ptr, "bad-name", std::string(kind) + " name '" + items[i].name + "' must be an identifier");
+      r.error(ptr, "bad-name",
+              std::string(kind) + " name '" + items[i].name + "' must be an identifier");
     } else if (!seen.insert(items[i].name).second) {
-      r.error(ptr, "duplicate-name", std::string("duplicate ") + kind + " name '" + items[i].name + "'");
+      r.error(ptr, "duplicate-name",
+              std::string("duplicate ") + kind + " name '" + items[i].name + "'");
     }
   }
 }
@@ -111,7 +127,8 @@ CompileResult compileWorld(const formats::WorldSpec& world, const CompileOptions
   CompileOptions options = given;
   if (options.resourceDir.empty()) options.resourceDir = resourceDir();
   if (options.postures == nullptr) options.postures = &defaultPostures(&d);
-  const fs::path base = world.source.path.empty() ? fs::path(".") : fs::path(world.source.path).parent_path();
+  const fs::path base =
+      world.source.path.empty() ? fs::path(".") : fs::path(world.source.path).parent_path();
 
   auto model = std::make_shared<Model>();
   model->file = world.source.path;
@@ -141,8 +158,18 @@ CompileResult compileWorld(const formats::WorldSpec& world, const CompileOptions
     }
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) {
-      report.error(ptr + "/file", "missing-file", "object file '" + inst.file + "' does not exist (looked for " +
-                                                      path.string() + ")");
+      std::vector<std::string> nearby;
+      for (const auto& entry :
+           fs::directory_iterator(path.parent_path().empty() ? "." : path.parent_path(), ec))
+        if (entry.path().extension() == ".smobj")
+          nearby.push_back(entry.path().filename().string());
+      const std::string close = formats::closestName(path.filename().string(), nearby);
+      report.error(ptr + "/file", "missing-file",
+                   "object file '" + inst.file + "' does not exist (looked for " +
+                       fs::absolute(path).lexically_normal().string() + ")",
+                   close.empty() ? ""
+                                 : "did you mean '" +
+                                       (fs::path(inst.file).parent_path() / close).string() + "'?");
       objectByPath[path.string()] = -1;
       continue;
     }
@@ -150,11 +177,13 @@ CompileResult compileWorld(const formats::WorldSpec& world, const CompileOptions
     d.append(read.diagnostics);
     std::optional<ObjectModel> compiled;
     if (read.ok()) {
-      compiled = compileObject(std::make_shared<const formats::SmartObject>(std::move(*read.object)), options,
-                               meshes, d);
+      compiled =
+          compileObject(std::make_shared<const formats::SmartObject>(std::move(*read.object)),
+                        options, meshes, d);
     }
     if (!compiled) {
-      report.error(ptr + "/file", "bad-object", "object file '" + inst.file + "' has errors (above)");
+      report.error(ptr + "/file", "bad-object",
+                   "object file '" + inst.file + "' has errors (above)");
       objectByPath[path.string()] = -1;
       continue;
     }
@@ -177,19 +206,22 @@ CompileResult compileWorld(const formats::WorldSpec& world, const CompileOptions
     im.pose = inst.pose.isometry();
     for (const formats::Variable& v : object.variables) im.initialVariables.push_back(v.initial);
     for (const auto& [name, value] : inst.variables) {
-      const std::string ptr = "/objects/" + std::to_string(i) + "/variables/" + formats::escapePointerToken(name);
+      const std::string ptr =
+          "/objects/" + std::to_string(i) + "/variables/" + formats::escapePointerToken(name);
       std::vector<std::string> names;
       for (const formats::Variable& v : object.variables) names.push_back(v.name);
       const auto it = std::find(names.begin(), names.end(), name);
       if (it == names.end()) {
-        report.error(ptr, "unknown-reference", "object '" + object.className + "' has no variable '" + name + "'",
+        report.error(ptr, "unknown-reference",
+                     "object '" + object.className + "' has no variable '" + name + "'",
                      formats::didYouMean(name, names));
         continue;
       }
       const formats::Variable& var = object.variables[static_cast<std::size_t>(it - names.begin())];
       if (!fits(var, value)) {
-        report.error(ptr, "type-mismatch", formats::valueToText(value) + " does not fit variable '" + name +
-                                               "' (" + formats::varTypeName(var.type) + ")");
+        report.error(ptr, "type-mismatch",
+                     formats::valueToText(value) + " does not fit variable '" + name + "' (" +
+                         formats::varTypeName(var.type) + ")");
         continue;
       }
       im.initialVariables[static_cast<std::size_t>(it - names.begin())] = value;
@@ -205,7 +237,8 @@ CompileResult compileWorld(const formats::WorldSpec& world, const CompileOptions
     AgentModel am;
     am.name = a.name;
     formats::Diagnostics bodyProblems;
-    const formats::BodySpec spec = formats::resolveBody(a.body, bodies, world.source.path, ptr + "/body", bodyProblems);
+    const formats::BodySpec spec =
+        formats::resolveBody(a.body, bodies, world.source.path, ptr + "/body", bodyProblems);
     report.locate(bodyProblems);
     d.append(bodyProblems);
     am.body = compileBody(spec);
@@ -219,15 +252,18 @@ CompileResult compileWorld(const formats::WorldSpec& world, const CompileOptions
       d.append(mission.diagnostics);
       if (mission.ok()) {
         am.missionName = mission.mission.name;
-        am.tasks = detail::compileMission(mission.mission, path.string(), *model, a.perception.range, d);
+        am.tasks =
+            detail::compileMission(mission.mission, path.string(), *model, a.perception.range, d);
       } else {
-        report.error(ptr + "/mission", "bad-mission", "mission '" + a.mission + "' cannot be used (see above)");
+        report.error(ptr + "/mission", "bad-mission",
+                     "mission '" + a.mission + "' cannot be used (see above)");
       }
     }
     model->bounds.add(am.start);
     model->agents.push_back(std::move(am));
   }
   for (const formats::Place& p : world.places) model->bounds.add(p.position);
+  if (!d.hasErrors()) detail::checkReachability(*model, report);
   if (!d.hasErrors()) result.model = std::move(model);
   return result;
 }

@@ -9,14 +9,16 @@ namespace somod::runtime {
 namespace fs = std::filesystem;
 
 std::string resourceDir() {
-  if (const char* env = std::getenv("SOMOD_RESOURCE_DIR"); env != nullptr && *env != '\0') return env;
+  if (const char* env = std::getenv("SOMOD_RESOURCE_DIR"); env != nullptr && *env != '\0')
+    return env;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     const fs::path installed = exe.parent_path().parent_path() / "share" / "somod";
     if (fs::is_directory(installed / "schema", ec)) return installed.string();
   }
-  if (fs::is_directory(fs::path(SOMOD_SOURCE_RESOURCE_DIR) / "schema", ec)) return SOMOD_SOURCE_RESOURCE_DIR;
+  if (fs::is_directory(fs::path(SOMOD_SOURCE_RESOURCE_DIR) / "schema", ec))
+    return SOMOD_SOURCE_RESOURCE_DIR;
   return SOMOD_INSTALL_RESOURCE_DIR;
 }
 

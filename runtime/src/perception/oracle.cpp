@@ -20,27 +20,33 @@ EyePoses eyePoses(const Model& model, const State& state, int agent) {
   e.gaze = e.head.linear() * Vec3::UnitX();
   e.left = e.head * Vec3(0.0, 0.5 * h.baseline, 0.0);
   e.right = e.head * Vec3(0.0, -0.5 * h.baseline, 0.0);
-  e.leftDir = e.head.linear() * (Eigen::AngleAxisd(-0.5 * a.vergence, Vec3::UnitZ()) * Vec3::UnitX());
-  e.rightDir = e.head.linear() * (Eigen::AngleAxisd(0.5 * a.vergence, Vec3::UnitZ()) * Vec3::UnitX());
+  e.leftDir =
+      e.head.linear() * (Eigen::AngleAxisd(-0.5 * a.vergence, Vec3::UnitZ()) * Vec3::UnitX());
+  e.rightDir =
+      e.head.linear() * (Eigen::AngleAxisd(0.5 * a.vergence, Vec3::UnitZ()) * Vec3::UnitX());
   return e;
 }
 
-void OraclePerceiver::perceive(const Model& model, const State& state, int agent, Rng& rng, std::vector<Percept>& out) {
+void OraclePerceiver::perceive(const Model& model, const State& state, int agent, Rng& rng,
+                               std::vector<Percept>& out) {
   (void)rng;
   out.clear();
   const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
-  const formats::PerceptionSettings& settings = model.agents[static_cast<std::size_t>(agent)].perception;
+  const formats::PerceptionSettings& settings =
+      model.agents[static_cast<std::size_t>(agent)].perception;
   const EyePoses eyes = eyePoses(model, state, agent);
   const double gazeYaw = std::atan2(eyes.gaze.y(), eyes.gaze.x());
   for (const auto& [instance, distance] : a.near) {
     (void)distance;
-    const ObjectModel& om = model.objects[static_cast<std::size_t>(model.instances[static_cast<std::size_t>(instance)].object)];
+    const ObjectModel& om = model.objects[static_cast<std::size_t>(
+        model.instances[static_cast<std::size_t>(instance)].object)];
     if (!om.perceptible) continue;
     const Vec3 center = state.instances[static_cast<std::size_t>(instance)].bounds.center();
     const Vec3 d = center - eyes.center;
     const double range = d.norm();
     if (range > settings.range) continue;
-    if (std::abs(detail::angleDiff(std::atan2(d.y(), d.x()), gazeYaw)) > 0.5 * settings.fieldOfView) continue;
+    if (std::abs(detail::angleDiff(std::atan2(d.y(), d.x()), gazeYaw)) > 0.5 * settings.fieldOfView)
+      continue;
     Percept p;
     p.classIndex = om.classIndex;
     p.instance = instance;

@@ -45,7 +45,8 @@ int startPlay(Context& c, const InstrModel& in) {
     const ActionModel& action = c.om.actions[static_cast<std::size_t>(m.action)];
     play.targets.emplace_back(m.action, std::clamp(to, action.min, action.max));
     play.speeds.push_back(m.speed);
-    c.is.actionOwner[static_cast<std::size_t>(m.action)] = play.id;  // the latest play drives an action
+    c.is.actionOwner[static_cast<std::size_t>(m.action)] =
+        play.id;  // the latest play drives an action
   }
   c.is.plays.push_back(play);
   c.is.changed = true;
@@ -80,15 +81,19 @@ void setVariable(Context& c, const InstrModel& in) {
   } else {
     const double sign = in.mode == formats::SetMode::Add ? 1.0 : -1.0;
     if (auto* i = std::get_if<std::int64_t>(&v)) {
-      const std::int64_t delta = std::holds_alternative<std::int64_t>(in.value) ? std::get<std::int64_t>(in.value)
-                                                                              : static_cast<std::int64_t>(std::get<double>(in.value));
+      const std::int64_t delta = std::holds_alternative<std::int64_t>(in.value)
+                                     ? std::get<std::int64_t>(in.value)
+                                     : static_cast<std::int64_t>(std::get<double>(in.value));
       std::int64_t next = *i + (sign > 0 ? delta : -delta);
-      if (def.min) next = std::max<std::int64_t>(next, static_cast<std::int64_t>(std::ceil(*def.min)));
-      if (def.max) next = std::min<std::int64_t>(next, static_cast<std::int64_t>(std::floor(*def.max)));
+      if (def.min)
+        next = std::max<std::int64_t>(next, static_cast<std::int64_t>(std::ceil(*def.min)));
+      if (def.max)
+        next = std::min<std::int64_t>(next, static_cast<std::int64_t>(std::floor(*def.max)));
       *i = next;
     } else if (auto* d = std::get_if<double>(&v)) {
-      const double delta = std::holds_alternative<double>(in.value) ? std::get<double>(in.value)
-                                                                    : static_cast<double>(std::get<std::int64_t>(in.value));
+      const double delta = std::holds_alternative<double>(in.value)
+                               ? std::get<double>(in.value)
+                               : static_cast<double>(std::get<std::int64_t>(in.value));
       *d = std::clamp(*d + sign * delta, def.min.value_or(-INFINITY), def.max.value_or(INFINITY));
     }
   }
@@ -115,7 +120,9 @@ Step execute(Context& c, const InstrModel& in) {
         return Step::Failed;
       }
       return Step::Blocked;
-    case Op::Set: setVariable(c, in); return Step::Done;
+    case Op::Set:
+      setVariable(c, in);
+      return Step::Done;
     case Op::Play:
       if (first) {
         const int id = startPlay(c, in);
@@ -131,23 +138,29 @@ Step execute(Context& c, const InstrModel& in) {
         if (!playDone(c.is, id)) return Step::Blocked;
       c.run.nowaitPlays.clear();
       return Step::Done;
-    case Op::Wait: return elapsed >= in.seconds ? Step::Done : Step::Blocked;
-    case Op::Call: return Step::Done;  // handled by the caller (pushes a frame)
+    case Op::Wait:
+      return elapsed >= in.seconds ? Step::Done : Step::Blocked;
+    case Op::Call:
+      return Step::Done;  // handled by the caller (pushes a frame)
     case Op::Goto: {
       if (c.run.positionInstance < 0 || c.run.position != in.target) {
         std::vector<int>& slots = c.is.positionSlots[static_cast<std::size_t>(in.target)];
         // Leave a position held from earlier in this run before taking another.
         if (c.run.positionInstance >= 0) {
-          auto& old = c.state.instances[static_cast<std::size_t>(c.run.positionInstance)].positionSlots[static_cast<std::size_t>(c.run.position)];
+          auto& old = c.state.instances[static_cast<std::size_t>(c.run.positionInstance)]
+                          .positionSlots[static_cast<std::size_t>(c.run.position)];
           old[static_cast<std::size_t>(c.run.slot)] = -1;
           c.run.positionInstance = -1;
         }
         const auto freeSlot = std::find(slots.begin(), slots.end(), -1);
         if (freeSlot == slots.end()) {
           std::string holders;
-          for (int h : slots) holders += (holders.empty() ? "" : ", ") + c.model.agents[static_cast<std::size_t>(h)].name;
-          const std::string reason = "position '" + c.om.positions[static_cast<std::size_t>(in.target)].name + "' of " +
-                                     c.im.name + " is full (" + holders + "); waiting";
+          for (int h : slots)
+            holders +=
+                (holders.empty() ? "" : ", ") + c.model.agents[static_cast<std::size_t>(h)].name;
+          const std::string reason = "position '" +
+                                     c.om.positions[static_cast<std::size_t>(in.target)].name +
+                                     "' of " + c.im.name + " is full (" + holders + "); waiting";
           if (reason != c.run.refusal) emit(c.state, c.agent, "position-full", reason);
           c.run.refusal = reason;
           c.run.begun = false;  // try again next tick
@@ -160,10 +173,12 @@ Step execute(Context& c, const InstrModel& in) {
         c.run.slot = static_cast<int>(freeSlot - slots.begin());
         const Iso3 pose = positionPose(c.model, c.state, c.run.instance, in.target, c.run.slot);
         const PositionModel& p = c.om.positions[static_cast<std::size_t>(in.target)];
-        const Iso3 frame = p.part >= 0 ? c.is.partWorld[static_cast<std::size_t>(p.part)] : c.im.pose;
+        const Iso3 frame =
+            p.part >= 0 ? c.is.partWorld[static_cast<std::size_t>(p.part)] : c.im.pose;
         const Vec3 approachWorld = frame.linear() * p.approach;
         const Vec3 heading = pose.linear() * Vec3::UnitX();
-        startWalk(c.model, c.state, c.agent, pose.translation(), std::atan2(heading.y(), heading.x()), approachWorld,
+        startWalk(c.model, c.state, c.agent, pose.translation(),
+                  std::atan2(heading.y(), heading.x()), approachWorld,
                   p.part >= 0 ? c.run.instance : -1);
       }
       if (c.a.walk.arrived) {
@@ -176,7 +191,8 @@ Step execute(Context& c, const InstrModel& in) {
         return Step::Done;
       }
       if (!c.a.walk.failure.empty()) {
-        c.failure = "cannot get to " + c.im.name + "." + c.om.positions[static_cast<std::size_t>(in.target)].name + ": " +
+        c.failure = "cannot get to " + c.im.name + "." +
+                    c.om.positions[static_cast<std::size_t>(in.target)].name + ": " +
                     c.a.walk.failure;
         return Step::Failed;
       }
@@ -184,29 +200,35 @@ Step execute(Context& c, const InstrModel& in) {
     }
     case Op::Look:
       if (first) {
-        const Vec3 point = in.lookAtPart ? partCenter(c, in.target)
-                                         : positionPose(c.model, c.state, c.run.instance, in.target, -1).translation();
+        const Vec3 point =
+            in.lookAtPart
+                ? partCenter(c, in.target)
+                : positionPose(c.model, c.state, c.run.instance, in.target, -1).translation();
         lookAt(c.state, c.agent, point);
       }
       return c.a.gazeOnTarget ? Step::Done : Step::Blocked;
     case Op::Gesture: {
       if (first) {
         std::string why;
-        const int arm = chooseArm(c.model, c.state, c.agent, in.hand, c.run.instance, in.target, why);
+        const int arm =
+            chooseArm(c.model, c.state, c.agent, in.hand, c.run.instance, in.target, why);
         if (arm < 0) {
-          c.failure = "gesture '" + c.om.gestures[static_cast<std::size_t>(in.target)].name + "': " + why;
+          c.failure =
+              "gesture '" + c.om.gestures[static_cast<std::size_t>(in.target)].name + "': " + why;
           return Step::Failed;
         }
         c.run.hand = arm;
         why = startGesture(c.model, c.state, c.agent, arm, c.run.instance, in.target);
         if (!why.empty()) {
-          c.failure = "gesture '" + c.om.gestures[static_cast<std::size_t>(in.target)].name + "': " + why;
+          c.failure =
+              "gesture '" + c.om.gestures[static_cast<std::size_t>(in.target)].name + "': " + why;
           return Step::Failed;
         }
       }
       const ArmState& s = c.a.arms[static_cast<std::size_t>(c.run.hand)];
       if (!s.failure.empty()) {
-        c.failure = "gesture '" + c.om.gestures[static_cast<std::size_t>(in.target)].name + "': " + s.failure;
+        c.failure = "gesture '" + c.om.gestures[static_cast<std::size_t>(in.target)].name +
+                    "': " + s.failure;
         return Step::Failed;
       }
       return s.mode == ArmState::Mode::Holding ? Step::Done : Step::Blocked;
@@ -218,12 +240,16 @@ Step execute(Context& c, const InstrModel& in) {
         return Step::Failed;
       }
       ArmState& s = c.a.arms[static_cast<std::size_t>(arm)];
-      const ArmModel& am = c.model.agents[static_cast<std::size_t>(c.agent)].body.arms[static_cast<std::size_t>(arm)];
+      const ArmModel& am = c.model.agents[static_cast<std::size_t>(c.agent)]
+                               .body.arms[static_cast<std::size_t>(arm)];
       const Iso3 palm = palmPose(am, bodyPose(c.a), s.joints);
       const Iso3& part = c.is.partWorld[static_cast<std::size_t>(in.target)];
       s.attachedInstance = c.run.instance;
       s.attachedPart = in.target;
       s.attachOffset = palm.inverse() * part;
+      // The part now follows the hand: the hand stops tracking the grasp site on it (which
+      // moves with the hand) and keeps its pose until something moves it.
+      s.mode = ArmState::Mode::Idle;
       c.is.placed[static_cast<std::size_t>(in.target)] = part;
       c.is.changed = true;
       return Step::Done;
@@ -238,7 +264,8 @@ Step execute(Context& c, const InstrModel& in) {
         if (arm >= 0) arms.push_back(arm);
       } else if (in.op == Op::Release && in.target >= 0) {
         for (std::size_t i = 0; i < c.a.arms.size(); ++i)
-          if (c.a.arms[i].attachedInstance == c.run.instance && c.a.arms[i].attachedPart == in.target)
+          if (c.a.arms[i].attachedInstance == c.run.instance &&
+              c.a.arms[i].attachedPart == in.target)
             arms.push_back(static_cast<int>(i));
       } else if (c.run.hand >= 0) {
         arms.push_back(c.run.hand);
@@ -249,10 +276,12 @@ Step execute(Context& c, const InstrModel& in) {
       for (int arm : arms) {
         ArmState& s = c.a.arms[static_cast<std::size_t>(arm)];
         if (first) {
-          s.attachedInstance = -1;  // a released part stays where it is (its placement is kept)
-          s.attachedPart = -1;
+          if (in.op == Op::Release) {
+            s.attachedInstance = -1;  // a released part stays where it is (its placement is kept)
+            s.attachedPart = -1;
+          }
           s.gripInstance = -1;
-          s.fingerTarget.fill(0.0);
+          if (s.attachedPart < 0) s.fingerTarget.fill(0.0);  // a hand carrying something keeps it
           s.mode = in.op == Op::Rest ? ArmState::Mode::Resting : ArmState::Mode::Idle;
           s.done = in.op != Op::Rest;
         }
@@ -260,12 +289,14 @@ Step execute(Context& c, const InstrModel& in) {
       }
       return done ? Step::Done : Step::Blocked;
     }
-    case Op::Comment: return Step::Done;
+    case Op::Comment:
+      return Step::Done;
   }
   return Step::Done;
 }
 
-void finish(const Model& model, State& state, int agent, const std::string& outcome, const std::string& reason) {
+void finish(const Model& model, State& state, int agent, const std::string& outcome,
+            const std::string& reason) {
   AgentState& a = state.agents[static_cast<std::size_t>(agent)];
   RunState& run = a.run;
   InstanceState& is = state.instances[static_cast<std::size_t>(run.instance)];
@@ -275,8 +306,9 @@ void finish(const Model& model, State& state, int agent, const std::string& outc
     users.erase(std::remove(users.begin(), users.end(), agent), users.end());
   }
   if (run.positionInstance >= 0)
-    state.instances[static_cast<std::size_t>(run.positionInstance)].positionSlots[static_cast<std::size_t>(run.position)]
-                   [static_cast<std::size_t>(run.slot)] = -1;
+    state.instances[static_cast<std::size_t>(run.positionInstance)]
+        .positionSlots[static_cast<std::size_t>(run.position)][static_cast<std::size_t>(run.slot)] =
+        -1;
   if (run.history >= 0) {
     HistoryEntry& h = is.history[static_cast<std::size_t>(run.history)];
     h.endTick = state.tick;
@@ -287,7 +319,8 @@ void finish(const Model& model, State& state, int agent, const std::string& outc
   if (outcome == "completed") {
     emit(state, agent, "behaviour-finished", name + " finished");
   } else {
-    emit(state, agent, "behaviour-" + outcome, name + " " + outcome + (reason.empty() ? "" : ": " + reason));
+    emit(state, agent, "behaviour-" + outcome,
+         name + " " + outcome + (reason.empty() ? "" : ": " + reason));
   }
   RunState done;
   done.outcome = outcome;
@@ -298,7 +331,8 @@ void finish(const Model& model, State& state, int agent, const std::string& outc
 
 }  // namespace
 
-std::string startBehaviour(const Model& model, State& state, int agent, int instance, int behaviour) {
+std::string startBehaviour(const Model& model, State& state, int agent, int instance,
+                           int behaviour) {
   const std::string refusal = claimRefusal(model, state, agent, instance, behaviour);
   if (!refusal.empty()) return refusal;
   InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
@@ -340,15 +374,21 @@ void advanceRun(const Model& model, State& state, int agent) {
     const InstrModel& in = b.instructions[static_cast<std::size_t>(frame.ip)];
     if (in.op == Op::Call) {
       const BehaviourModel& callee = om.behaviours[static_cast<std::size_t>(in.target)];
-      if (callee.precondition && !evaluate(*callee.precondition, state.instances[static_cast<std::size_t>(run.instance)].variables)) {
-        stopRun(model, state, agent, "failed", "call " + callee.name + ": precondition '" + callee.preconditionText + "' does not hold");
+      if (callee.precondition &&
+          !evaluate(*callee.precondition,
+                    state.instances[static_cast<std::size_t>(run.instance)].variables)) {
+        stopRun(model, state, agent, "failed",
+                "call " + callee.name + ": precondition '" + callee.preconditionText +
+                    "' does not hold");
         return;
       }
       run.stack.push_back({in.target, 0});
       run.begun = false;
       continue;
     }
-    Context c{model, state, agent, a, run, im, om, state.instances[static_cast<std::size_t>(run.instance)], {}};
+    Context c{model, state, agent, a,
+              run,   im,    om,    state.instances[static_cast<std::size_t>(run.instance)],
+              {}};
     const Step s = execute(c, in);
     if (s == Step::Blocked) return;
     if (s == Step::Failed) {
@@ -360,7 +400,8 @@ void advanceRun(const Model& model, State& state, int agent) {
   }
 }
 
-void stopRun(const Model& model, State& state, int agent, const std::string& outcome, const std::string& reason) {
+void stopRun(const Model& model, State& state, int agent, const std::string& outcome,
+             const std::string& reason) {
   AgentState& a = state.agents[static_cast<std::size_t>(agent)];
   if (!a.run.active) return;
   InstanceState& is = state.instances[static_cast<std::size_t>(a.run.instance)];
@@ -369,7 +410,8 @@ void stopRun(const Model& model, State& state, int agent, const std::string& out
     if (p.agent != agent || p.done) continue;
     for (const auto& [action, target] : p.targets) {
       (void)target;
-      if (is.actionOwner[static_cast<std::size_t>(action)] == p.id) is.actionOwner[static_cast<std::size_t>(action)] = -1;
+      if (is.actionOwner[static_cast<std::size_t>(action)] == p.id)
+        is.actionOwner[static_cast<std::size_t>(action)] = -1;
     }
     p.done = true;
   }

@@ -11,7 +11,6 @@ namespace somod::runtime::detail {
 
 using runtime::bodyPose;
 
-
 /// Recomputes the world poses and bounds of an instance's parts.
 void updateInstancePoses(const Model& model, State& state, int instance);
 
@@ -19,7 +18,8 @@ void updateInstancePoses(const Model& model, State& state, int instance);
 Iso3 positionPose(const Model& model, const State& state, int instance, int position, int slot);
 
 /// World point and approach direction of a gesture's grasp site.
-void gestureSite(const Model& model, const State& state, int instance, int gesture, Vec3& site, Vec3& approach);
+void gestureSite(const Model& model, const State& state, int instance, int gesture, Vec3& site,
+                 Vec3& approach);
 
 /// Records an event for the tick.
 void emit(State& state, int agent, std::string kind, std::string message);

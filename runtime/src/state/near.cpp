@@ -12,7 +12,9 @@ namespace somod::runtime::detail {
 
 namespace {
 constexpr double kCellSize = 2.0;  // metres
-std::int64_t key(int ix, int iy) { return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy); }
+std::int64_t key(int ix, int iy) {
+  return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy);
+}
 }  // namespace
 
 void SpatialGrid::build(const State& state) {
@@ -20,8 +22,10 @@ void SpatialGrid::build(const State& state) {
   for (std::size_t i = 0; i < state.instances.size(); ++i) {
     const Aabb& b = state.instances[i].bounds;
     if (b.empty()) continue;
-    const int x0 = static_cast<int>(std::floor(b.min.x() / kCellSize)), x1 = static_cast<int>(std::floor(b.max.x() / kCellSize));
-    const int y0 = static_cast<int>(std::floor(b.min.y() / kCellSize)), y1 = static_cast<int>(std::floor(b.max.y() / kCellSize));
+    const int x0 = static_cast<int>(std::floor(b.min.x() / kCellSize)),
+              x1 = static_cast<int>(std::floor(b.max.x() / kCellSize));
+    const int y0 = static_cast<int>(std::floor(b.min.y() / kCellSize)),
+              y1 = static_cast<int>(std::floor(b.max.y() / kCellSize));
     for (int ix = x0; ix <= x1; ++ix)
       for (int iy = y0; iy <= y1; ++iy) cells_[key(ix, iy)].push_back(static_cast<int>(i));
   }
@@ -29,8 +33,10 @@ void SpatialGrid::build(const State& state) {
 
 void SpatialGrid::query(double x, double y, double radius, std::vector<int>& out) const {
   out.clear();
-  const int x0 = static_cast<int>(std::floor((x - radius) / kCellSize)), x1 = static_cast<int>(std::floor((x + radius) / kCellSize));
-  const int y0 = static_cast<int>(std::floor((y - radius) / kCellSize)), y1 = static_cast<int>(std::floor((y + radius) / kCellSize));
+  const int x0 = static_cast<int>(std::floor((x - radius) / kCellSize)),
+            x1 = static_cast<int>(std::floor((x + radius) / kCellSize));
+  const int y0 = static_cast<int>(std::floor((y - radius) / kCellSize)),
+            y1 = static_cast<int>(std::floor((y + radius) / kCellSize));
   for (int ix = x0; ix <= x1; ++ix)
     for (int iy = y0; iy <= y1; ++iy) {
       const auto it = cells_.find(key(ix, iy));
@@ -51,10 +57,12 @@ void updateNear(const Model& model, State& state, const SpatialGrid& grid, int a
   next.reserve(candidates.size());
   for (const auto& [instance, old] : a.near) {
     (void)old;
-    if (std::binary_search(candidates.begin(), candidates.end(), instance)) next.emplace_back(instance, 0.0);
+    if (std::binary_search(candidates.begin(), candidates.end(), instance))
+      next.emplace_back(instance, 0.0);
   }
   for (int c : candidates) {
-    const bool known = std::any_of(next.begin(), next.end(), [c](const auto& e) { return e.first == c; });
+    const bool known =
+        std::any_of(next.begin(), next.end(), [c](const auto& e) { return e.first == c; });
     if (!known) next.emplace_back(c, 0.0);
   }
   const Vec3 here(a.x, a.y, 0.0);

@@ -21,13 +21,16 @@ void updateInstancePoses(const Model& model, State& state, int instance) {
   InstanceState& s = state.instances[static_cast<std::size_t>(instance)];
   partPoses(om, im.pose, s.actions, s.placed, s.partWorld);
   s.bounds = Aabb();
-  for (std::size_t i = 0; i < om.parts.size(); ++i) s.bounds.add(om.parts[i].bounds.transformed(s.partWorld[i]));
+  for (std::size_t i = 0; i < om.parts.size(); ++i)
+    s.bounds.add(om.parts[i].bounds.transformed(s.partWorld[i]));
 }
 
 Iso3 positionPose(const Model& model, const State& state, int instance, int position, int slot) {
   const InstanceModel& im = model.instances[static_cast<std::size_t>(instance)];
-  const PositionModel& p = model.objects[static_cast<std::size_t>(im.object)].positions[static_cast<std::size_t>(position)];
-  const Iso3 frame = p.part >= 0 ? state.instances[static_cast<std::size_t>(instance)].partWorld[static_cast<std::size_t>(p.part)]
+  const PositionModel& p = model.objects[static_cast<std::size_t>(im.object)]
+                               .positions[static_cast<std::size_t>(position)];
+  const Iso3 frame = p.part >= 0 ? state.instances[static_cast<std::size_t>(instance)]
+                                       .partWorld[static_cast<std::size_t>(p.part)]
                                  : im.pose;
   Iso3 pose = frame * p.pose;
   if (p.capacity > 1 && slot >= 0) {
@@ -37,10 +40,13 @@ Iso3 positionPose(const Model& model, const State& state, int instance, int posi
   return pose;
 }
 
-void gestureSite(const Model& model, const State& state, int instance, int gesture, Vec3& site, Vec3& approachDir) {
+void gestureSite(const Model& model, const State& state, int instance, int gesture, Vec3& site,
+                 Vec3& approachDir) {
   const InstanceModel& im = model.instances[static_cast<std::size_t>(instance)];
-  const GestureModel& g = model.objects[static_cast<std::size_t>(im.object)].gestures[static_cast<std::size_t>(gesture)];
-  const Iso3& part = state.instances[static_cast<std::size_t>(instance)].partWorld[static_cast<std::size_t>(g.part)];
+  const GestureModel& g = model.objects[static_cast<std::size_t>(im.object)]
+                              .gestures[static_cast<std::size_t>(gesture)];
+  const Iso3& part = state.instances[static_cast<std::size_t>(instance)]
+                         .partWorld[static_cast<std::size_t>(g.part)];
   site = part * g.site;
   approachDir = (part.linear() * g.approach).normalized();
 }
@@ -57,7 +63,10 @@ void emit(State& state, int agent, std::string kind, std::string message) {
 
 std::string behaviourName(const Model& model, int instance, int behaviour) {
   const InstanceModel& im = model.instances[static_cast<std::size_t>(instance)];
-  return im.name + "." + model.objects[static_cast<std::size_t>(im.object)].behaviours[static_cast<std::size_t>(behaviour)].name;
+  return im.name + "." +
+         model.objects[static_cast<std::size_t>(im.object)]
+             .behaviours[static_cast<std::size_t>(behaviour)]
+             .name;
 }
 
 double angleDiff(double a, double b) {
@@ -87,7 +96,8 @@ State makeState(const Model& model, std::uint64_t seed) {
     is.actionOwner.assign(om.actions.size(), -1);
     is.placed.assign(om.parts.size(), std::nullopt);
     is.behaviourUsers.resize(om.behaviours.size());
-    for (const PositionModel& p : om.positions) is.positionSlots.emplace_back(static_cast<std::size_t>(p.capacity), -1);
+    for (const PositionModel& p : om.positions)
+      is.positionSlots.emplace_back(static_cast<std::size_t>(p.capacity), -1);
     detail::updateInstancePoses(model, s, static_cast<int>(i));
   }
   s.agents.resize(model.agents.size());
@@ -104,7 +114,8 @@ State makeState(const Model& model, std::uint64_t seed) {
       a.arms.push_back(std::move(as));
     }
     a.mission.taskDone.assign(am.tasks.size(), 0);
-    a.mission.status = am.tasks.empty() ? MissionState::Status::Idle : MissionState::Status::Running;
+    a.mission.status =
+        am.tasks.empty() ? MissionState::Status::Idle : MissionState::Status::Running;
   }
   return s;
 }

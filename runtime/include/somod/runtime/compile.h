@@ -15,9 +15,9 @@ namespace somod::runtime {
 
 /// What compiling may consult.
 struct CompileOptions {
-  std::string resourceDir;                          ///< bodies/, gestures/ (default: resourceDir())
-  const formats::PostureLibrary* postures = nullptr; ///< default: the library in resourceDir
-  int segments = 32;                                 ///< tessellation of round primitives
+  std::string resourceDir;  ///< bodies/, gestures/ (default: resourceDir())
+  const formats::PostureLibrary* postures = nullptr;  ///< default: the library in resourceDir
+  int segments = 32;                                  ///< tessellation of round primitives
 };
 
 /// A compiled world (null when there were errors) and every diagnostic found.
@@ -48,7 +48,8 @@ SOMOD_RUNTIME_EXPORT BodyModel compileBody(const formats::BodySpec& spec);
 SOMOD_RUNTIME_EXPORT std::string resourceDir();
 
 /// The default gesture library (resources/gestures/postures.json plus $SOMOD_POSTURES).
-SOMOD_RUNTIME_EXPORT const formats::PostureLibrary& defaultPostures(formats::Diagnostics* out = nullptr);
+SOMOD_RUNTIME_EXPORT const formats::PostureLibrary& defaultPostures(
+    formats::Diagnostics* out = nullptr);
 
 /// World poses of an object's parts for the given action values; placed parts (attached or
 /// released) keep their own world pose and carry their children.

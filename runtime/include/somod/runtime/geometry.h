@@ -67,15 +67,15 @@ SOMOD_RUNTIME_EXPORT Mesh tessellate(const formats::Geometry& primitive, int seg
 /// chain in the file applied, descendants included).
 struct MeshNode {
   std::string name;
-  std::string parent;      ///< empty for children of the root
+  std::string parent;            ///< empty for children of the root
   std::size_t ownTriangles = 0;  ///< triangles of the node's own meshes
-  Mesh mesh;               ///< own meshes and those of every descendant
+  Mesh mesh;                     ///< own meshes and those of every descendant
 };
 
 /// What import does with the file beyond reading it.
 struct ImportOptions {
-  bool generateNormals = true;   ///< smooth normals where the file has none
-  bool joinVertices = true;      ///< merge identical vertices (slower on huge files)
+  bool generateNormals = true;  ///< smooth normals where the file has none
+  bool joinVertices = true;     ///< merge identical vertices (slower on huge files)
 };
 
 /// A mesh file read with assimp (any format it reads).
@@ -111,8 +111,7 @@ class SOMOD_RUNTIME_EXPORT MeshCache {
 /// The geometry of one part: its primitive tessellated, or its mesh node looked up (the
 /// mesh path is relative to objectDir). Diagnostics name the object file and the part.
 SOMOD_RUNTIME_EXPORT std::shared_ptr<const Mesh> partMesh(const formats::SmartObject& object,
-                                                          std::size_t partIndex,
-                                                          MeshCache& cache,
+                                                          std::size_t partIndex, MeshCache& cache,
                                                           formats::Diagnostics& out);
 
 }  // namespace somod::runtime

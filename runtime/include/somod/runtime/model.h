@@ -44,8 +44,8 @@ struct InstrModel {
   int target = -1;
   bool lookAtPart = false;
   std::optional<CondModel> condition;
-  std::string conditionText;          ///< the condition as written, for messages
-  std::optional<double> timeout;      ///< seconds
+  std::string conditionText;      ///< the condition as written, for messages
+  std::optional<double> timeout;  ///< seconds
   formats::SetMode mode = formats::SetMode::Assign;
   Value value = false;
   std::vector<std::pair<int, double>> arguments;  ///< parameter index, value
@@ -58,20 +58,20 @@ struct BehaviourModel {
   std::string name;
   int capacity = 1;
   std::optional<CondModel> precondition;
-  std::string preconditionText;       ///< as written, for messages
+  std::string preconditionText;  ///< as written, for messages
   std::vector<InstrModel> instructions;
 };
 
 struct PartModel {
   std::string name;
-  int parent = -1;                  ///< index of the parent part, -1 for a root part
-  Iso3 rest = Iso3::Identity();     ///< placement in the parent (or object) frame
-  std::shared_ptr<const Mesh> mesh; ///< in the part frame
-  Aabb bounds;                      ///< of the mesh, part frame
-  double mass = 0.0;                ///< kilograms
-  Vec3 centerOfMass = Vec3::Zero(); ///< part frame, metres
+  int parent = -1;                   ///< index of the parent part, -1 for a root part
+  Iso3 rest = Iso3::Identity();      ///< placement in the parent (or object) frame
+  std::shared_ptr<const Mesh> mesh;  ///< in the part frame
+  Aabb bounds;                       ///< of the mesh, part frame
+  double mass = 0.0;                 ///< kilograms
+  Vec3 centerOfMass = Vec3::Zero();  ///< part frame, metres
   formats::Material material;
-  std::vector<int> actions;         ///< actions that move this part
+  std::vector<int> actions;  ///< actions that move this part
   std::vector<int> children;
 };
 
@@ -79,16 +79,16 @@ struct ActionModel {
   std::string name;
   int part = -1;
   formats::ActionType type = formats::ActionType::Rotation;
-  Vec3 axis = Vec3::UnitZ();  ///< unit, parent frame
-  Vec3 pivot = Vec3::Zero();  ///< metres, parent frame
+  Vec3 axis = Vec3::UnitZ();             ///< unit, parent frame
+  Vec3 pivot = Vec3::Zero();             ///< metres, parent frame
   double min = 0, max = 0, initial = 0;  ///< metres or radians
-  double speed = 1.0;         ///< m/s or rad/s
+  double speed = 1.0;                    ///< m/s or rad/s
 };
 
 struct MoveModel {
   int action = -1;
-  double to = 0.0;       ///< fixed target, used when parameter < 0
-  int parameter = -1;    ///< index into the command's parameters
+  double to = 0.0;     ///< fixed target, used when parameter < 0
+  int parameter = -1;  ///< index into the command's parameters
   double speed = 1.0;
 };
 
@@ -100,8 +100,8 @@ struct CommandModel {
 
 struct PositionModel {
   std::string name;
-  Iso3 pose = Iso3::Identity();  ///< in the object frame, or the part's frame when part >= 0
-  Vec3 approach = Vec3::UnitX(); ///< unit, same frame
+  Iso3 pose = Iso3::Identity();   ///< in the object frame, or the part's frame when part >= 0
+  Vec3 approach = Vec3::UnitX();  ///< unit, same frame
   int capacity = 1;
   int part = -1;
 };
@@ -111,25 +111,25 @@ struct GestureModel {
   Hand hand = Hand::Any;
   Posture posture{};
   int part = -1;
-  Vec3 site = Vec3::Zero();          ///< part frame, metres
-  Vec3 approach = -Vec3::UnitZ();    ///< unit, part frame
+  Vec3 site = Vec3::Zero();        ///< part frame, metres
+  Vec3 approach = -Vec3::UnitZ();  ///< unit, part frame
 };
 
 /// One smart object, compiled (shared by all its instances).
-struct ObjectModel {
+struct SOMOD_RUNTIME_EXPORT ObjectModel {
   std::string file;
   std::shared_ptr<const formats::SmartObject> definition;
   std::string className;
-  int classIndex = -1;               ///< index into Model::classes
+  int classIndex = -1;  ///< index into Model::classes
   bool perceptible = true;
-  std::vector<PartModel> parts;      ///< parents before children
+  std::vector<PartModel> parts;  ///< parents before children
   std::vector<ActionModel> actions;
   std::vector<CommandModel> commands;
   std::vector<PositionModel> positions;
   std::vector<GestureModel> gestures;
   std::vector<formats::Variable> variables;
   std::vector<BehaviourModel> behaviours;
-  Aabb restBounds;                   ///< object frame, all parts at rest
+  Aabb restBounds;  ///< object frame, all parts at rest
 
   int findBehaviour(const std::string& name) const;
   int findPart(const std::string& name) const;
@@ -155,32 +155,32 @@ struct ArmModel {
   Hand side = Hand::Right;
   Vec3 shoulder = Vec3::Zero();  ///< body frame, metres
   std::vector<JointModel> joints;
-  Vec3 tool = Vec3::Zero();      ///< palm from the last joint
-  std::vector<double> rest;      ///< radians
-  double handSpeed = 0.5;        ///< m/s
-  double fingerSpeed = 3.0;      ///< rad/s
-  double reach = 0.0;            ///< metres from the shoulder to the fully stretched palm
+  Vec3 tool = Vec3::Zero();  ///< palm from the last joint
+  std::vector<double> rest;  ///< radians
+  double handSpeed = 0.5;    ///< m/s
+  double fingerSpeed = 3.0;  ///< rad/s
+  double reach = 0.0;        ///< metres from the shoulder to the fully stretched palm
 };
 
-struct BodyModel {
+struct SOMOD_RUNTIME_EXPORT BodyModel {
   formats::BodySpec spec;
-  std::vector<ArmModel> arms;    ///< index 0 left, 1 right when both exist
-  int arm(Hand side) const;      ///< index of the arm on that side, -1 if none
+  std::vector<ArmModel> arms;  ///< index 0 left, 1 right when both exist
+  int arm(Hand side) const;    ///< index of the arm on that side, -1 if none
 };
 
 /// A compiled mission step.
 struct StepModel {
   formats::MissionStep::Kind kind = formats::MissionStep::Kind::Wait;
-  int classIndex = -1;           ///< Find
-  std::string className;         ///< Find
-  std::string tag;               ///< Find
-  double within = 0.0;           ///< Find: metres
-  std::optional<double> timeout; ///< seconds
-  std::string behaviour;         ///< Use
-  Vec3 point = Vec3::Zero();     ///< Goto: world x, y
-  std::optional<double> heading; ///< Goto: radians
-  std::string place;             ///< Goto by name (for messages)
-  double seconds = 0.0;          ///< Wait
+  int classIndex = -1;            ///< Find
+  std::string className;          ///< Find
+  std::string tag;                ///< Find
+  double within = 0.0;            ///< Find: metres
+  std::optional<double> timeout;  ///< seconds
+  std::string behaviour;          ///< Use
+  Vec3 point = Vec3::Zero();      ///< Goto: world x, y
+  std::optional<double> heading;  ///< Goto: radians
+  std::string place;              ///< Goto by name (for messages)
+  double seconds = 0.0;           ///< Wait
 };
 
 struct TaskModel {
@@ -193,18 +193,18 @@ struct TaskModel {
 struct AgentModel {
   std::string name;
   BodyModel body;
-  Vec3 start = Vec3::Zero();     ///< x, y on the floor
-  double startYaw = 0.0;         ///< radians
+  Vec3 start = Vec3::Zero();  ///< x, y on the floor
+  double startYaw = 0.0;      ///< radians
   formats::PerceptionSettings perception;
   std::string missionName;
   std::vector<TaskModel> tasks;  ///< empty: the agent only stands
 };
 
 /// A whole compiled world.
-struct Model {
+struct SOMOD_RUNTIME_EXPORT Model {
   std::string file;
   std::string name;
-  double timeStep = 0.02;        ///< seconds
+  double timeStep = 0.02;  ///< seconds
   std::uint64_t seed = 1;
   double ambient = 0.2;
   std::vector<formats::Light> lights;
@@ -213,7 +213,7 @@ struct Model {
   std::vector<ObjectModel> objects;  ///< one per distinct object file
   std::vector<InstanceModel> instances;
   std::vector<AgentModel> agents;
-  Aabb bounds;                       ///< everything at rest, with agents' starts
+  Aabb bounds;  ///< everything at rest, with agents' starts
 
   int findInstance(const std::string& name) const;
   int findAgent(const std::string& name) const;

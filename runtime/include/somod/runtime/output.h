@@ -4,6 +4,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "somod/formats/diagnostics.h"
 #include "somod/runtime/export.h"
@@ -12,8 +13,9 @@
 
 namespace somod::runtime {
 
-/// Writes one JSON line per agent per tick, and one per instance whenever it changed (every
-/// instance on the first record). Deterministic: the same run gives the same bytes.
+/// Writes one JSON line per agent per tick, one per instance whenever it changed (every
+/// instance on the first record), and one per interaction when it ends (the objects'
+/// history). Deterministic: the same run gives the same bytes.
 class SOMOD_RUNTIME_EXPORT TraceWriter {
  public:
   explicit TraceWriter(std::ostream& out) : out_(out) {}
@@ -23,12 +25,13 @@ class SOMOD_RUNTIME_EXPORT TraceWriter {
  private:
   std::ostream& out_;
   bool first_ = true;
+  std::vector<std::vector<bool>> reported_;  ///< per instance, per history entry
 };
 
 /// How a top view is drawn.
 struct TopViewOptions {
-  int width = 900;            ///< pixels; the height follows the world's aspect
-  double margin = 1.0;        ///< metres around the world's bounds
+  int width = 900;      ///< pixels; the height follows the world's aspect
+  double margin = 1.0;  ///< metres around the world's bounds
 };
 
 /// Draws the world from above (objects, positions, agents with their eyes' view cones and

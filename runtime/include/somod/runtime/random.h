@@ -34,7 +34,8 @@ class Rng {
       return spare_;
     }
     double u = 0.0;
-    do u = uniform(); while (u <= 0.0);
+    do u = uniform();
+    while (u <= 0.0);
     const double v = uniform();
     const double r = std::sqrt(-2.0 * std::log(u));
     spare_ = r * std::sin(2.0 * M_PI * v);

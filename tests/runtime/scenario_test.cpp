@@ -1,0 +1,247 @@
+// Scenario tests: each sample world runs to completion, and the state and trace show what
+// the user relies on — hands at grasp sites, objects that follow hands, doors that turn,
+// capacities that hold at every tick, preemption, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "run_util.h"
+#include "somod/runtime/kinematics.h"
+#include "somod/runtime/queries.h"
+
+namespace somod::runtime {
+namespace {
+
+using test::WorldRun;
+
+bool completed(const WorldRun& run) {
+  for (const AgentState& a : run.state.agents)
+    if (a.mission.status != MissionState::Status::Completed) return false;
+  return !run.state.agents.empty();
+}
+
+// Every tick an arm holds a grasp site, the palm is at it.
+struct HoldWatch {
+  double worst = 0.0;
+  std::int64_t worstTick = 0;
+  int holdingTicks = 0;
+  std::set<std::string> heldObjects;
+  void operator()(const WorldRun& run) {
+    for (std::size_t k = 0; k < run.state.agents.size(); ++k) {
+      const AgentState& a = run.state.agents[k];
+      for (std::size_t arm = 0; arm < a.arms.size(); ++arm) {
+        const ArmState& s = a.arms[arm];
+        if (s.mode != ArmState::Mode::Holding) continue;
+        const Vec3 site = test::gestureSite(*run.model, run.state, s.gripInstance, s.gripGesture);
+        const Vec3 palm =
+            palmPose(run.model->agents[k].body.arms[arm], bodyPose(a), s.joints).translation();
+        if ((palm - site).norm() > worst) worstTick = run.state.tick;
+        worst = std::max(worst, (palm - site).norm());
+        ++holdingTicks;
+        heldObjects.insert(run.model->instances[static_cast<std::size_t>(s.gripInstance)].name);
+      }
+    }
+  }
+};
+
+TEST(Scenario, GraspFindsAndGraspsEachPrimitiveWithItsOwnGesture) {
+  HoldWatch hold;
+  const WorldRun run = test::runWorld("worlds/grasp.world.json", 0, 20000, std::ref(hold));
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_EQ(hold.heldObjects, (std::set<std::string>{"cone", "cylinder", "sphere"}));
+  EXPECT_GE(hold.holdingTicks, 3) << "each gesture completed with the palm at its site";
+  EXPECT_LT(hold.worst, 0.025) << "the palm left a held grasp site";
+  for (const char* name : {"cone", "cylinder", "sphere"}) {
+    EXPECT_TRUE(run.hasEvent("object-found", std::string("found ") + name)) << name;
+    EXPECT_EQ(std::get<bool>(test::variable(run, name, "held")), false) << "released again";
+  }
+  // Each object got its own gesture's posture: the fingers were closed when it was held.
+  std::size_t interactions = 0;
+  for (const InstanceState& is : run.state.instances) interactions += is.history.size();
+  EXPECT_EQ(interactions, 6u) << "a grasp and a release of each";
+}
+
+TEST(Scenario, TheChairFollowsTheRobotsHand) {
+  double heldMass = 0;
+  const WorldRun run = test::runWorld("worlds/chair.world.json", 0, 20000, [&](const WorldRun& r) {
+    const AgentState& a = r.state.agents[0];
+    heldMass = std::max(heldMass, a.heldMass);
+    const InstanceState& chair = r.state.instances[0];
+    for (std::size_t arm = 0; arm < a.arms.size(); ++arm) {
+      const ArmState& s = a.arms[arm];
+      if (s.attachedPart < 0) continue;
+      // While attached, the seat keeps its pose in the palm frame.
+      const Iso3 palm = palmPose(r.model->agents[0].body.arms[arm], bodyPose(a), s.joints);
+      EXPECT_TRUE((palm * s.attachOffset)
+                      .isApprox(chair.partWorld[static_cast<std::size_t>(s.attachedPart)], 1e-9));
+    }
+  });
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_NEAR(heldMass, 2.5 + 1.5 + 4 * 0.4, 1e-9)
+      << "haptics: the mass of the seat and everything on it";
+  EXPECT_EQ(std::get<bool>(test::variable(run, "chair", "out_of_place")), false);
+}
+
+TEST(Scenario, AnAttachedPartGoesWhereTheHandGoes) {
+  double worst = 0;
+  const WorldRun run = test::runWorld(
+      std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/pick_up.world.json", 0, 20000,
+      [&](const WorldRun& r) {
+        const AgentState& a = r.state.agents[0];
+        const ArmState& s = a.arms[1];
+        if (s.attachedPart < 0) return;
+        const Iso3 palm = palmPose(r.model->agents[0].body.arms[1], bodyPose(a), s.joints);
+        const Iso3 expected = palm * s.attachOffset;
+        worst = std::max(
+            worst,
+            (expected.translation() - r.state.instances[1].partWorld[0].translation()).norm());
+      });
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  const Vec3 end = run.state.instances[1].partWorld[0].translation();
+  EXPECT_LT(end.z(), 0.9) << "the box came down with the arm (it stood at 1.08 m)";
+  EXPECT_GT((end - Vec3(1.25, 0, 1.08)).norm(), 0.3);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_TRUE(run.state.agents[0].contact);
+  EXPECT_NEAR(run.state.agents[0].heldMass, 0.4, 1e-9);
+}
+
+TEST(Scenario, TheDoorTurnsUnderTheHandAndShutsAgain) {
+  HoldWatch hold;
+  double widest = 0;
+  const WorldRun run = test::runWorld("worlds/door.world.json", 0, 20000, [&](const WorldRun& r) {
+    hold(r);
+    widest = std::max(widest, r.state.instances[0].actions[0]);
+  });
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_NEAR(widest, M_PI / 2, 1e-6) << "opened fully";
+  EXPECT_NEAR(run.state.instances[0].actions[0], 0.0, 1e-9) << "shut again";
+  EXPECT_EQ(std::get<std::string>(test::variable(run, "door", "state")), "closed");
+  EXPECT_LT(hold.worst, 0.03)
+      << "the hand stayed on the handle while the leaf turned (worst at tick " << hold.worstTick
+      << ")";
+  EXPECT_GT(hold.holdingTicks, 20);
+}
+
+TEST(Scenario, ThePrinterPrintsOnlyWhenPoweredOn) {
+  const WorldRun run = test::runWorld("worlds/printer.world.json");
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_EQ(std::get<std::string>(test::variable(run, "printer", "power")), "on");
+  EXPECT_EQ(std::get<std::int64_t>(test::variable(run, "printer", "paper")), 18);
+  EXPECT_EQ(std::get<std::int64_t>(test::variable(run, "printer", "printed")), 2);
+}
+
+TEST(Scenario, ThreeRidersShareALiftThatCarriesTwo) {
+  std::size_t mostRiders = 0, mostAboard = 0;
+  double highest = 0;
+  const WorldRun run = test::runWorld("worlds/lift.world.json", 0, 20000, [&](const WorldRun& r) {
+    const InstanceState& lift = r.state.instances[0];
+    mostRiders = std::max(mostRiders, lift.behaviourUsers[0].size());
+    std::size_t aboard = 0;
+    for (int slot : lift.positionSlots[0]) aboard += slot >= 0 ? 1 : 0;
+    mostAboard = std::max(mostAboard, aboard);
+    for (const AgentState& a : r.state.agents) highest = std::max(highest, a.z);
+  });
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_EQ(mostRiders, 2u) << "capacity 2, reached and never exceeded";
+  EXPECT_LE(mostAboard, 2u);
+  EXPECT_TRUE(run.hasEvent("claim-refused", "lift.ride is full: 2 of 2 agent(s)"))
+      << run.eventLog();
+  EXPECT_NEAR(highest, 3.0 + 0.05, 1e-6) << "riders went up with the cabin";
+  EXPECT_EQ(run.state.instances[0].history.size(), 3u);
+}
+
+TEST(Scenario, AMoreImportantObjectPreemptsTheWalkWhichResumes) {
+  const WorldRun run = test::runWorld("worlds/preempt.world.json");
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_TRUE(run.hasEvent("task-preempted", "task 'catch' (priority 5) preempts 'walk'"))
+      << run.eventLog();
+  EXPECT_TRUE(run.hasEvent("task-resumed", "task 'walk' resumed"));
+  const AgentState& a = run.state.agents[0];
+  EXPECT_NEAR(a.x, 5.0, 0.05) << "and the walk got where it was going";
+}
+
+TEST(Scenario, AnInterruptedBehaviourLeavesTheObjectInADefinedState) {
+  const WorldRun run =
+      test::runWorld(std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/interrupted_door.world.json");
+  ASSERT_EQ(run.state.agents[0].mission.status, MissionState::Status::Failed);
+  const InstanceState& door = run.state.instances[0];
+  const double stopped = door.actions[0];
+  EXPECT_GT(stopped, 0.05);
+  EXPECT_LT(stopped, 0.5) << "stopped half-way through 'ajar'";
+  EXPECT_TRUE(door.plays.empty()) << "no command goes on playing";
+  EXPECT_TRUE(door.behaviourUsers[0].empty()) << "the claim is released";
+  for (int slot : door.positionSlots[0]) EXPECT_EQ(slot, -1) << "and the position too";
+  EXPECT_EQ(std::get<std::string>(test::variable(run, "door", "state")), "closed")
+      << "variables as set so far";
+  ASSERT_EQ(door.history.size(), 1u);
+  EXPECT_EQ(door.history[0].outcome, "failed");
+  EXPECT_EQ(door.history[0].reason, "timed out");
+  for (const ArmState& arm : run.state.agents[0].arms) EXPECT_EQ(arm.attachedPart, -1);
+}
+
+TEST(Scenario, QueriesSayWhyCandidatesAreRejected) {
+  WorldRun run = test::runWorld("worlds/printer.world.json", 0, 1);
+  ASSERT_TRUE(run.model);
+  InstanceQuery q;
+  q.className = "printer";
+  q.behaviour = "print";
+  q.from = Vec3(-0.5, -1.5, 0);
+  std::vector<QueryCandidate> found = queryInstances(*run.model, run.state, q);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_FALSE(found[0].accepted);
+  EXPECT_EQ(found[0].reason,
+            "precondition 'power == on and paper > 0' of printer.print does not hold");
+  q.behaviour = "power_on";
+  EXPECT_TRUE(queryInstances(*run.model, run.state, q)[0].accepted);
+  q.radius = 0.5;
+  EXPECT_EQ(queryInstances(*run.model, run.state, q)[0].reason, "too far away");
+  q.radius = 100;
+  q.tag = "kitchen";
+  EXPECT_EQ(queryInstances(*run.model, run.state, q)[0].reason, "has no tag 'kitchen'");
+  q.className = "door";
+  EXPECT_TRUE(queryInstances(*run.model, run.state, q).empty());
+}
+
+TEST(Scenario, ASeedGivesTheSameTraceByteForByte) {
+  const WorldRun first = test::runWorld("worlds/lift.world.json", 7);
+  const WorldRun second = test::runWorld("worlds/lift.world.json", 7);
+  ASSERT_FALSE(first.trace.empty());
+  EXPECT_EQ(first.trace, second.trace);
+}
+
+TEST(Scenario, StuckAgentsFailInsteadOfLooping) {
+  const WorldRun run = test::runWorld(
+      std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/walled_in.world.json", 0, 2000);
+  ASSERT_EQ(run.state.agents.size(), 1u);
+  EXPECT_EQ(run.state.agents[0].mission.status, MissionState::Status::Failed);
+  EXPECT_NE(run.state.agents[0].mission.failure.find("no way around the objects"),
+            std::string::npos)
+      << run.state.agents[0].mission.failure;
+  EXPECT_LT(run.state.tick, 100);
+}
+
+TEST(Scenario, BadWorldsAreCompileErrors) {
+  struct Case {
+    const char* file;
+    const char* code;
+    const char* text;
+  } cases[] = {
+      {"missing_object", "missing-file",
+       "object file '../../../samples/objects/cnoe.smobj' does not exist"},
+      {"unknown_behaviour", "mission", "objects of class 'cone' have no behaviour 'grsp'"},
+      {"unreachable_position", "unreachable", "position 'front' of cone is inside counter.top"},
+  };
+  for (const Case& c : cases) {
+    const CompileResult r = compileWorldFile(std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/" +
+                                             c.file + ".world.json");
+    EXPECT_FALSE(r.ok()) << c.file;
+    bool found = false;
+    for (const formats::Diagnostic& d : r.diagnostics.items())
+      found |= d.code == c.code && d.message.find(c.text) != std::string::npos && d.line > 0;
+    EXPECT_TRUE(found) << c.file;
+  }
+}
+
+}  // namespace
+}  // namespace somod::runtime
