@@ -84,26 +84,28 @@ TEST(Scenario, TheChairFollowsTheRobotsHand) {
 }
 
 TEST(Scenario, AnAttachedPartGoesWhereTheHandGoes) {
-  double worst = 0;
+  double worst = 0, heaviest = 0;
+  Vec3 carriedTo = Vec3::Zero();
   const WorldRun run = test::runWorld(
       std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/pick_up.world.json", 0, 20000,
       [&](const WorldRun& r) {
         const AgentState& a = r.state.agents[0];
         const ArmState& s = a.arms[1];
+        heaviest = std::max(heaviest, a.heldMass);
         if (s.attachedPart < 0) return;
+        carriedTo = r.state.instances[1].partWorld[0].translation();
         const Iso3 palm = palmPose(r.model->agents[0].body.arms[1], bodyPose(a), s.joints);
         const Iso3 expected = palm * s.attachOffset;
-        worst = std::max(
-            worst,
-            (expected.translation() - r.state.instances[1].partWorld[0].translation()).norm());
+        worst = std::max(worst, (expected.translation() - carriedTo).norm());
       });
   ASSERT_TRUE(completed(run)) << run.eventLog();
-  const Vec3 end = run.state.instances[1].partWorld[0].translation();
-  EXPECT_LT(end.z(), 0.9) << "the box came down with the arm (it stood at 1.08 m)";
-  EXPECT_GT((end - Vec3(1.25, 0, 1.08)).norm(), 0.3);
+  EXPECT_LT(carriedTo.z(), 0.9) << "the box came down with the arm (it stood at 1.08 m)";
+  EXPECT_GT((carriedTo - Vec3(1.25, 0, 1.08)).norm(), 0.3);
   EXPECT_LT(worst, 1e-9);
-  EXPECT_TRUE(run.state.agents[0].contact);
-  EXPECT_NEAR(run.state.agents[0].heldMass, 0.4, 1e-9);
+  EXPECT_NEAR(heaviest, 0.4, 1e-9) << "haptics felt the box";
+  // Released, it was put down on the floor beneath it.
+  EXPECT_NEAR(run.state.instances[1].bounds.min.z(), 0.0, 1e-6);
+  EXPECT_FALSE(run.state.agents[0].contact);
 }
 
 TEST(Scenario, TheDoorTurnsUnderTheHandAndShutsAgain) {

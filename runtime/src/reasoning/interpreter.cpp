@@ -53,6 +53,38 @@ int startPlay(Context& c, const InstrModel& in) {
   return play.id;
 }
 
+// Release puts a carried part down: straight down onto the highest surface under its
+// centre (the top of another object's part, or the floor).
+void putDown(Context& c, int part) {
+  updateInstancePoses(c.model, c.state, c.run.instance);
+  Aabb carried;
+  std::vector<int> stack{part};
+  while (!stack.empty()) {
+    const int p = stack.back();
+    stack.pop_back();
+    carried.add(c.om.parts[static_cast<std::size_t>(p)].bounds.transformed(
+        c.is.partWorld[static_cast<std::size_t>(p)]));
+    for (int child : c.om.parts[static_cast<std::size_t>(p)].children) stack.push_back(child);
+  }
+  if (carried.empty()) return;
+  const Vec3 centre = carried.center();
+  double support = 0.0;  // the floor
+  for (std::size_t i = 0; i < c.model.instances.size(); ++i) {
+    if (static_cast<int>(i) == c.run.instance) continue;
+    const ObjectModel& om = c.model.objects[static_cast<std::size_t>(c.model.instances[i].object)];
+    for (std::size_t p = 0; p < om.parts.size(); ++p) {
+      const Aabb b = om.parts[p].bounds.transformed(c.state.instances[i].partWorld[p]);
+      if (centre.x() < b.min.x() || centre.x() > b.max.x() || centre.y() < b.min.y() ||
+          centre.y() > b.max.y())
+        continue;
+      if (b.max.z() <= carried.min.z() + 0.02) support = std::max(support, b.max.z());
+    }
+  }
+  Iso3& placed = *c.is.placed[static_cast<std::size_t>(part)];
+  placed.pretranslate(Vec3(0, 0, support - carried.min.z()));
+  c.is.changed = true;
+}
+
 bool playDone(const InstanceState& is, int id) {
   for (const Play& p : is.plays)
     if (p.id == id) return p.done;
@@ -276,9 +308,11 @@ Step execute(Context& c, const InstrModel& in) {
       for (int arm : arms) {
         ArmState& s = c.a.arms[static_cast<std::size_t>(arm)];
         if (first) {
-          if (in.op == Op::Release) {
-            s.attachedInstance = -1;  // a released part stays where it is (its placement is kept)
+          if (in.op == Op::Release && s.attachedPart >= 0) {
+            const int part = s.attachedPart;
+            s.attachedInstance = -1;
             s.attachedPart = -1;
+            putDown(c, part);
           }
           s.gripInstance = -1;
           if (s.attachedPart < 0) s.fingerTarget.fill(0.0);  // a hand carrying something keeps it
