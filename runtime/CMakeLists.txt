@@ -2,7 +2,8 @@
 # perception, reasoning, missions) — and the somod command line.
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc ml)
+find_package(embree 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
@@ -24,7 +25,13 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/model/compile_object.cpp
   src/model/compile_world.cpp
   src/model/resources.cpp
+  src/perception/attention.cpp
+  src/perception/features.cpp
+  src/perception/foveal.cpp
   src/perception/oracle.cpp
+  src/perception/retina_render.cpp
+  src/perception/shading.cpp
+  src/perception/stereo.cpp
   src/reasoning/interpreter.cpp
   src/reasoning/queries.cpp
   src/state/near.cpp
@@ -42,7 +49,7 @@ target_include_directories(somod_runtime
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src)
 target_link_libraries(somod_runtime PUBLIC somod::formats
-  PRIVATE assimp::assimp opencv_core opencv_imgproc PNG::PNG OpenMP::OpenMP_CXX)
+  PRIVATE assimp::assimp opencv_core opencv_imgproc opencv_ml embree PNG::PNG OpenMP::OpenMP_CXX)
 target_compile_definitions(somod_runtime PRIVATE
   SOMOD_SOURCE_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
   SOMOD_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/somod")

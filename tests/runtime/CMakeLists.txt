@@ -1,6 +1,7 @@
 add_executable(runtime_tests
   geometry_test.cpp
   kinematics_test.cpp
+  retina_test.cpp
   scenario_test.cpp
 )
 target_link_libraries(runtime_tests PRIVATE somod::runtime GTest::gtest_main)

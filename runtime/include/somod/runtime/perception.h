@@ -1,0 +1,104 @@
+// Local perception (the paper's sections 4, 6 and 6.1): stereo retinas, candidate regions,
+// attention with a saccade to one region, its foveal view and its features.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "somod/runtime/export.h"
+#include "somod/runtime/perceiver.h"
+#include "somod/runtime/retina.h"
+
+namespace somod::runtime {
+
+/// The settings of the perception pipeline. A trained model stores them, and a world whose
+/// agents perceive differently cannot use that model.
+struct SOMOD_RUNTIME_EXPORT PipelineSettings {
+  RetinaSpec retina;                        ///< each eye's overview retina
+  std::string extractor = "shape_profile";  ///< feature extractor (see features.h)
+  double threshold = 0.05;                  ///< grey level above the background that is an object
+  double edge = 0.12;            ///< grey-level step between neighbours that splits regions
+  double depthStep = 0.10;       ///< metres: a larger jump in depth splits regions
+  int fovealColumns = 24;        ///< columns of the foveal view
+  int fovealRows = 16;           ///< rows of the foveal view
+  double scanHalfHeight = 0.35;  ///< metres above and below the fixation point first scanned
+  bool operator==(const PipelineSettings& o) const;
+  bool operator!=(const PipelineSettings& o) const { return !(*this == o); }
+  /// "1d 128 px, 1.000 rad, shape_profile", for messages.
+  std::string describe() const;
+};
+
+/// One candidate region of the left overview retina: a run of object pixels (1D) or a blob
+/// (2D), split at grey-level edges and depth jumps.
+struct Region {
+  int x0 = 0, x1 = 0;            ///< columns [x0, x1)
+  int y0 = 0, y1 = 1;            ///< rows [y0, y1)
+  double disparity = 0.0;        ///< pixels, left minus right, at the region's centre
+  double depth = 0.0;            ///< metres along the left eye's ray through the centre
+  Vec3 position = Vec3::Zero();  ///< triangulated world point of the centre
+  double error = 0.0;            ///< metres: the position's change for half a pixel of disparity
+  bool besideObject = false;     ///< object pixels at a similar depth on its left or right
+};
+
+/// The region in focus after the saccade: both eyes verged on it, a foveal view of it (for
+/// 1D retinas, a fast vertical scan of strips across it).
+struct Foveal {
+  RetinaImage patch;                ///< fovealRows x fovealColumns, row 0 at the top
+  std::vector<unsigned char> mask;  ///< 1 where the region is, same layout
+  double metresPerColumn = 0.0;     ///< at the region's depth
+  double metresPerRow = 0.0;
+  bool clippedTop = false, clippedBottom = false;  ///< the region runs past the view
+  bool attachedAbove = false;   ///< object pixels continue right above the region
+  Iso3 eye = Iso3::Identity();  ///< the left eye after the saccade
+};
+
+/// The region in focus, its foveal view and its features.
+struct Observation {
+  Region region;
+  Foveal fovea;
+  std::vector<float> features;
+  int truthInstance = -1;  ///< what is really there (training labels and evaluation only)
+  int truthPart = -1;
+};
+
+/// One look of a pair of eyes.
+struct Look {
+  RetinaImage left, right;       ///< the overview retinas
+  std::vector<float> disparity;  ///< pixels, per pixel of the left retina; NaN where unknown
+  std::vector<Region> regions;
+  int focus = -1;  ///< index of the attended region, -1 when none
+  std::optional<Observation> observation;
+};
+
+/// Chooses which region to attend (its index), or -1 for none.
+using AttentionPolicy = std::function<int(const std::vector<Region>&)>;
+
+/// The default policy: the region nearest the centre of the retina.
+SOMOD_RUNTIME_EXPORT int attendNearestCentre(const std::vector<Region>& regions, int width,
+                                             int height);
+
+/// Senses once: renders both overview retinas (noise from rng), matches them into disparity,
+/// splits the left one into regions, attends the one the policy picks, saccades to it and
+/// extracts its features with the pipeline's extractor.
+SOMOD_RUNTIME_EXPORT Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
+                               const EyePoses& eyes, const PipelineSettings& settings, double range,
+                               double noise, Rng& rng, const AttentionPolicy& policy);
+
+/// Disparity of each pixel of a left strip against a right strip by block matching (sum of
+/// absolute differences over `window` pixels, shifts within ±maxShift, sub-pixel by a
+/// parabola); NaN where the left pixel is background or the match is flat.
+SOMOD_RUNTIME_EXPORT std::vector<float> stripDisparity(const float* left, const float* right,
+                                                       int width, int window, int maxShift,
+                                                       double threshold);
+
+/// The world point nearest to two rays (the eyes' lines of sight through a matched pixel).
+SOMOD_RUNTIME_EXPORT Vec3 triangulate(const Vec3& originA, const Vec3& dirA, const Vec3& originB,
+                                      const Vec3& dirB);
+
+/// Each eye's frame (x the line of sight, y left, z up), from the eyes' poses.
+SOMOD_RUNTIME_EXPORT Iso3 leftEyeFrame(const EyePoses& eyes);
+SOMOD_RUNTIME_EXPORT Iso3 rightEyeFrame(const EyePoses& eyes);
+
+}  // namespace somod::runtime

@@ -1,0 +1,215 @@
+// One look: both overview retinas, disparity, candidate regions, the region in focus.
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numeric>
+#include <sstream>
+
+#include "foveal.h"
+#include "somod/runtime/features.h"
+#include "somod/runtime/perception.h"
+
+namespace somod::runtime {
+
+namespace {
+
+constexpr int kWindow = 7;     // pixels of the block matcher
+constexpr int kMinRegion = 2;  // pixels: narrower runs are noise
+
+// Smoothed grey levels (a [1 2 1]/4 kernel along rows).
+std::vector<float> smoothRows(const RetinaImage& img) {
+  std::vector<float> out(img.intensity.size());
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const int l = std::max(0, x - 1), r = std::min(img.width - 1, x + 1);
+      out[static_cast<std::size_t>(y * img.width + x)] =
+          0.25f * img.at(l, y) + 0.5f * img.at(x, y) + 0.25f * img.at(r, y);
+    }
+  return out;
+}
+
+double median(std::vector<float> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](float f) { return std::isnan(f); }), v.end());
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+struct Geometry {
+  const RetinaSpec& spec;
+  Iso3 left, right;
+  // Triangulates the left pixel (x, y) with disparity d.
+  Vec3 point(double x, double y, double d) const {
+    const Vec3 a = left.linear() * pixelDirection(spec, x, y);
+    const Vec3 b = right.linear() * pixelDirection(spec, x - d, y);
+    return triangulate(left.translation(), a, right.translation(), b);
+  }
+  double depth(double x, double y, double d) const {
+    return (point(x, y, d) - left.translation()).norm();
+  }
+};
+
+// Splits each row into runs of object pixels, cut at grey-level edges and depth jumps, then
+// joins overlapping runs of neighbouring rows (2D) into regions.
+std::vector<Region> segment(const RetinaImage& img, const std::vector<float>& smooth,
+                            const std::vector<float>& disparity, const Geometry& g,
+                            const PipelineSettings& s) {
+  struct Run {
+    int y, x0, x1, label;
+  };
+  std::vector<Run> runs;
+  std::vector<float> depth(smooth.size(), std::numeric_limits<float>::quiet_NaN());
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const float d = disparity[static_cast<std::size_t>(y * img.width + x)];
+      if (!std::isnan(d))
+        depth[static_cast<std::size_t>(y * img.width + x)] =
+            static_cast<float>(g.depth(x + 0.5, y + 0.5, d));
+    }
+  for (int y = 0; y < img.height; ++y) {
+    int start = -1;
+    for (int x = 0; x <= img.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y * img.width + x);
+      const bool object = x < img.width && smooth[i] > s.threshold;
+      bool cut = false;
+      if (object && start >= 0) {
+        cut = std::abs(smooth[i] - smooth[i - 1]) > s.edge;
+        if (!cut && !std::isnan(depth[i]) && !std::isnan(depth[i - 1]))
+          cut = std::abs(depth[i] - depth[i - 1]) > s.depthStep;
+      }
+      if ((!object || cut) && start >= 0) {
+        if (x - start >= kMinRegion) runs.push_back({y, start, x, -1});
+        start = -1;
+      }
+      if (object && start < 0) start = x;
+    }
+  }
+  // Union of runs that overlap in neighbouring rows.
+  std::vector<int> parent(runs.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int i) {
+    return parent[static_cast<std::size_t>(i)] == i
+               ? i
+               : parent[static_cast<std::size_t>(i)] = find(parent[static_cast<std::size_t>(i)]);
+  };
+  for (std::size_t a = 0; a < runs.size(); ++a)
+    for (std::size_t b = a + 1; b < runs.size() && runs[b].y <= runs[a].y + 1; ++b)
+      if (runs[b].y == runs[a].y + 1 && runs[b].x0 < runs[a].x1 && runs[a].x0 < runs[b].x1)
+        parent[static_cast<std::size_t>(find(static_cast<int>(b)))] = find(static_cast<int>(a));
+  std::vector<Region> regions;
+  std::vector<int> regionOf(runs.size(), -1);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const int root = find(static_cast<int>(r));
+    if (regionOf[static_cast<std::size_t>(root)] < 0) {
+      regionOf[static_cast<std::size_t>(root)] = static_cast<int>(regions.size());
+      Region reg;
+      reg.x0 = runs[r].x0;
+      reg.x1 = runs[r].x1;
+      reg.y0 = runs[r].y;
+      reg.y1 = runs[r].y + 1;
+      regions.push_back(reg);
+    }
+    Region& reg = regions[static_cast<std::size_t>(regionOf[static_cast<std::size_t>(root)])];
+    reg.x0 = std::min(reg.x0, runs[r].x0);
+    reg.x1 = std::max(reg.x1, runs[r].x1);
+    reg.y0 = std::min(reg.y0, runs[r].y);
+    reg.y1 = std::max(reg.y1, runs[r].y + 1);
+  }
+  // Depth and position of each region from the median disparity of its central part.
+  std::vector<Region> out;
+  for (Region& reg : regions) {
+    const int cx = (reg.x0 + reg.x1) / 2, cy = (reg.y0 + reg.y1) / 2;
+    const int qx = std::max(1, (reg.x1 - reg.x0) / 4), qy = std::max(0, (reg.y1 - reg.y0) / 4);
+    std::vector<float> ds;
+    for (int y = cy - qy; y <= cy + qy; ++y)
+      for (int x = cx - qx; x <= cx + qx; ++x)
+        if (x >= 0 && y >= 0 && x < img.width && y < img.height)
+          ds.push_back(disparity[static_cast<std::size_t>(y * img.width + x)]);
+    const double d = median(ds);
+    if (std::isnan(d)) continue;
+    const double xc = 0.5 * (reg.x0 + reg.x1), yc = 0.5 * (reg.y0 + reg.y1);
+    reg.disparity = d;
+    reg.position = g.point(xc, yc, d);
+    reg.depth = (reg.position - g.left.translation()).norm();
+    reg.error = 0.5 * (g.point(xc, yc, d + 0.5) - g.point(xc, yc, d - 0.5)).norm();
+    if (reg.depth > 1e3 || !reg.position.allFinite()) continue;
+    // Beside another object at a similar depth (a handle on a door leaf): sample just outside.
+    for (int x : {reg.x0 - 1, reg.x1}) {
+      if (x < 0 || x >= img.width) continue;
+      const std::size_t i = static_cast<std::size_t>(cy * img.width + x);
+      if (smooth[i] > s.threshold && !std::isnan(depth[i]) &&
+          std::abs(depth[i] - reg.depth) < 2 * s.depthStep)
+        reg.besideObject = true;
+    }
+    out.push_back(reg);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool PipelineSettings::operator==(const PipelineSettings& o) const {
+  return retina.width == o.retina.width && retina.height == o.retina.height &&
+         retina.fieldOfView == o.retina.fieldOfView && extractor == o.extractor &&
+         threshold == o.threshold && edge == o.edge && depthStep == o.depthStep &&
+         fovealColumns == o.fovealColumns && fovealRows == o.fovealRows &&
+         scanHalfHeight == o.scanHalfHeight;
+}
+
+std::string PipelineSettings::describe() const {
+  std::ostringstream s;
+  s << (retina.height > 1 ? std::to_string(retina.width) + "x" + std::to_string(retina.height)
+                          : "1d " + std::to_string(retina.width))
+    << " px, " << retina.fieldOfView << " rad, " << extractor;
+  return s.str();
+}
+
+int attendNearestCentre(const std::vector<Region>& regions, int width, int height) {
+  int best = -1;
+  double bestDistance = 1e18;
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const double dx = 0.5 * (regions[i].x0 + regions[i].x1) - 0.5 * width;
+    const double dy = 0.5 * (regions[i].y0 + regions[i].y1) - 0.5 * height;
+    if (dx * dx + dy * dy < bestDistance) {
+      bestDistance = dx * dx + dy * dy;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, const EyePoses& eyes,
+          const PipelineSettings& settings, double range, double noise, Rng& rng,
+          const AttentionPolicy& policy) {
+  Look out;
+  const Geometry g{settings.retina, leftEyeFrame(eyes), rightEyeFrame(eyes)};
+  renderer.render(scene, g.left, settings.retina, range, noise, &rng, out.left);
+  renderer.render(scene, g.right, settings.retina, range, noise, &rng, out.right);
+  const int w = settings.retina.width;
+  out.disparity.assign(out.left.intensity.size(), std::numeric_limits<float>::quiet_NaN());
+  const int maxShift = std::max(4, w / 4);
+  for (int y = 0; y < out.left.height; ++y) {
+    const std::vector<float> row =
+        stripDisparity(&out.left.intensity[static_cast<std::size_t>(y * w)],
+                       &out.right.intensity[static_cast<std::size_t>(y * w)], w, kWindow, maxShift,
+                       settings.threshold);
+    std::copy(row.begin(), row.end(), out.disparity.begin() + y * w);
+  }
+  const std::vector<float> smooth = smoothRows(out.left);
+  out.regions = segment(out.left, smooth, out.disparity, g, settings);
+  out.focus = policy ? policy(out.regions) : attendNearestCentre(out.regions, w, out.left.height);
+  if (out.focus < 0 || out.focus >= static_cast<int>(out.regions.size())) return out;
+  Observation obs;
+  obs.region = out.regions[static_cast<std::size_t>(out.focus)];
+  obs.fovea = detail::foveate(renderer, scene, g.left, obs.region, settings, range, noise, rng);
+  const std::size_t centre = static_cast<std::size_t>(((obs.region.y0 + obs.region.y1) / 2) * w +
+                                                      (obs.region.x0 + obs.region.x1) / 2);
+  obs.truthInstance = out.left.instance[centre];
+  obs.truthPart = out.left.part[centre];
+  const std::unique_ptr<FeatureExtractor> extractor = makeExtractor(settings.extractor);
+  if (extractor) extractor->extract(obs.region, obs.fovea, obs.features);
+  out.observation = std::move(obs);
+  return out;
+}
+
+}  // namespace somod::runtime

@@ -1,0 +1,221 @@
+// The extractor factory and the two built-in extractors.
+//
+// shape_profile: scale, silhouette and shading of the region in focus, at several
+//   resolutions: its physical height and width (from stereo depth), the width profile from
+//   bottom to top, grey-level profiles across it at three heights and along its middle,
+//   responses of Gaussian derivatives of order 1 and 2 and of the Laplacian at three levels
+//   of a Gaussian pyramid, and a coarse view of the patch.
+// patch: the foveal patch itself at the coarsest pyramid level plus the physical size; a
+//   baseline that learns from raw pixels.
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "somod/runtime/features.h"
+
+namespace somod::runtime {
+
+FeatureExtractor::~FeatureExtractor() = default;
+
+namespace {
+
+constexpr int kWidthSamples = 8;
+constexpr int kShadeSamples = 8;
+
+struct Extent {
+  int top = -1, bottom = -1;
+  std::vector<int> left, right;  // per row, the mask's span; -1 when empty
+  int maxWidth = 0;
+};
+
+Extent extent(const Foveal& f) {
+  Extent e;
+  const RetinaImage& p = f.patch;
+  e.left.assign(static_cast<std::size_t>(p.height), -1);
+  e.right.assign(static_cast<std::size_t>(p.height), -1);
+  for (int y = 0; y < p.height; ++y)
+    for (int x = 0; x < p.width; ++x)
+      if (f.mask[static_cast<std::size_t>(y * p.width + x)]) {
+        if (e.left[static_cast<std::size_t>(y)] < 0) e.left[static_cast<std::size_t>(y)] = x;
+        e.right[static_cast<std::size_t>(y)] = x;
+        if (e.top < 0) e.top = y;
+        e.bottom = y;
+      }
+  for (int y = 0; y < p.height; ++y)
+    if (e.left[static_cast<std::size_t>(y)] >= 0)
+      e.maxWidth = std::max(e.maxWidth, e.right[static_cast<std::size_t>(y)] -
+                                            e.left[static_cast<std::size_t>(y)] + 1);
+  return e;
+}
+
+// Samples a function of t in [0, 1] at n points, then removes its mean and scales it.
+void normalised(const std::function<double(double)>& f, int n, std::vector<float>& out) {
+  std::vector<double> v(static_cast<std::size_t>(n));
+  double mean = 0;
+  for (int i = 0; i < n; ++i)
+    mean += v[static_cast<std::size_t>(i)] = f(n == 1 ? 0.5 : static_cast<double>(i) / (n - 1));
+  mean /= n;
+  double var = 0;
+  for (double x : v) var += (x - mean) * (x - mean);
+  const double scale = 1.0 / (std::sqrt(var / n) + 0.02);
+  for (double x : v) out.push_back(static_cast<float>((x - mean) * scale));
+}
+
+double lerpRow(const RetinaImage& p, int y, double x) {
+  const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, p.width - 1),
+            x1 = std::min(x0 + 1, p.width - 1);
+  const double t = x - std::floor(x);
+  return (1 - t) * p.at(x0, y) + t * p.at(x1, y);
+}
+
+class ShapeProfile : public FeatureExtractor {
+ public:
+  ShapeProfile() {
+    manifest_.name = "shape_profile";
+    manifest_.description =
+        "physical size, width profile, grey-level profiles and multi-resolution derivative "
+        "responses of the region in focus";
+    manifest_.parameters = {{"width_samples", std::to_string(kWidthSamples)},
+                            {"shade_samples", std::to_string(kShadeSamples)},
+                            {"pyramid_levels", "3"}};
+    manifest_.outputSize = 5 + kWidthSamples + 4 * kShadeSamples + 9 + 2 + 24;
+  }
+  const ExtractorManifest& manifest() const override { return manifest_; }
+
+  void extract(const Region& region, const Foveal& f, std::vector<float>& out) const override {
+    (void)region;
+    out.clear();
+    const RetinaImage& p = f.patch;
+    const Extent e = extent(f);
+    if (e.top < 0 || p.width < 2 || p.height < 2) {
+      out.assign(static_cast<std::size_t>(manifest_.outputSize), 0.0f);
+      return;
+    }
+    const double height = (e.bottom - e.top + 1) * f.metresPerRow;
+    const double width = e.maxWidth * f.metresPerColumn;
+    out.push_back(static_cast<float>(std::log(std::max(height, 1e-3))));
+    out.push_back(static_cast<float>(std::log(std::max(width, 1e-3))));
+    out.push_back(static_cast<float>(std::log(std::max(height, 1e-3) / std::max(width, 1e-3))));
+    out.push_back(f.clippedTop ? 1.0f : 0.0f);
+    out.push_back(f.clippedBottom ? 1.0f : 0.0f);
+    // Width from bottom (t = 0) to top (t = 1), relative to the widest row.
+    auto rowAt = [&](double t) {
+      return std::clamp(static_cast<int>(std::lround(e.bottom - t * (e.bottom - e.top))), e.top,
+                        e.bottom);
+    };
+    for (int i = 0; i < kWidthSamples; ++i) {
+      const int y = rowAt(kWidthSamples == 1 ? 0.5 : static_cast<double>(i) / (kWidthSamples - 1));
+      const int l = e.left[static_cast<std::size_t>(y)];
+      out.push_back(l < 0 ? 0.0f
+                          : static_cast<float>(e.right[static_cast<std::size_t>(y)] - l + 1) /
+                                e.maxWidth);
+    }
+    // Grey level across the region at three heights, and along its middle column.
+    for (double h : {0.25, 0.5, 0.75}) {
+      const int y = rowAt(h);
+      const int l = std::max(e.left[static_cast<std::size_t>(y)], 0),
+                r = std::max(e.right[static_cast<std::size_t>(y)], l);
+      normalised([&](double t) { return lerpRow(p, y, l + t * (r - l)); }, kShadeSamples, out);
+    }
+    const int mid = (std::max(e.left[static_cast<std::size_t>(rowAt(0.5))], 0) +
+                     std::max(e.right[static_cast<std::size_t>(rowAt(0.5))], 0)) /
+                    2;
+    normalised([&](double t) { return p.at(mid, rowAt(t)); }, kShadeSamples, out);
+    // Derivative responses at three pyramid levels, within the region's bounding box.
+    cv::Mat img(p.height, p.width, CV_32F, const_cast<float*>(p.intensity.data()));
+    cv::Mat level = img(cv::Rect(0, std::max(e.top, 0), p.width, e.bottom - e.top + 1)).clone();
+    double meanIntensity = cv::mean(level)[0], sd = 0;
+    {
+      cv::Scalar m, s;
+      cv::meanStdDev(level, m, s);
+      sd = s[0];
+    }
+    for (int l = 0; l < 3; ++l) {
+      cv::Mat dx, dxx, lap;
+      if (level.cols >= 3 && level.rows >= 1) {
+        cv::Sobel(level, dx, CV_32F, 1, 0, 3);
+        cv::Sobel(level, dxx, CV_32F, 2, 0, 3);
+        cv::Laplacian(level, lap, CV_32F, level.rows >= 3 ? 3 : 1);
+        out.push_back(static_cast<float>(cv::mean(cv::abs(dx))[0] / (meanIntensity + 0.05)));
+        out.push_back(static_cast<float>(cv::mean(cv::abs(dxx))[0] / (meanIntensity + 0.05)));
+        out.push_back(static_cast<float>(cv::mean(cv::abs(lap))[0] / (meanIntensity + 0.05)));
+      } else {
+        out.insert(out.end(), {0.0f, 0.0f, 0.0f});
+      }
+      if (level.cols >= 2 && level.rows >= 2) {
+        cv::Mat down;
+        cv::pyrDown(level, down);
+        level = down;
+      }
+    }
+    out.push_back(static_cast<float>(meanIntensity));
+    out.push_back(static_cast<float>(sd));
+    // A coarse view: the bounding box resampled to 6 x 4, normalised.
+    cv::Mat box = img(cv::Rect(0, e.top, p.width, e.bottom - e.top + 1)), small;
+    cv::resize(box, small, cv::Size(4, 6), 0, 0, cv::INTER_AREA);
+    cv::Scalar m, s;
+    cv::meanStdDev(small, m, s);
+    for (int y = 0; y < small.rows; ++y)
+      for (int x = 0; x < small.cols; ++x)
+        out.push_back(static_cast<float>((small.at<float>(y, x) - m[0]) / (s[0] + 0.02)));
+  }
+
+ private:
+  ExtractorManifest manifest_;
+};
+
+class Patch : public FeatureExtractor {
+ public:
+  Patch() {
+    manifest_.name = "patch";
+    manifest_.description =
+        "the foveal patch at 12 x 8 and the region's physical size: a raw-pixel baseline";
+    manifest_.parameters = {{"columns", "8"}, {"rows", "12"}};
+    manifest_.outputSize = 96 + 2;
+  }
+  const ExtractorManifest& manifest() const override { return manifest_; }
+  void extract(const Region& region, const Foveal& f, std::vector<float>& out) const override {
+    (void)region;
+    out.clear();
+    const RetinaImage& p = f.patch;
+    cv::Mat img(p.height, p.width, CV_32F, const_cast<float*>(p.intensity.data())), small;
+    cv::resize(img, small, cv::Size(8, 12), 0, 0, cv::INTER_AREA);
+    for (int y = 0; y < small.rows; ++y)
+      for (int x = 0; x < small.cols; ++x) out.push_back(small.at<float>(y, x));
+    const Extent e = extent(f);
+    out.push_back(
+        static_cast<float>(e.top < 0 ? 0.0 : std::log((e.bottom - e.top + 1) * f.metresPerRow)));
+    out.push_back(static_cast<float>(
+        e.top < 0 ? 0.0 : std::log(std::max(e.maxWidth, 1) * f.metresPerColumn)));
+  }
+
+ private:
+  ExtractorManifest manifest_;
+};
+
+using Factory = std::function<std::unique_ptr<FeatureExtractor>()>;
+
+const std::map<std::string, Factory>& registry() {
+  static const std::map<std::string, Factory> factories = {
+      {"shape_profile", [] { return std::make_unique<ShapeProfile>(); }},
+      {"patch", [] { return std::make_unique<Patch>(); }},
+  };
+  return factories;
+}
+
+}  // namespace
+
+std::unique_ptr<FeatureExtractor> makeExtractor(const std::string& name) {
+  const auto it = registry().find(name);
+  return it == registry().end() ? nullptr : it->second();
+}
+
+std::vector<ExtractorManifest> extractorManifests() {
+  std::vector<ExtractorManifest> out;
+  for (const auto& [name, make] : registry()) out.push_back(make()->manifest());
+  return out;
+}
+
+}  // namespace somod::runtime

@@ -1,0 +1,134 @@
+#include "foveal.h"
+
+#include <cmath>
+#include <vector>
+
+namespace somod::runtime::detail {
+
+namespace {
+
+constexpr int kCoarseRows = 12;
+constexpr double kWidthMargin = 1.8;  // the fovea spans this many times the region's width
+
+Iso3 lookingAt(const Vec3& origin, const Vec3& direction) {
+  Iso3 f = Iso3::Identity();
+  const Vec3 x = direction.normalized();
+  Vec3 y = Vec3::UnitZ().cross(x);
+  if (y.norm() < 1e-9) y = Vec3::UnitY();
+  y.normalize();
+  f.linear().col(0) = x;
+  f.linear().col(1) = y;
+  f.linear().col(2) = x.cross(y);
+  f.translation() = origin;
+  return f;
+}
+
+// The component of object pixels holding the patch's centre column (flood fill, 4-connected,
+// not across grey-level edges).
+std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineSettings& s) {
+  std::vector<unsigned char> mask(p.intensity.size(), 0);
+  const int cx = p.width / 2;
+  int seed = -1;
+  // Start from the object pixel of the centre column nearest the middle row.
+  for (int d = 0; d <= p.height && seed < 0; ++d)
+    for (int y : {p.height / 2 - d, p.height / 2 + d})
+      if (y >= 0 && y < p.height && p.at(cx, y) > s.threshold) {
+        seed = y * p.width + cx;
+        break;
+      }
+  if (seed < 0) return mask;
+  std::vector<int> stack{seed};
+  mask[static_cast<std::size_t>(seed)] = 1;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const int x = i % p.width, y = i / p.width;
+    const float v = p.intensity[static_cast<std::size_t>(i)];
+    const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nx[k] < 0 || ny[k] < 0 || nx[k] >= p.width || ny[k] >= p.height) continue;
+      const int j = ny[k] * p.width + nx[k];
+      const float u = p.intensity[static_cast<std::size_t>(j)];
+      if (mask[static_cast<std::size_t>(j)] || u <= s.threshold || std::abs(u - v) > s.edge)
+        continue;
+      mask[static_cast<std::size_t>(j)] = 1;
+      stack.push_back(j);
+    }
+  }
+  return mask;
+}
+
+}  // namespace
+
+Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
+               const Iso3& leftEye, const Region& region, const PipelineSettings& settings,
+               double range, double noise, Rng& rng) {
+  Foveal f;
+  const RetinaSpec& overview = settings.retina;
+  const double depth = std::max(region.depth, 0.05);
+  // The saccade: the left eye's line of sight onto the region's centre.
+  const Vec3 toCentre = region.position - leftEye.translation();
+  const double angularWidth = (region.x1 - region.x0) / overview.focal();
+  RetinaSpec coarse;
+  coarse.width = settings.fovealColumns;
+  coarse.fieldOfView = std::clamp(kWidthMargin * angularWidth, 0.01, 1.5);
+  if (overview.height > 1) {
+    // A 2D retina already saw the outline: frame it with a margin.
+    const double angularHeight = (region.y1 - region.y0) / overview.verticalFocal();
+    coarse.height = settings.fovealRows;
+    coarse.verticalFieldOfView = std::clamp(1.3 * angularHeight, 0.01, 1.5);
+  } else {
+    coarse.height = kCoarseRows;
+    coarse.verticalFieldOfView = 2.0 * std::atan(settings.scanHalfHeight / depth);
+  }
+  Iso3 eye = lookingAt(leftEye.translation(), toCentre);
+  RetinaImage first;
+  renderer.render(scene, eye, coarse, range, noise, &rng, first);
+  std::vector<unsigned char> mask = centreComponent(first, settings);
+  int top = first.height, bottom = -1;
+  for (int y = 0; y < first.height; ++y)
+    for (int x = 0; x < first.width; ++x)
+      if (mask[static_cast<std::size_t>(y * first.width + x)]) {
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+      }
+  if (bottom < 0) {
+    f.patch = std::move(first);
+    f.mask = std::move(mask);
+    f.eye = eye;
+    f.metresPerColumn = depth * coarse.fieldOfView / coarse.width;
+    f.metresPerRow = depth * coarse.verticalFieldOfView / coarse.height;
+    return f;
+  }
+  f.clippedTop = top == 0;
+  f.clippedBottom = bottom == first.height - 1;
+  for (int x = 0; x < first.width && top > 0; ++x)
+    if (mask[static_cast<std::size_t>(top * first.width + x)] &&
+        first.at(x, top - 1) > settings.threshold)
+      f.attachedAbove = true;
+  if (overview.height > 1) {
+    f.patch = std::move(first);
+    f.mask = std::move(mask);
+    f.eye = eye;
+  } else {
+    // Fine scan between one coarse row above the top and one below the bottom.
+    const double rowAngle = coarse.verticalFieldOfView / coarse.height;
+    const double upper = 0.5 * coarse.verticalFieldOfView - (std::max(top - 1, 0)) * rowAngle;
+    const double lower =
+        0.5 * coarse.verticalFieldOfView - (std::min(bottom + 2, first.height)) * rowAngle;
+    const Vec3 mid = eye.linear() * Vec3(1.0, 0.0, std::tan(0.5 * (upper + lower)));
+    eye = lookingAt(leftEye.translation(), mid);
+    RetinaSpec fine = coarse;
+    fine.height = settings.fovealRows;
+    fine.verticalFieldOfView = std::max(upper - lower, 0.005);
+    renderer.render(scene, eye, fine, range, noise, &rng, f.patch);
+    f.mask = centreComponent(f.patch, settings);
+    f.eye = eye;
+    coarse = fine;
+  }
+  f.metresPerColumn = depth * coarse.fieldOfView / coarse.width;
+  f.metresPerRow = depth * coarse.verticalFieldOfView / coarse.height;
+  return f;
+}
+
+}  // namespace somod::runtime::detail

@@ -1,0 +1,260 @@
+// Embree scenes and ray casting of retinas: one prototype scene per part mesh, instanced per
+// part where the state puts it; rays one by one, in packets of eight, or as a stream.
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "shading.h"
+#include "somod/runtime/retina.h"
+
+namespace somod::runtime {
+
+struct RetinaRenderer::Impl {
+  RTCDevice device = nullptr;
+  std::map<const Mesh*, RTCScene> prototypes;
+  ~Impl() {
+    for (auto& [mesh, scene] : prototypes) rtcReleaseScene(scene);
+    if (device != nullptr) rtcReleaseDevice(device);
+  }
+};
+
+class RetinaRenderer::Scene {
+ public:
+  RTCScene handle = nullptr;
+  struct Entry {
+    int instance;
+    int part;
+    const Mesh* mesh;
+    Iso3 pose;
+    Eigen::Matrix3d normalMatrix;
+  };
+  std::vector<Entry> entries;  // by instance geometry id
+  ~Scene() {
+    if (handle != nullptr) rtcReleaseScene(handle);
+  }
+};
+
+void RetinaRenderer::SceneDeleter::operator()(Scene* scene) const {
+  delete scene;
+}
+
+double RetinaSpec::focal() const {
+  return 0.5 * width / std::tan(0.5 * fieldOfView);
+}
+
+double RetinaSpec::verticalFocal() const {
+  return verticalFieldOfView > 0 ? 0.5 * height / std::tan(0.5 * verticalFieldOfView) : focal();
+}
+
+void RetinaImage::resize(int w, int h) {
+  width = w;
+  height = h;
+  const auto n = static_cast<std::size_t>(w * h);
+  intensity.assign(n, 0.0f);
+  depth.assign(n, std::numeric_limits<float>::infinity());
+  instance.assign(n, -1);
+  part.assign(n, -1);
+}
+
+Vec3 pixelDirection(const RetinaSpec& spec, double x, double y) {
+  const double f = spec.focal(), fv = spec.verticalFocal();
+  return Vec3(1.0, (0.5 * spec.width - x) / f, (0.5 * spec.height - y) / fv).normalized();
+}
+
+RetinaRenderer::RetinaRenderer(const Model& model)
+    : model_(model), impl_(std::make_unique<Impl>()) {
+  impl_->device = rtcNewDevice("threads=1,set_affinity=0");
+  if (impl_->device == nullptr) throw std::runtime_error("cannot create an Embree device");
+  for (const ObjectModel& om : model.objects)
+    for (const PartModel& part : om.parts) {
+      if (!part.mesh || part.mesh->triangles.empty() || impl_->prototypes.count(part.mesh.get()))
+        continue;
+      const Mesh& m = *part.mesh;
+      RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+          g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertices.size()));
+      for (std::size_t i = 0; i < m.vertices.size(); ++i)
+        for (int k = 0; k < 3; ++k) v[3 * i + static_cast<std::size_t>(k)] = m.vertices[i][k];
+      auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+          g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangles.size()));
+      for (std::size_t i = 0; i < m.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+          t[3 * i + static_cast<std::size_t>(k)] = m.triangles[i][static_cast<std::size_t>(k)];
+      rtcCommitGeometry(g);
+      RTCScene s = rtcNewScene(impl_->device);
+      rtcAttachGeometry(s, g);
+      rtcReleaseGeometry(g);
+      rtcCommitScene(s);
+      impl_->prototypes.emplace(part.mesh.get(), s);
+    }
+}
+
+RetinaRenderer::~RetinaRenderer() = default;
+
+RetinaRenderer::ScenePtr RetinaRenderer::scene(const State& state,
+                                               const std::vector<int>& instances) const {
+  ScenePtr out(new Scene);
+  out->handle = rtcNewScene(impl_->device);
+  for (int i : instances) {
+    const ObjectModel& om = model_.objects[static_cast<std::size_t>(
+        model_.instances[static_cast<std::size_t>(i)].object)];
+    for (std::size_t p = 0; p < om.parts.size(); ++p) {
+      const auto proto = impl_->prototypes.find(om.parts[p].mesh.get());
+      if (proto == impl_->prototypes.end()) continue;
+      const Iso3& pose = state.instances[static_cast<std::size_t>(i)].partWorld[p];
+      RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE);
+      rtcSetGeometryInstancedScene(g, proto->second);
+      const Eigen::Matrix4f m = pose.matrix().cast<float>();
+      rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, m.data());
+      rtcCommitGeometry(g);
+      rtcAttachGeometryByID(out->handle, g, static_cast<unsigned>(out->entries.size()));
+      rtcReleaseGeometry(g);
+      out->entries.push_back({i, static_cast<int>(p), om.parts[p].mesh.get(), pose,
+                              pose.linear().inverse().transpose()});
+    }
+  }
+  rtcCommitScene(out->handle);
+  return out;
+}
+
+namespace {
+
+struct Hit {
+  bool hit = false;
+  float t = 0;
+  unsigned inst = 0, prim = 0;
+  float u = 0, v = 0;
+};
+
+void shadePixel(const Model& model, const RetinaRenderer::Scene& scene, const Vec3& origin,
+                const Vec3& dir, const Hit& h, double noise, Rng* rng, RetinaImage& out,
+                std::size_t index) {
+  double value = 0.0;
+  if (h.hit && h.inst < scene.entries.size()) {
+    const RetinaRenderer::Scene::Entry& e = scene.entries[h.inst];
+    const auto& tri = e.mesh->triangles[h.prim];
+    const Eigen::Vector3f nl = (1.0f - h.u - h.v) * e.mesh->normals[tri[0]] +
+                               h.u * e.mesh->normals[tri[1]] + h.v * e.mesh->normals[tri[2]];
+    const Vec3 normal = (e.normalMatrix * nl.cast<double>()).normalized();
+    const Vec3 point = origin + static_cast<double>(h.t) * dir;
+    const ObjectModel& om = model.objects[static_cast<std::size_t>(
+        model.instances[static_cast<std::size_t>(e.instance)].object)];
+    value = detail::phong(model, om.parts[static_cast<std::size_t>(e.part)].material, point, normal,
+                          -dir);
+    out.depth[index] = h.t;
+    out.instance[index] = e.instance;
+    out.part[index] = e.part;
+  }
+  if (rng != nullptr && noise > 0) value += noise * rng->normal();
+  out.intensity[index] = static_cast<float>(std::clamp(value, 0.0, 1.0));
+}
+
+}  // namespace
+
+void RetinaRenderer::render(const Scene& scene, const Iso3& eye, const RetinaSpec& spec,
+                            double range, double noise, Rng* rng, RetinaImage& out,
+                            RayMode mode) const {
+  renderWindow(scene, eye, spec, 0, spec.width, 0, spec.height, range, noise, rng, out, mode);
+}
+
+void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const RetinaSpec& spec,
+                                  int x0, int x1, int y0, int y1, double range, double noise,
+                                  Rng* rng, RetinaImage& out, RayMode mode) const {
+  if (out.width != spec.width || out.height != spec.height) out.resize(spec.width, spec.height);
+  const Vec3 origin = eye.translation();
+  const Eigen::Matrix3d R = eye.linear();
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  const int count = (x1 - x0) * (y1 - y0);
+  std::vector<Vec3> dirs(static_cast<std::size_t>(count));
+  std::vector<std::size_t> index(static_cast<std::size_t>(count));
+  for (int y = y0, k = 0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x, ++k) {
+      dirs[static_cast<std::size_t>(k)] = R * pixelDirection(spec, x + 0.5, y + 0.5);
+      index[static_cast<std::size_t>(k)] = static_cast<std::size_t>(y * spec.width + x);
+    }
+  std::vector<Hit> hits(static_cast<std::size_t>(count));
+  auto setRay = [&](RTCRay& ray, const Vec3& d) {
+    ray.org_x = static_cast<float>(origin.x());
+    ray.org_y = static_cast<float>(origin.y());
+    ray.org_z = static_cast<float>(origin.z());
+    ray.dir_x = static_cast<float>(d.x());
+    ray.dir_y = static_cast<float>(d.y());
+    ray.dir_z = static_cast<float>(d.z());
+    ray.tnear = 0.0f;
+    ray.tfar = static_cast<float>(range);
+    ray.mask = 0xFFFFFFFFu;
+    ray.flags = 0;
+    ray.time = 0.0f;
+  };
+  if (mode == RayMode::Packet8) {
+    for (int base = 0; base < count; base += 8) {
+      RTCRayHit8 packet;
+      alignas(32) int valid[8];
+      for (int l = 0; l < 8; ++l) {
+        const int k = base + l;
+        valid[l] = k < count ? -1 : 0;
+        const Vec3 d = k < count ? dirs[static_cast<std::size_t>(k)] : Vec3::UnitX();
+        packet.ray.org_x[l] = static_cast<float>(origin.x());
+        packet.ray.org_y[l] = static_cast<float>(origin.y());
+        packet.ray.org_z[l] = static_cast<float>(origin.z());
+        packet.ray.dir_x[l] = static_cast<float>(d.x());
+        packet.ray.dir_y[l] = static_cast<float>(d.y());
+        packet.ray.dir_z[l] = static_cast<float>(d.z());
+        packet.ray.tnear[l] = 0.0f;
+        packet.ray.tfar[l] = static_cast<float>(range);
+        packet.ray.mask[l] = 0xFFFFFFFFu;
+        packet.ray.flags[l] = 0;
+        packet.ray.time[l] = 0.0f;
+        packet.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect8(valid, scene.handle, &context, &packet);
+      for (int l = 0; l < 8 && base + l < count; ++l) {
+        Hit& h = hits[static_cast<std::size_t>(base + l)];
+        h.hit = packet.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
+        h.t = packet.ray.tfar[l];
+        h.inst = packet.hit.instID[0][l];
+        h.prim = packet.hit.primID[l];
+        h.u = packet.hit.u[l];
+        h.v = packet.hit.v[l];
+      }
+    }
+  } else {
+    std::vector<RTCRayHit> rays(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      RTCRayHit& rh = rays[static_cast<std::size_t>(k)];
+      setRay(rh.ray, dirs[static_cast<std::size_t>(k)]);
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    }
+    if (mode == RayMode::Stream) {
+      rtcIntersect1M(scene.handle, &context, rays.data(), static_cast<unsigned>(count),
+                     sizeof(RTCRayHit));
+    } else {
+      for (RTCRayHit& rh : rays) rtcIntersect1(scene.handle, &context, &rh);
+    }
+    for (int k = 0; k < count; ++k) {
+      const RTCRayHit& rh = rays[static_cast<std::size_t>(k)];
+      Hit& h = hits[static_cast<std::size_t>(k)];
+      h.hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      h.t = rh.ray.tfar;
+      h.inst = rh.hit.instID[0];
+      h.prim = rh.hit.primID;
+      h.u = rh.hit.u;
+      h.v = rh.hit.v;
+    }
+  }
+  for (int k = 0; k < count; ++k) {
+    const std::size_t at = index[static_cast<std::size_t>(k)];
+    out.depth[at] = std::numeric_limits<float>::infinity();
+    out.instance[at] = -1;
+    out.part[at] = -1;
+    shadePixel(model_, scene, origin, dirs[static_cast<std::size_t>(k)],
+               hits[static_cast<std::size_t>(k)], noise, rng, out, at);
+  }
+}
+
+}  // namespace somod::runtime
