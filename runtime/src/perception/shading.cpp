@@ -4,11 +4,11 @@
 
 namespace somod::runtime::detail {
 
-double phong(const Model& model, const formats::Material& m, const Vec3& point,
-             const Vec3& normalIn, const Vec3& toViewer) {
+double phong(const std::vector<formats::Light>& lights, double ambient, const formats::Material& m,
+             const Vec3& point, const Vec3& normalIn, const Vec3& toViewer) {
   // Surfaces are two-sided: a normal facing away from the viewer is turned round.
   const Vec3 n = normalIn.dot(toViewer) < 0 ? Vec3(-normalIn) : normalIn;
-  Vec3 rgb = m.ambient * model.ambient * m.color;
+  Vec3 rgb = m.ambient * ambient * m.color;
   auto light = [&](const Vec3& position, const Vec3& colour, double intensity) {
     const Vec3 l = (position - point).normalized();
     const double diffuse = n.dot(l);
@@ -18,10 +18,10 @@ double phong(const Model& model, const formats::Material& m, const Vec3& point,
     rgb += intensity *
            (m.diffuse * diffuse * colour.cwiseProduct(m.color) + m.specular * specular * colour);
   };
-  if (model.lights.empty()) {
+  if (lights.empty()) {
     light(point + Vec3(0, 0, 3), Vec3::Ones(), 1.0);
   } else {
-    for (const formats::Light& l : model.lights) light(l.position, l.color, l.intensity);
+    for (const formats::Light& l : lights) light(l.position, l.color, l.intensity);
   }
   return 0.2126 * rgb.x() + 0.7152 * rgb.y() + 0.0722 * rgb.z();
 }

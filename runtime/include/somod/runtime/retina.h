@@ -61,8 +61,15 @@ class SOMOD_RUNTIME_EXPORT RetinaRenderer {
     void operator()(Scene* scene) const;
   };
   using ScenePtr = std::unique_ptr<Scene, SceneDeleter>;
+  /// What a scene may change from the world: lighting, and a stretch of each instance in
+  /// its own frame (training renders primitives of many proportions).
+  struct SceneOptions {
+    std::vector<formats::Light> lights;   ///< replaces the world's lights when not empty
+    double ambient = -1.0;                ///< replaces the world's ambient level when >= 0
+    std::vector<Vec3> scales;             ///< per instance listed, x, y, z factors
+  };
   /// A scene of the given instances (the agent's near objects, say).
-  ScenePtr scene(const State& state, const std::vector<int>& instances) const;
+  ScenePtr scene(const State& state, const std::vector<int>& instances, const SceneOptions* options = nullptr) const;
 
   /// Renders a retina seen from `eye` (its x axis the line of sight) up to `range` metres,
   /// adding Gaussian noise of standard deviation `noise` from rng (no noise when null).
