@@ -1,0 +1,20 @@
+# Modeler tests (QtTest). Each runs under the one Xvfb server of scripts/test; those that
+# open no window also run on the offscreen platform.
+find_package(Qt5 REQUIRED COMPONENTS Test)
+
+set(CMAKE_AUTOMOC ON)
+
+function(somod_modeler_test name)
+  add_executable(${name} ${name}.cpp modeler_test_util.h)
+  target_link_libraries(${name} PRIVATE somod::modeler Qt5::Test)
+  target_compile_definitions(${name} PRIVATE
+    SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}"
+    SOMOD_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
+    SOMOD_MODELER_EXE="$<TARGET_FILE:somod-modeler>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  somod_warnings(${name})
+  add_test(NAME modeler.${name} COMMAND ${name})
+  set_tests_properties(modeler.${name} PROPERTIES LABELS modeler)
+endfunction()
+
+somod_modeler_test(document_test)
