@@ -18,3 +18,4 @@ function(somod_modeler_test name)
 endfunction()
 
 somod_modeler_test(document_test)
+somod_modeler_test(references_test)
