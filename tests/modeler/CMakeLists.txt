@@ -19,3 +19,4 @@ endfunction()
 
 somod_modeler_test(document_test)
 somod_modeler_test(references_test)
+somod_modeler_test(viewport_test)

@@ -53,11 +53,13 @@ class ReferencesTest : public QObject {
     QVERIFY(renameItem(doc.get(), ItemRef{ItemKind::Position, front}, "at_handle"));
     const formats::Behaviour* open = doc->object().findBehaviour("open");
     QVERIFY(open != nullptr);
-    QCOMPARE(QString::fromStdString(open->instructions.front().target), QStringLiteral("at_handle"));
+    QCOMPARE(QString::fromStdString(open->instructions.front().target),
+             QStringLiteral("at_handle"));
     QVERIFY(danglingAfterSave(*doc).isEmpty());
     doc->undoStack()->undo();
-    QCOMPARE(QString::fromStdString(doc->object().findBehaviour("open")->instructions.front().target),
-             QStringLiteral("front"));
+    QCOMPARE(
+        QString::fromStdString(doc->object().findBehaviour("open")->instructions.front().target),
+        QStringLiteral("front"));
   }
 
   void renamePartFollowsEveryKindOfReference() {

@@ -1,0 +1,66 @@
+// OpenGL 3.3 core drawing for the viewport: Phong-shaded meshes and coloured lines. Owns
+// the GPU buffers of uploaded meshes; must be used with the viewport's context current.
+#pragma once
+
+#include <QMatrix4x4>
+#include <QOpenGLBuffer>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVertexArrayObject>
+
+#include <memory>
+#include <unordered_map>
+
+#include "somod/formats/common.h"
+#include "somod/runtime/geometry.h"
+#include "views/glyphs.h"
+
+namespace somod::modeler {
+
+/// Shaders and buffers of one GL context.
+class GlRenderer : protected QOpenGLExtraFunctions {
+ public:
+  GlRenderer();
+  ~GlRenderer();
+  GlRenderer(const GlRenderer&) = delete;
+  GlRenderer& operator=(const GlRenderer&) = delete;
+
+  /// Compiles the shaders; false (and log set) when the context cannot run them.
+  bool initialize(QString* log);
+  /// Frees every buffer (call with the context current).
+  void release();
+
+  /// Uploads a mesh; the id stays valid until forget(id).
+  int upload(const runtime::Mesh& mesh);
+  /// Frees an uploaded mesh.
+  void forget(int id);
+
+  /// Sets camera matrices and the eye (metres) for the frame.
+  void setCamera(const QMatrix4x4& view, const QMatrix4x4& projection, const QVector3D& eye);
+  /// Draws an uploaded mesh with a Phong material; tint is added to the colour (selection).
+  void drawMesh(int id, const QMatrix4x4& model, const formats::Material& material,
+                const QVector3D& tint = {});
+  /// Uploads and draws a mesh that lives for this call only (small glyphs).
+  void drawTransient(const runtime::Mesh& mesh, const QMatrix4x4& model,
+                     const formats::Material& material, const QVector3D& tint = {});
+  /// Draws line segments; with onTop they ignore depth (gizmos).
+  void drawLines(const Lines& lines, bool onTop = false);
+
+ private:
+  struct GpuMesh;
+  void bindMaterial(const QMatrix4x4& model, const formats::Material& material,
+                    const QVector3D& tint);
+  void drawGpu(GpuMesh& mesh);
+  std::unique_ptr<GpuMesh> create(const runtime::Mesh& mesh);
+
+  QOpenGLShaderProgram phong_;
+  QOpenGLShaderProgram lines_;
+  QOpenGLVertexArrayObject lineVao_;
+  QOpenGLBuffer lineBuffer_{QOpenGLBuffer::VertexBuffer};
+  std::unordered_map<int, std::unique_ptr<GpuMesh>> meshes_;
+  int nextId_ = 1;
+  QMatrix4x4 view_, projection_;
+  QVector3D eye_;
+};
+
+}  // namespace somod::modeler

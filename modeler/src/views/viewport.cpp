@@ -1,0 +1,202 @@
+#include "views/viewport.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace somod::modeler {
+
+namespace {
+
+constexpr int kClickSlop = 4;  ///< pixels a press may move and still be a click
+
+}  // namespace
+
+Viewport::Viewport(ViewScene* scene, QWidget* parent) : QOpenGLWidget(parent), scene_(scene) {
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setSamples(4);
+  setFormat(format);
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
+  setMinimumSize(320, 240);
+  cursorTimer_.setSingleShot(true);
+  cursorTimer_.setInterval(40);
+  connect(&cursorTimer_, &QTimer::timeout, this, &Viewport::updateCursor);
+  connect(scene, &ViewScene::changed, this, [this] { update(); });
+  connect(scene->document(), &ObjectDocument::currentItemChanged, this, [this] { update(); });
+}
+
+Viewport::~Viewport() {
+  cleanupGl();
+}
+
+void Viewport::cleanupGl() {
+  if (!renderer_ || context() == nullptr) return;
+  makeCurrent();
+  gpu_.clear();
+  renderer_->release();
+  renderer_.reset();
+  doneCurrent();
+}
+
+void Viewport::initializeGL() {
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::cleanupGl,
+          Qt::UniqueConnection);
+  const QSurfaceFormat f = context()->format();
+  if (f.majorVersion() * 10 + f.minorVersion() < 33) {
+    glProblem_ = tr("OpenGL 3.3 is needed; this display offers %1.%2")
+                     .arg(f.majorVersion())
+                     .arg(f.minorVersion());
+    return;
+  }
+  renderer_ = std::make_unique<GlRenderer>();
+  QString log;
+  if (!renderer_->initialize(&log)) {
+    glProblem_ = tr("the viewport shaders did not compile: %1").arg(log);
+    renderer_.reset();
+    return;
+  }
+  auto* gl = context()->functions();
+  glInfo_ = QStringLiteral("%1, OpenGL %2")
+                .arg(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER)),
+                     reinterpret_cast<const char*>(gl->glGetString(GL_VERSION)));
+}
+
+void Viewport::resizeGL(int w, int h) {
+  camera_.setViewport(QSize(w, h));
+}
+
+void Viewport::frameSelection() {
+  camera_.frame(scene_->bounds(scene_->document()->currentItem()));
+  update();
+}
+
+void Viewport::frameAll() {
+  camera_.frame(scene_->bounds());
+  framed_ = true;
+  update();
+}
+
+ItemRef Viewport::pickAt(QPoint pixel) {
+  camera_.setViewport(size());
+  if (!framed_) frameAll();
+  const std::optional<ViewScene::Hit> hit = scene_->pick(camera_.rayAt(pixel));
+  const ItemRef ref = hit ? hit->item : ItemRef{};
+  scene_->document()->setCurrentItem(ref);
+  return ref;
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+  pressPos_ = lastPos_ = event->pos();
+  button_ = event->button();
+  moved_ = false;
+  if (button_ == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
+    const ItemRef current = scene_->document()->currentItem();
+    if (std::optional<GizmoSpec> spec = scene_->gizmoFor(current)) {
+      dragHandle_ = hitGizmo(*spec, camera_, event->pos());
+      if (dragHandle_ != GizmoHandle::None) {
+        dragSpec_ = *spec;
+        dragStartValue_ = handleValue(*spec, dragHandle_, camera_, event->pos());
+        const char* what = isRotation(dragHandle_)             ? "rotation"
+                           : current.kind == ItemKind::Gesture ? "grasp site"
+                                                               : "translation";
+        drag_.emplace(scene_->document(), current, tr(what));
+      }
+    }
+  }
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+  const QPoint delta = event->pos() - lastPos_;
+  lastPos_ = event->pos();
+  if ((event->pos() - pressPos_).manhattanLength() > kClickSlop) moved_ = true;
+  const ItemRef current = scene_->document()->currentItem();
+  if (drag_) {
+    // Values are taken against the gizmo as it was at the press, so the drag is absolute.
+    double d = handleValue(dragSpec_, dragHandle_, camera_, event->pos()) - dragStartValue_;
+    if (isRotation(dragHandle_)) d = std::remainder(d, 2 * M_PI);
+    if (event->modifiers() & Qt::ControlModifier)  // snap: 1 cm or 15 degrees
+      d = isRotation(dragHandle_) ? std::round(d / (M_PI / 12)) * (M_PI / 12)
+                                  : std::round(d * 100) / 100;
+    drag_->update(scene_->dragged(current, drag_->start(), dragHandle_, d));
+    return;
+  }
+  if (button_ == Qt::NoButton) {
+    if (std::optional<GizmoSpec> spec = scene_->gizmoFor(current)) {
+      const GizmoHandle h = hitGizmo(*spec, camera_, event->pos());
+      if (h != hover_) {
+        hover_ = h;
+        update();
+      }
+    }
+    cursorPos_ = event->pos();
+    if (!cursorTimer_.isActive()) cursorTimer_.start();
+    return;
+  }
+  const bool panning = button_ == Qt::MiddleButton ||
+                       (button_ == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
+  if (panning)
+    camera_.pan(delta.x(), delta.y());
+  else if (button_ == Qt::LeftButton)
+    camera_.orbit(-delta.x() * 0.008, delta.y() * 0.008);
+  else if (button_ == Qt::RightButton)
+    camera_.zoom(std::exp(delta.y() * 0.01));
+  update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+  // The edits were applied while dragging; the drag is already one undo step.
+  const bool wasDrag = drag_.has_value();
+  drag_.reset();
+  dragHandle_ = GizmoHandle::None;
+  if (!wasDrag && !moved_ && event->button() == Qt::LeftButton) pickAt(event->pos());
+  button_ = Qt::NoButton;
+  update();
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+  camera_.zoom(std::pow(0.999, event->angleDelta().y()));
+  update();
+}
+
+void Viewport::keyPressEvent(QKeyEvent* event) {
+  switch (event->key()) {
+    case Qt::Key_F:
+      frameSelection();
+      break;
+    case Qt::Key_Home:
+      frameAll();
+      break;
+    case Qt::Key_Escape:
+      if (!drag_) scene_->document()->setCurrentItem({});
+      break;
+    default:
+      QOpenGLWidget::keyPressEvent(event);
+  }
+}
+
+void Viewport::leaveEvent(QEvent* event) {
+  emit cursorLeft();
+  QOpenGLWidget::leaveEvent(event);
+}
+
+void Viewport::updateCursor() {
+  const Ray ray = camera_.rayAt(cursorPos_);
+  if (std::optional<ViewScene::Hit> hit = scene_->pick(ray)) {
+    emit cursorMoved(hit->point, true);
+  } else if (std::abs(ray.direction.z()) > 1e-9) {
+    const double t = -ray.origin.z() / ray.direction.z();
+    if (t > 0)
+      emit cursorMoved(ray.origin + t * ray.direction, false);
+    else
+      emit cursorLeft();
+  }
+}
+
+}  // namespace somod::modeler
