@@ -1,5 +1,7 @@
 #include "document/item_kind.h"
 
+#include <QStringList>
+
 #include <cmath>
 
 #include "document/item_lists.h"
@@ -97,6 +99,22 @@ std::string uniqueName(const formats::SmartObject& object, ItemKind kind, const 
     std::string candidate = base + "_" + std::to_string(n);
     if (indexOfName(object, kind, candidate) < 0) return candidate;
   }
+}
+
+ItemRef itemOfPointer(const std::string& pointer, int* instruction) {
+  if (instruction != nullptr) *instruction = -1;
+  const QStringList parts =
+      QString::fromStdString(pointer).split(QLatin1Char('/'), Qt::SkipEmptyParts);
+  if (parts.isEmpty()) return {};
+  const std::optional<ItemKind> kind = kindOfMember(parts[0].toStdString());
+  if (!kind) return {};
+  if (*kind == ItemKind::Description) return ItemRef{ItemKind::Description, 0};
+  bool ok = false;
+  const int index = parts.size() > 1 ? parts[1].toInt(&ok) : -1;
+  if (!ok) return ItemRef{*kind, -1};
+  if (instruction != nullptr && parts.size() > 3 && parts[2] == QLatin1String("instructions"))
+    *instruction = parts[3].toInt();
+  return ItemRef{*kind, index};
 }
 
 AnyItem defaultItem(ItemKind kind, const std::string& name) {

@@ -75,6 +75,10 @@ const std::string& nameOf(const AnyItem& item);
 int indexOfName(const formats::SmartObject& object, ItemKind kind, std::string_view name);
 /// A name not yet used by an item of that kind: base, base_2, base_3, ...
 std::string uniqueName(const formats::SmartObject& object, ItemKind kind, const std::string& base);
+/// The item a JSON pointer points into ("/parts/2/geometry" is part 2); instruction (if
+/// given) receives the index after "/instructions/" of a behaviour pointer, else -1.
+ItemRef itemOfPointer(const std::string& pointer, int* instruction = nullptr);
+
 /// A new item of the kind with sensible defaults and the given name.
 AnyItem defaultItem(ItemKind kind, const std::string& name);
 
