@@ -5,6 +5,7 @@
 
 #include <QDateTime>
 #include <QObject>
+#include <QPointer>
 #include <QTimer>
 
 #include <memory>
@@ -58,7 +59,7 @@ class Autosave : public QObject {
  private:
   QString directory_;
   QString path_;
-  ObjectDocument* document_ = nullptr;
+  QPointer<ObjectDocument> document_;
   QTimer timer_;
   int interval_ = 0;
   int generation_ = 0;          ///< bumped by every change of the document

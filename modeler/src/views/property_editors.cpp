@@ -34,8 +34,9 @@ Vec3Edit::Vec3Edit(const QString& suffix, double scale, QWidget* parent) : QWidg
   const char* names[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     auto* box = new ScaledSpinBox(suffix, scale, this);
-    box->setPrefix(QStringLiteral("%1 ").arg(QLatin1String(names[i])));
-    box->setMinimumWidth(60);
+    box->setToolTip(QLatin1String(names[i]));
+    box->setMinimumWidth(72);
+    box->setButtonSymbols(QAbstractSpinBox::NoButtons);
     connect(box, &ScaledSpinBox::edited, this, [this] { emit edited(value()); });
     layout->addWidget(box);
     boxes_[std::size_t(i)] = box;

@@ -1,0 +1,168 @@
+#include "app_options.h"
+
+#include <QCommandLineParser>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QImageWriter>
+#include <QRegularExpression>
+
+#include <cstdio>
+
+#include "commands/change_value.h"
+#include "somod/formats/io.h"
+#include "views/behaviour_editor.h"
+#include "views/main_window.h"
+#include "views/motion_panel.h"
+#include "views/viewport.h"
+
+namespace somod::modeler {
+
+namespace {
+
+void fail(const QString& message) {
+  std::fprintf(stderr, "somod-modeler: %s\n", qPrintable(message));
+}
+
+/// Lets the window lay out and the viewport draw at least once (at most a few seconds).
+void settle(MainWindow& window) {
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < 5000 &&
+         (!window.isVisible() || window.viewport()->framesDrawn() < 2 || clock.elapsed() < 300)) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    window.viewport()->update();
+  }
+}
+
+}  // namespace
+
+int runModeler(QApplication& app) {
+  QCoreApplication::setOrganizationName("somod");
+  QCoreApplication::setApplicationName("somod-modeler");
+  QCoreApplication::setApplicationVersion(SOMOD_VERSION);
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("somod-modeler: author smart objects."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("file", "A .smobj file to open.", "[FILE]");
+  const QCommandLineOption screenshot("screenshot", "Render the window once into PNG and exit.",
+                                      "PNG");
+  const QCommandLineOption size("size", "Window size for --screenshot (default 1400x900).", "WxH",
+                                "1400x900");
+  const QCommandLineOption panel("panel",
+                                 "With --screenshot: capture only this panel (tree, properties, "
+                                 "behaviours, diagnostics, history, gestures, motion, viewport).",
+                                 "NAME");
+  const QCommandLineOption select("select", "Select the item at a JSON pointer, e.g. /parts/1.",
+                                  "POINTER");
+  const QCommandLineOption motion("motion", "Show an action or command part way: NAME[@FRACTION].",
+                                  "NAME");
+  const QCommandLineOption recoveryDir("recovery-dir", "Directory of autosaved recovery files.",
+                                       "DIR");
+  const QCommandLineOption autosave("autosave-interval", "Seconds between autosaves (0: never).",
+                                    "SECONDS");
+  const QCommandLineOption recover("recover", "Recover what a crash left without asking.");
+  const QCommandLineOption testName("test-set-name",
+                                    "Test hook: rename the object (an undoable edit).", "NAME");
+  const QCommandLineOption dump(
+      "dump-object", "Test hook: write the open object's text to PATH and exit.", "PATH");
+  parser.addOptions(
+      {screenshot, size, panel, select, motion, recoveryDir, autosave, recover, testName, dump});
+  parser.process(app);
+
+  const bool batch = parser.isSet(screenshot) || parser.isSet(dump);
+  WindowOptions options;
+  options.recoveryDirectory = parser.value(recoveryDir);
+  options.autosaveSeconds = parser.isSet(autosave) ? parser.value(autosave).toInt() : -1;
+  options.interactive = !batch;
+  options.acceptRecovery = parser.isSet(recover);
+  MainWindow window(options);
+
+  bool recovered = false;
+  if (parser.positionalArguments().isEmpty() || parser.isSet(recover))
+    recovered = window.offerRecovery();
+  if (!recovered && !parser.positionalArguments().isEmpty()) {
+    const QString path = parser.positionalArguments().front();
+    formats::Diagnostics diagnostics;
+    if (!window.openFile(path, &diagnostics)) {
+      for (const formats::Diagnostic& d : diagnostics.items())
+        std::fprintf(stderr, "%s\n", formats::formatDiagnostic(d).c_str());
+      fail(QStringLiteral("cannot open %1").arg(path));
+      if (batch) return 1;
+    }
+  }
+  if (parser.isSet(testName)) {
+    formats::Description d = window.document()->object().description;
+    d.name = parser.value(testName).toStdString();
+    changeDescription(window.document(), d, "name");
+  }
+  if (parser.isSet(select)) {
+    const ItemRef ref = itemOfPointer(parser.value(select).toStdString());
+    if (!ref.valid()) {
+      fail(
+          QStringLiteral("--select: '%1' is not the pointer of an item").arg(parser.value(select)));
+      return 2;
+    }
+    window.document()->setCurrentItem(ref);
+  }
+  if (parser.isSet(dump)) {
+    const std::string text = formats::writeObject(window.document()->object());
+    const formats::Diagnostics d = formats::writeFileAtomic(parser.value(dump).toStdString(), text);
+    if (d.hasErrors()) {
+      fail(QString::fromStdString(formats::formatDiagnostic(d.items().front())));
+      return 2;
+    }
+    std::printf("%s\n", qPrintable(window.document()->filePath()));
+    return 0;
+  }
+  if (!parser.isSet(screenshot)) {
+    window.show();
+    return app.exec();
+  }
+
+  const QRegularExpressionMatch m = QRegularExpression("^(\\d+)x(\\d+)$").match(parser.value(size));
+  if (!m.hasMatch()) {
+    fail(QStringLiteral("--size wants WIDTHxHEIGHT, not '%1'").arg(parser.value(size)));
+    return 2;
+  }
+  window.resize(m.captured(1).toInt(), m.captured(2).toInt());
+  window.show();
+  if (parser.isSet(motion)) {
+    const QStringList spec = parser.value(motion).split('@');
+    const std::string name = spec.front().toStdString();
+    const formats::SmartObject& o = window.document()->object();
+    ItemRef ref{ItemKind::Action, indexOfName(o, ItemKind::Action, name)};
+    if (!ref.valid()) ref = ItemRef{ItemKind::Command, indexOfName(o, ItemKind::Command, name)};
+    if (!window.motionPanel()->choose(ref)) {
+      fail(QStringLiteral("--motion: no action or command '%1'").arg(spec.front()));
+      return 2;
+    }
+    window.motionPanel()->setFraction(spec.size() > 1 ? spec[1].toDouble() : 1.0);
+  }
+  settle(window);
+  QImage image;
+  const QString which = parser.value(panel);
+  if (which.isEmpty()) {
+    image = window.grab().toImage();
+  } else if (which == "viewport") {
+    image = window.viewport()->grabFramebuffer();
+  } else if (QDockWidget* dock = window.dock(which)) {
+    dock->raise();
+    settle(window);
+    image = dock->grab().toImage();
+  } else {
+    fail(QStringLiteral("--panel: no panel '%1'").arg(which));
+    return 2;
+  }
+  if (!window.viewport()->glProblem().isEmpty()) fail(window.viewport()->glProblem());
+  QImageWriter writer(parser.value(screenshot), "png");
+  if (!writer.write(image)) {
+    fail(QStringLiteral("cannot write %1: %2").arg(parser.value(screenshot), writer.errorString()));
+    return 2;
+  }
+  std::printf("%s: %dx%d\n", qPrintable(parser.value(screenshot)), image.width(), image.height());
+  return 0;
+}
+
+}  // namespace somod::modeler
