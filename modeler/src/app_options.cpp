@@ -5,8 +5,11 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QImageWriter>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QRegularExpression>
 
+#include <cmath>
 #include <cstdio>
 
 #include "commands/change_value.h"
@@ -33,6 +36,45 @@ void settle(MainWindow& window) {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
     window.viewport()->update();
   }
+}
+
+/// Opens path, then orbits the camera once around in frames frames; prints the times.
+int measureOrbit(MainWindow& window, const QString& path, int frames) {
+  if (path.isEmpty() || frames <= 0) {
+    fail(QStringLiteral("--measure wants a FILE and a number of frames"));
+    return 2;
+  }
+  QElapsedTimer clock;
+  clock.start();
+  if (!window.openFile(path)) return 1;
+  const double opened = clock.elapsed() / 1000.0;  // read + validate + import every mesh
+  window.resize(1400, 900);
+  window.show();
+  Viewport* viewport = window.viewport();
+  while (viewport->framesDrawn() < 1 && clock.elapsed() < 60000) QCoreApplication::processEvents();
+  viewport->makeCurrent();
+  viewport->context()->functions()->glFinish();
+  const double firstFrame = clock.elapsed() / 1000.0;  // + GPU upload and the first frame
+  QElapsedTimer orbit;
+  orbit.start();
+  for (int i = 0; i < frames; ++i) {
+    viewport->camera().orbit(2.0 * M_PI / frames, 0.0);
+    viewport->repaint();
+    viewport->makeCurrent();
+    viewport->context()->functions()->glFinish();
+    QCoreApplication::processEvents();
+  }
+  const double seconds = orbit.elapsed() / 1000.0;
+  long long triangles = 0;
+  for (int i = 0; i < int(window.document()->object().parts.size()); ++i)
+    if (auto mesh = viewport->scene()->partMesh(i)) triangles += (long long)mesh->triangleCount();
+  std::printf(
+      "triangles: %lld\nopen (read, validate, import): %.3f s\nfirst frame (with GPU upload): %.3f "
+      "s\n"
+      "orbit: %d frames in %.3f s = %.1f frames/s (%dx%d, %s)\n",
+      triangles, opened, firstFrame, frames, seconds, frames / seconds, viewport->width(),
+      viewport->height(), qPrintable(viewport->glInfo()));
+  return 0;
 }
 
 }  // namespace
@@ -67,11 +109,15 @@ int runModeler(QApplication& app) {
                                     "Test hook: rename the object (an undoable edit).", "NAME");
   const QCommandLineOption dump(
       "dump-object", "Test hook: write the open object's text to PATH and exit.", "PATH");
-  parser.addOptions(
-      {screenshot, size, panel, select, motion, recoveryDir, autosave, recover, testName, dump});
+  const QCommandLineOption measure("measure",
+                                   "Print the time to open FILE and the orbit frame rate over "
+                                   "FRAMES frames, then exit.",
+                                   "FRAMES");
+  parser.addOptions({screenshot, size, panel, select, motion, recoveryDir, autosave, recover,
+                     testName, dump, measure});
   parser.process(app);
 
-  const bool batch = parser.isSet(screenshot) || parser.isSet(dump);
+  const bool batch = parser.isSet(screenshot) || parser.isSet(dump) || parser.isSet(measure);
   WindowOptions options;
   options.recoveryDirectory = parser.value(recoveryDir);
   options.autosaveSeconds = parser.isSet(autosave) ? parser.value(autosave).toInt() : -1;
@@ -79,6 +125,12 @@ int runModeler(QApplication& app) {
   options.acceptRecovery = parser.isSet(recover);
   MainWindow window(options);
 
+  if (parser.isSet(measure))
+    return measureOrbit(window, parser.positionalArguments().value(0),
+                        parser.value(measure).toInt());
+  if (parser.isSet(measure))
+    return measureOrbit(window, parser.positionalArguments().value(0),
+                        parser.value(measure).toInt());
   bool recovered = false;
   if (parser.positionalArguments().isEmpty() || parser.isSet(recover))
     recovered = window.offerRecovery();

@@ -21,7 +21,7 @@ DiagnosticsPanel::DiagnosticsPanel(ObjectDocument* document,
   connect(&timer_, &QTimer::timeout, this, &DiagnosticsPanel::validateNow);
   connect(document, &ObjectDocument::changed, &timer_, QOverload<>::of(&QTimer::start));
   connect(document, &ObjectDocument::modifiedChanged, this, [this](bool modified) {
-    if (!modified) extra_ = {};  // saved: what the reader said no longer applies
+    if (!modified) read_ = {};  // saved: what the reader said no longer applies
   });
   connect(this, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item, int) {
     const int row = indexOfTopLevelItem(item);
@@ -30,8 +30,13 @@ DiagnosticsPanel::DiagnosticsPanel(ObjectDocument* document,
   validateNow();
 }
 
-void DiagnosticsPanel::setExtra(const formats::Diagnostics& extra) {
-  extra_ = extra;
+void DiagnosticsPanel::setReadDiagnostics(const formats::Diagnostics& read) {
+  read_ = read;
+  validateNow();
+}
+
+void DiagnosticsPanel::setMeshDiagnostics(const formats::Diagnostics& mesh) {
+  mesh_ = mesh;
   validateNow();
 }
 
@@ -39,7 +44,8 @@ void DiagnosticsPanel::validateNow() {
   timer_.stop();
   formats::ValidateOptions options;
   options.postures = postures_;
-  formats::Diagnostics all = extra_;
+  formats::Diagnostics all = read_;
+  all.append(mesh_);
   all.append(formats::validateObject(document_->object(), options));
   shown_ = all.items();
   clear();

@@ -17,9 +17,10 @@ class DiagnosticsPanel : public QTreeWidget {
  public:
   DiagnosticsPanel(ObjectDocument* document, const formats::PostureLibrary* postures,
                    QWidget* parent = nullptr);
-  /// Diagnostics that are not the validator's (from reading the file, importing meshes);
-  /// they stay until the document is saved.
-  void setExtra(const formats::Diagnostics& extra);
+  /// What the reader said when the file was opened; shown until the document is saved.
+  void setReadDiagnostics(const formats::Diagnostics& read);
+  /// What mesh import says about the parts as they are now.
+  void setMeshDiagnostics(const formats::Diagnostics& mesh);
   /// Validates now instead of after the pause.
   void validateNow();
   /// What is on show.
@@ -34,7 +35,8 @@ class DiagnosticsPanel : public QTreeWidget {
  private:
   ObjectDocument* document_;
   const formats::PostureLibrary* postures_;
-  formats::Diagnostics extra_;
+  formats::Diagnostics read_;
+  formats::Diagnostics mesh_;
   std::vector<formats::Diagnostic> shown_;
   QTimer timer_;
 };

@@ -214,6 +214,7 @@ void MainWindow::setDocument(std::unique_ptr<ObjectDocument> document,
   undoGroup_->setActiveStack(doc->undoStack());
 
   scene_ = new ViewScene(doc, &gestures_->postures(), this);
+  scene_->bounds();  // imports every part's mesh now: import problems show at once
   viewport_ = new Viewport(scene_);
   setCentralWidget(viewport_);
   for (QAction* a : menuBar()->findChildren<QAction*>())
@@ -233,9 +234,12 @@ void MainWindow::setDocument(std::unique_ptr<ObjectDocument> document,
   connect(gestures_, &GestureLibrary::changed, properties_, &PropertyPanel::rebuild);
   connect(gestures_, &GestureLibrary::changed, diagnostics_, &DiagnosticsPanel::validateNow);
 
-  formats::Diagnostics extra = read;
-  extra.append(scene_->meshDiagnostics());
-  diagnostics_->setExtra(extra);
+  diagnostics_->setReadDiagnostics(read);
+  diagnostics_->setMeshDiagnostics(scene_->meshDiagnostics());
+  connect(
+      scene_, &ViewScene::meshDiagnosticsChanged, diagnostics_,
+      [this] { diagnostics_->setMeshDiagnostics(scene_->meshDiagnostics()); },
+      Qt::QueuedConnection);
   connect(diagnostics_, &DiagnosticsPanel::diagnosticActivated, this, &MainWindow::showDiagnostic);
   connect(diagnostics_, &DiagnosticsPanel::countsChanged, this, [this](int errors, int warnings) {
     countsLabel_->setText(tr("%n error(s)", nullptr, errors) + ", " +

@@ -71,10 +71,30 @@ std::shared_ptr<const runtime::Mesh> ViewScene::partMesh(int part) {
     return cached.mesh;
   cached.geometry = p.geometry;
   cached.source = o.source.path;
-  formats::Diagnostics d;
-  cached.mesh = runtime::partMesh(o, std::size_t(part), meshCache_, d);
-  meshDiagnostics_.append(d);
+  cached.diagnostics = {};
+  cached.mesh = runtime::partMesh(o, std::size_t(part), meshCache_, cached.diagnostics);
+  cached.bounds = cached.mesh ? cached.mesh->bounds() : runtime::Aabb{};
+  emit meshDiagnosticsChanged();
   return cached.mesh;
+}
+
+runtime::Aabb ViewScene::partBounds(int part) {
+  if (!partMesh(part)) return {};
+  return meshes_[std::size_t(part)].bounds;
+}
+
+std::size_t ViewScene::triangleCount() {
+  std::size_t n = 0;
+  for (int i = 0; i < int(document_->object().parts.size()); ++i)
+    if (std::shared_ptr<const runtime::Mesh> m = partMesh(i)) n += m->triangleCount();
+  return n;
+}
+
+formats::Diagnostics ViewScene::meshDiagnostics() const {
+  formats::Diagnostics all;
+  const std::size_t n = std::min(meshes_.size(), document_->object().parts.size());
+  for (std::size_t i = 0; i < n; ++i) all.append(meshes_[i].diagnostics);
+  return all;
 }
 
 Isometry3d ViewScene::positionPlacement(int position) {
@@ -124,8 +144,7 @@ runtime::Aabb ViewScene::bounds(ItemRef item) {
                         (item.kind == ItemKind::Action && item.index < int(o.actions.size()) &&
                          o.actions[std::size_t(item.index)].part == o.parts[std::size_t(i)].name);
     if (!wanted) continue;
-    if (std::shared_ptr<const runtime::Mesh> m = partMesh(i))
-      box.add(m->bounds().transformed(placements()[std::size_t(i)]));
+    box.add(partBounds(i).transformed(placements()[std::size_t(i)]));
   }
   for (int i = 0; i < int(o.positions.size()); ++i) {
     if (!all && !(item.kind == ItemKind::Position && item.index == i)) continue;
@@ -159,7 +178,7 @@ std::optional<ViewScene::Hit> ViewScene::pick(const Ray& ray) {
     if (!m) continue;
     const Isometry3d& placement = placements()[std::size_t(i)];
     const Ray local = toLocal(ray, placement);
-    if (std::optional<double> t = intersectMesh(local, *m, m->bounds()))
+    if (std::optional<double> t = intersectMesh(local, *m, partBounds(i)))
       consider(ItemRef{ItemKind::Part, i}, *t);
   }
   for (int i = 0; isShown(ItemKind::Position) && i < int(o.positions.size()); ++i) {

@@ -34,8 +34,12 @@ class ViewScene : public QObject {
   const std::vector<Eigen::Isometry3d>& placements();
   /// The geometry of a part (null when it cannot be built; meshDiagnostics says why).
   std::shared_ptr<const runtime::Mesh> partMesh(int part);
-  /// Why some part meshes could not be built.
-  const formats::Diagnostics& meshDiagnostics() const { return meshDiagnostics_; }
+  /// Bounds of a part's mesh in the part frame (empty when it has none); cached.
+  runtime::Aabb partBounds(int part);
+  /// Triangles of every part's mesh together.
+  std::size_t triangleCount();
+  /// Why some part meshes could not be built (for the parts as they are now).
+  formats::Diagnostics meshDiagnostics() const;
   /// Object-frame placement of a position's agent (floor level unless on a part).
   Eigen::Isometry3d positionPlacement(int position);
   /// Object-frame grasp site of a gesture.
@@ -69,12 +73,16 @@ class ViewScene : public QObject {
  signals:
   /// Something shown changed (document or pose).
   void changed();
+  /// A part's mesh was built again and what meshDiagnostics() says may have changed.
+  void meshDiagnosticsChanged();
 
  private:
   struct CachedMesh {
     formats::Geometry geometry;
     std::string source;
     std::shared_ptr<const runtime::Mesh> mesh;
+    formats::Diagnostics diagnostics;
+    runtime::Aabb bounds;  ///< of the mesh, in the part frame
   };
   void invalidate();
 
@@ -86,7 +94,6 @@ class ViewScene : public QObject {
   bool placementsValid_ = false;
   std::vector<CachedMesh> meshes_;
   runtime::MeshCache meshCache_;
-  formats::Diagnostics meshDiagnostics_;
   std::array<bool, 8> hidden_{};
 };
 

@@ -3,6 +3,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QSettings>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -11,16 +12,22 @@ namespace somod::modeler {
 
 namespace {
 
-constexpr int kClickSlop = 4;  ///< pixels a press may move and still be a click
+constexpr int kClickSlop = 4;                ///< pixels a press may move and still be a click
+constexpr std::size_t kHeavyScene = 250000;  ///< triangles past which multisampling is off
 
 }  // namespace
 
-Viewport::Viewport(ViewScene* scene, QWidget* parent) : QOpenGLWidget(parent), scene_(scene) {
+Viewport::Viewport(ViewScene* scene, QWidget* parent, int samples)
+    : QOpenGLWidget(parent), scene_(scene) {
+  if (samples < 0) {
+    const QVariant setting = QSettings().value("viewport/samples");
+    samples = setting.isValid() ? setting.toInt() : scene->triangleCount() > kHeavyScene ? 0 : 4;
+  }
   QSurfaceFormat format;
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setDepthBufferSize(24);
-  format.setSamples(4);
+  format.setSamples(samples);
   setFormat(format);
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);

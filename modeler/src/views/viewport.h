@@ -21,8 +21,10 @@ namespace somod::modeler {
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
  public:
-  /// Shows scene (which must outlive the viewport).
-  explicit Viewport(ViewScene* scene, QWidget* parent = nullptr);
+  /// Shows scene (which must outlive the viewport); samples: multisampling per pixel, or
+  /// -1 for the "viewport/samples" setting, else 4, or 0 for scenes over 250,000
+  /// triangles where software rendering would not stay interactive.
+  explicit Viewport(ViewScene* scene, QWidget* parent = nullptr, int samples = -1);
   ~Viewport() override;
 
   ViewScene* scene() const { return scene_; }

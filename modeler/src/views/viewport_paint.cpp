@@ -145,9 +145,7 @@ void Viewport::drawActions(Lines& lines) {
       return p >= 0 ? placements[std::size_t(p)] : Isometry3d::Identity();
     }();
     const Vector3d u = (parent.linear() * a.axis).normalized();
-    std::shared_ptr<const runtime::Mesh> mesh = scene_->partMesh(part);
-    const runtime::Aabb box =
-        mesh ? mesh->bounds().transformed(placements[std::size_t(part)]) : runtime::Aabb{};
+    const runtime::Aabb box = scene_->partBounds(part).transformed(placements[std::size_t(part)]);
     const double size = box.empty() ? 0.5 : std::max(0.2, 0.6 * box.size().norm());
     if (a.type == formats::ActionType::Rotation) {
       const Vector3d pivot = parent * a.pivot;
