@@ -98,6 +98,7 @@ int runModeler(QApplication& app) {
                                  "NAME");
   const QCommandLineOption select("select", "Select the item at a JSON pointer, e.g. /parts/1.",
                                   "POINTER");
+  const QCommandLineOption frame("frame", "With --screenshot: aim the viewport at the selection.");
   const QCommandLineOption motion("motion", "Show an action or command part way: NAME[@FRACTION].",
                                   "NAME");
   const QCommandLineOption recoveryDir("recovery-dir", "Directory of autosaved recovery files.",
@@ -113,7 +114,7 @@ int runModeler(QApplication& app) {
                                    "Print the time to open FILE and the orbit frame rate over "
                                    "FRAMES frames, then exit.",
                                    "FRAMES");
-  parser.addOptions({screenshot, size, panel, select, motion, recoveryDir, autosave, recover,
+  parser.addOptions({screenshot, size, panel, select, frame, motion, recoveryDir, autosave, recover,
                      testName, dump, measure});
   parser.process(app);
 
@@ -193,6 +194,10 @@ int runModeler(QApplication& app) {
     window.motionPanel()->setFraction(spec.size() > 1 ? spec[1].toDouble() : 1.0);
   }
   settle(window);
+  if (parser.isSet(frame)) {
+    window.viewport()->frameSelection();
+    settle(window);
+  }
   QImage image;
   const QString which = parser.value(panel);
   if (which.isEmpty()) {

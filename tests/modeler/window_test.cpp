@@ -90,6 +90,12 @@ class WindowTest : public QObject {
     editor->commitNow();
     QCOMPARE(editor->errorCount(), 0);
     QCOMPARE(int(window.document()->object().behaviours.size()), int(behaviours.size()) + 1);
+    // The unknown position is underlined on its line, from the validator.
+    const auto marks = editor->textEdit()->extraSelections();
+    QVERIFY(std::any_of(marks.begin(), marks.end(), [](const QTextEdit::ExtraSelection& m) {
+      return m.cursor.selectedText().contains("sw1ng_side") &&
+             m.format.toolTip().contains("swing_side");
+    }));
     QVERIFY(window.document()->undoStack()->canUndo());
 
     editor->textEdit()->setPlainText(text + "behaviour broken\n  goto\nend\n");

@@ -1,6 +1,7 @@
 #include "models/object_tree_model.h"
 
 #include <QColor>
+#include <QFileInfo>
 #include <QFont>
 
 #include "commands/rename_item.h"
@@ -85,9 +86,11 @@ QString ObjectTreeModel::detail(ItemKind kind, int index) const {
   switch (kind) {
     case ItemKind::Part: {
       const formats::Geometry& g = o.parts[i].geometry;
-      return g.kind == formats::Geometry::Kind::Primitive
-                 ? QString::fromLatin1(formats::primitiveName(g.primitive))
-                 : QString::fromStdString(g.node.empty() ? g.mesh : g.node);
+      if (g.kind == formats::Geometry::Kind::Primitive)
+        return QString::fromLatin1(formats::primitiveName(g.primitive));
+      const QString file = QFileInfo(QString::fromStdString(g.mesh)).fileName();
+      return g.node.empty() ? file
+                            : QStringLiteral("%1:%2").arg(file, QString::fromStdString(g.node));
     }
     case ItemKind::Action:
       return QStringLiteral("%1 of %2")

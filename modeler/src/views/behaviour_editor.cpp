@@ -13,6 +13,7 @@
 
 #include "commands/edit_behaviours.h"
 #include "somod/formats/behaviour_text.h"
+#include "somod/formats/validator.h"
 #include "views/behaviour_highlighter.h"
 
 namespace somod::modeler {
@@ -210,34 +211,48 @@ void BehaviourEditor::commitNow() {
   parseText();
 }
 
+namespace {
+
+/// A wavy underline of [start, end) in the text, with the message as its tool tip.
+QTextEdit::ExtraSelection underline(QTextDocument* text, int line, int column, bool wholeLine,
+                                    const formats::Diagnostic& d) {
+  QTextEdit::ExtraSelection s;
+  const QTextBlock block = text->findBlockByNumber(line - 1);
+  s.cursor = QTextCursor(block);
+  const QString content = block.text();
+  int first = 0;
+  while (first < content.size() && content[first].isSpace()) ++first;
+  const int at =
+      wholeLine ? first : std::clamp(column - 1, 0, std::max(0, int(content.size()) - 1));
+  s.cursor.setPosition(block.position() + at);
+  s.cursor.movePosition(wholeLine ? QTextCursor::EndOfBlock : QTextCursor::EndOfWord,
+                        QTextCursor::KeepAnchor);
+  if (!s.cursor.hasSelection())
+    s.cursor.movePosition(QTextCursor::EndOfBlock, QTextCursor::KeepAnchor);
+  if (!s.cursor.hasSelection())
+    s.cursor.movePosition(QTextCursor::PreviousCharacter, QTextCursor::KeepAnchor);
+  s.format.setUnderlineStyle(QTextCharFormat::WaveUnderline);
+  s.format.setUnderlineColor(d.severity == formats::Severity::Error ? Qt::red
+                                                                    : QColor(0xd0, 0x90, 0x00));
+  s.format.setToolTip(
+      QString::fromStdString(d.message + (d.suggestion.empty() ? "" : " (" + d.suggestion + ")")));
+  return s;
+}
+
+}  // namespace
+
 void BehaviourEditor::parseText() {
   const formats::BehavioursParse parsed =
       formats::parseBehaviours(edit_->toPlainText().toStdString());
   QList<QTextEdit::ExtraSelection> marks;
   errors_ = 0;
   for (const formats::Diagnostic& d : parsed.diagnostics.items()) {
-    if (d.line <= 0) continue;
-    const QTextBlock block = edit_->document()->findBlockByNumber(d.line - 1);
-    if (!block.isValid()) continue;
-    QTextEdit::ExtraSelection s;
-    s.cursor = QTextCursor(block);
-    const int column = std::clamp(d.column - 1, 0, std::max(0, int(block.text().size()) - 1));
-    s.cursor.setPosition(block.position() + column);
-    s.cursor.movePosition(QTextCursor::EndOfWord, QTextCursor::KeepAnchor);
-    if (!s.cursor.hasSelection())
-      s.cursor.movePosition(QTextCursor::EndOfBlock, QTextCursor::KeepAnchor);
-    if (!s.cursor.hasSelection())
-      s.cursor.movePosition(QTextCursor::PreviousCharacter, QTextCursor::KeepAnchor);
-    s.format.setUnderlineStyle(QTextCharFormat::WaveUnderline);
-    s.format.setUnderlineColor(d.severity == formats::Severity::Error ? Qt::red
-                                                                      : QColor(0xd0, 0x90, 0x00));
-    s.format.setToolTip(QString::fromStdString(
-        d.message + (d.suggestion.empty() ? "" : " (" + d.suggestion + ")")));
-    marks << s;
+    if (d.line <= 0 || !edit_->document()->findBlockByNumber(d.line - 1).isValid()) continue;
+    marks << underline(edit_->document(), d.line, d.column, false, d);
     if (d.severity == formats::Severity::Error) ++errors_;
   }
-  edit_->setExtraSelections(marks);
   if (!parsed.ok()) {
+    edit_->setExtraSelections(marks);
     const formats::Diagnostic& first = parsed.diagnostics.items().front();
     status_->setText(tr("<span style='color:#b00'>line %1: %2</span> — the object keeps its last "
                         "valid behaviours")
@@ -245,11 +260,37 @@ void BehaviourEditor::parseText() {
                          .arg(QString::fromStdString(first.message).toHtmlEscaped()));
     return;
   }
-  status_->setText(tr("%n behaviour(s), no syntax errors", nullptr, int(parsed.behaviours.size())));
-  if (parsed.behaviours == document_->object().behaviours) return;
-  applying_ = true;
-  document_->undoStack()->push(new EditBehavioursCommand(document_, parsed.behaviours, session_));
-  applying_ = false;
+  if (!(parsed.behaviours == document_->object().behaviours)) {
+    applying_ = true;
+    document_->undoStack()->push(new EditBehavioursCommand(document_, parsed.behaviours, session_));
+    applying_ = false;
+  }
+  // What the validator says about the behaviours (unknown names, wrong values) is
+  // underlined on the lines it is about.
+  formats::ValidateOptions options;
+  options.checkFiles = false;
+  int problems = 0;
+  const formats::Diagnostics checked = formats::validateObject(document_->object(), options);
+  for (const formats::Diagnostic& d : checked.items()) {
+    int instruction = -1;
+    const ItemRef ref = itemOfPointer(d.pointer, &instruction);
+    if (ref.kind != ItemKind::Behaviour || ref.index < 0 ||
+        ref.index >= int(parsed.behaviours.size()))
+      continue;
+    const formats::Behaviour& b = parsed.behaviours[std::size_t(ref.index)];
+    const int line = instruction >= 0 && instruction < int(b.instructions.size())
+                         ? b.instructions[std::size_t(instruction)].span.line
+                         : b.span.line;
+    if (line <= 0) continue;
+    marks << underline(edit_->document(), line, 0, true, d);
+    ++problems;
+  }
+  edit_->setExtraSelections(marks);
+  status_->setText(
+      problems == 0
+          ? tr("%n behaviour(s), no problems", nullptr, int(parsed.behaviours.size()))
+          : tr("%n behaviour(s), no syntax errors; ", nullptr, int(parsed.behaviours.size())) +
+                tr("%n problem(s) underlined (see Diagnostics)", nullptr, problems));
 }
 
 void BehaviourEditor::goToLine(int line) {

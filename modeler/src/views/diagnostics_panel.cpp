@@ -14,8 +14,9 @@ DiagnosticsPanel::DiagnosticsPanel(ObjectDocument* document,
   setRootIsDecorated(false);
   setAlternatingRowColors(true);
   header()->setStretchLastSection(true);
-  setColumnWidth(0, 80);
-  setColumnWidth(1, 200);
+  setColumnWidth(0, 64);
+  setColumnWidth(1, 170);
+  setWordWrap(true);
   timer_.setSingleShot(true);
   timer_.setInterval(400);
   connect(&timer_, &QTimer::timeout, this, &DiagnosticsPanel::validateNow);

@@ -103,6 +103,8 @@ void MainWindow::createDocks() {
   history_->setEmptyLabel(tr("<opened>"));
   history->setWidget(history_);
   history->raise();
+  resizeDocks({behaviours, diagnostics}, {1, 1}, Qt::Horizontal);
+  resizeDocks({behaviours}, {260}, Qt::Vertical);
   resizeDocks({dock("tree")}, {260}, Qt::Horizontal);
   resizeDocks({dock("properties")}, {400}, Qt::Horizontal);
 }

@@ -29,6 +29,7 @@ MotionPanel::MotionPanel(ViewScene* scene, QWidget* parent)
       label_(new QLabel(this)) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
+  setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
   choice_->setMinimumWidth(180);
   slider_->setRange(0, kSteps);
   play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
