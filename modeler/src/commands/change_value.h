@@ -1,52 +1,80 @@
-// Property edits: one generic command replaces an item with an edited copy. Consecutive
-// edits of the same field of the same item merge into one undo step (typing in a spin box,
-// dragging a colour), like Tiled's ChangeValue.
+// Property edits: one generic command replaces an item (or the description) with an
+// edited copy. Consecutive edits of the same field of the same item merge into one undo
+// step (typing in a spin box, dragging a gizmo), like Tiled's ChangeValue.
 #pragma once
 
 #include <QUndoCommand>
 
+#include <type_traits>
+
+#include "commands/command_ids.h"
 #include "document/object_document.h"
 
 namespace somod::modeler {
 
-/// Replaces the item at index with value (same kind); merges with a following edit of the
-/// same field key (an empty key never merges).
-class ChangeItemCommand : public QUndoCommand {
+namespace detail {
+
+inline AnyItem currentValue(const ObjectDocument* d, int index, const AnyItem& like) {
+  return itemAt(d->object(), kindOf(like), index);
+}
+inline formats::Description currentValue(const ObjectDocument* d, int,
+                                         const formats::Description&) {
+  return d->object().description;
+}
+inline void applyValue(ObjectDocument* d, int index, const AnyItem& v) {
+  d->setItem(index, v);
+}
+inline void applyValue(ObjectDocument* d, int, const formats::Description& v) {
+  d->setDescription(v);
+}
+inline bool sameItem(const AnyItem& a, const AnyItem& b) {
+  return kindOf(a) == kindOf(b);
+}
+inline bool sameItem(const formats::Description&, const formats::Description&) {
+  return true;
+}
+
+}  // namespace detail
+
+/// Replaces the value at index (an AnyItem of a list, or the description) and merges with
+/// a following edit of the same field key of the same item (an empty key never merges).
+template <class Value>
+class ChangeValueCommand : public QUndoCommand {
  public:
-  ChangeItemCommand(ObjectDocument* document, int index, AnyItem value, QString field,
-                    QUndoCommand* parent = nullptr);
-  void redo() override;
-  void undo() override;
-  int id() const override;
-  bool mergeWith(const QUndoCommand* other) override;
+  ChangeValueCommand(ObjectDocument* document, int index, Value value, QString field,
+                     const QString& text, QUndoCommand* parent = nullptr)
+      : QUndoCommand(text, parent),
+        document_(document),
+        index_(index),
+        before_(detail::currentValue(document, index, value)),
+        after_(std::move(value)),
+        field_(std::move(field)) {}
+  void redo() override { detail::applyValue(document_, index_, after_); }
+  void undo() override { detail::applyValue(document_, index_, before_); }
+  int id() const override {
+    return std::is_same_v<Value, AnyItem> ? kChangeItemId : kChangeDescriptionId;
+  }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* o = static_cast<const ChangeValueCommand*>(other);
+    if (field_.isEmpty() || o->field_ != field_ || o->index_ != index_ ||
+        !detail::sameItem(o->after_, after_))
+      return false;
+    after_ = o->after_;
+    setObsolete(after_ == before_);
+    return true;
+  }
 
  private:
   ObjectDocument* document_;
   int index_;
-  AnyItem before_;
-  AnyItem after_;
+  Value before_;
+  Value after_;
   QString field_;
 };
 
-/// Replaces the description; merges like ChangeItemCommand.
-class ChangeDescriptionCommand : public QUndoCommand {
- public:
-  ChangeDescriptionCommand(ObjectDocument* document, formats::Description value, QString field,
-                           QUndoCommand* parent = nullptr);
-  void redo() override;
-  void undo() override;
-  int id() const override;
-  bool mergeWith(const QUndoCommand* other) override;
-
- private:
-  ObjectDocument* document_;
-  formats::Description before_;
-  formats::Description after_;
-  QString field_;
-};
-
-/// Pushes an edit of one field of an item (or of the description when ref is the
-/// description and value holds nothing); does nothing when the value is unchanged.
+/// Pushes an edit of one field of an item; does nothing when the value is unchanged. A
+/// field key like "translation#3" merges only with edits of the same key; the part before
+/// '#' names the field in the undo history.
 void changeItem(ObjectDocument* document, ItemRef ref, const AnyItem& value, const QString& field);
 /// Pushes an edit of one field of the description.
 void changeDescription(ObjectDocument* document, const formats::Description& value,
