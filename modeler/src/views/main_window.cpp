@@ -153,7 +153,7 @@ void MainWindow::createMenus() {
       tr("&Delete"), this, [this] { deleteItem(document()->currentItem()); }, QKeySequence::Delete);
   editMenu_->addSeparator();
   editMenu_->addAction(tr("&Preferences…"), this, &MainWindow::preferences,
-                       QKeySequence::Preferences);
+                       QKeySequence(tr("Ctrl+,")));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(
