@@ -11,6 +11,8 @@
 #include "views/behaviour_editor.h"
 #include "views/diagnostics_panel.h"
 #include "views/main_window.h"
+#include "views/property_form.h"
+#include "views/property_panel.h"
 #include "views/viewport.h"
 
 using namespace somod;
@@ -161,6 +163,40 @@ class WindowTest : public QObject {
     QCOMPARE(window.document()->undoStack()->count(), steps + 1);
     window.document()->undoStack()->undo();
     QCOMPARE(window.document()->object().parts[0].transform.translation.x(), x0);
+  }
+
+  void propertyEditsGoThroughCommands() {
+    QTemporaryDir dir;
+    MainWindow window(quiet(dir.path()));
+    QVERIFY(window.openFile(test::samplesObjects() + "/door.smobj"));
+    window.show();
+    ObjectDocument* doc = window.document();
+    doc->setCurrentItem(ItemRef{ItemKind::Action, 0});
+    auto* panel = window.findChild<PropertyPanel*>();
+    QVERIFY(panel && panel->form());
+    // Angles show in degrees and are stored in radians.
+    ScaledSpinBox* maximum = nullptr;
+    for (ScaledSpinBox* box : panel->form()->findChildren<ScaledSpinBox*>())
+      if (box->suffix() == QStringLiteral("°") && std::abs(box->value() - 90.0) < 0.01)
+        maximum = box;
+    QVERIFY(maximum);
+    maximum->setValue(45.0);
+    QVERIFY(std::abs(doc->object().actions[0].max - M_PI / 4) < 1e-9);
+    doc->undoStack()->undo();
+    QVERIFY(std::abs(doc->object().actions[0].max - 1.570796) < 1e-9);
+    QVERIFY(std::abs(maximum->value() - 90.0) < 0.01);  // the field follows undo
+
+    // Switching a part from mesh to primitive rebuilds the form from inside its own handler.
+    doc->setCurrentItem(ItemRef{ItemKind::Part, 0});
+    QComboBox* kind = nullptr;
+    for (QComboBox* c : panel->form()->findChildren<QComboBox*>())
+      if (c->findData("primitive") >= 0 && c->findData("mesh") >= 0) kind = c;
+    QVERIFY(kind);
+    kind->setCurrentIndex(kind->findData("primitive"));
+    emit kind->activated(kind->currentIndex());
+    QCoreApplication::processEvents();
+    QCOMPARE(int(doc->object().parts[0].geometry.kind), int(formats::Geometry::Kind::Primitive));
+    QVERIFY(panel->form() != nullptr);
   }
 
   void autosaveWritesAndCleansUp() {

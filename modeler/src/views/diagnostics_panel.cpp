@@ -2,6 +2,8 @@
 
 #include <QHeaderView>
 
+#include <algorithm>
+
 #include "somod/formats/validator.h"
 
 namespace somod::modeler {
@@ -45,9 +47,17 @@ void DiagnosticsPanel::validateNow() {
   timer_.stop();
   formats::ValidateOptions options;
   options.postures = postures_;
+  const formats::Diagnostics checked = formats::validateObject(document_->object(), options);
   formats::Diagnostics all = read_;
-  all.append(mesh_);
-  all.append(formats::validateObject(document_->object(), options));
+  for (const formats::Diagnostic& m : mesh_.items()) {
+    // A missing file is the validator's to report; import only adds what it alone knows.
+    const bool known = std::any_of(
+        checked.items().begin(), checked.items().end(), [&](const formats::Diagnostic& c) {
+          return !m.pointer.empty() && c.pointer.rfind(m.pointer, 0) == 0;
+        });
+    if (!known) all.add(m);
+  }
+  all.append(checked);
   shown_ = all.items();
   clear();
   int errors = 0, warnings = 0;
