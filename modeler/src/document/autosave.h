@@ -44,6 +44,7 @@ class Autosave : public QObject {
   void setDocument(ObjectDocument* document);
   /// Seconds between autosaves; 0 turns autosave off.
   void setInterval(int seconds);
+  /// Seconds between autosaves (0: off).
   int interval() const { return interval_; }
   /// Writes the recovery file now if the document changed since the last write.
   bool saveNow();

@@ -43,6 +43,7 @@ constexpr ItemKind kindFor() {
 struct ItemRef {
   ItemKind kind = ItemKind::Description;
   int index = -1;  ///< -1: the group of the kind itself, or nothing
+  /// True when it names an item (or the description).
   bool valid() const { return index >= 0; }
   bool operator==(const ItemRef& o) const { return kind == o.kind && index == o.index; }
   bool operator!=(const ItemRef& o) const { return !(*this == o); }

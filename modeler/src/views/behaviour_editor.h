@@ -20,11 +20,13 @@ class BehaviourHighlighter;
 class BehaviourTextEdit : public QPlainTextEdit {
   Q_OBJECT
  public:
+  /// An empty editor in a fixed-width font.
   explicit BehaviourTextEdit(QWidget* parent = nullptr);
   /// Supplies the completions for the word before the cursor: (previous word, prefix).
   void setCompletions(std::function<QStringList(const QString&, const QString&)> completions);
   /// Opens the completion popup at the cursor (Ctrl+Space).
   void complete();
+  /// The completion popup.
   QCompleter* completer() const { return completer_; }
 
  protected:
@@ -44,8 +46,10 @@ class BehaviourTextEdit : public QPlainTextEdit {
 class BehaviourEditor : public QWidget {
   Q_OBJECT
  public:
+  /// Shows and edits the behaviours of document.
   explicit BehaviourEditor(ObjectDocument* document, QWidget* parent = nullptr);
 
+  /// The text edit itself.
   BehaviourTextEdit* textEdit() const { return edit_; }
   /// Parses the text now (instead of after the typing pause) and applies it if it is valid.
   void commitNow();

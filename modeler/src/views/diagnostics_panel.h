@@ -15,6 +15,7 @@ namespace somod::modeler {
 class DiagnosticsPanel : public QTreeWidget {
   Q_OBJECT
  public:
+  /// Validates document (named postures checked against postures, which may be null).
   DiagnosticsPanel(ObjectDocument* document, const formats::PostureLibrary* postures,
                    QWidget* parent = nullptr);
   /// What the reader said when the file was opened; shown until the document is saved.

@@ -19,6 +19,7 @@ class GestureLibrary : public QObject {
  public:
   /// Loads the default file and the user's files from settings.
   explicit GestureLibrary(QObject* parent = nullptr);
+  /// Every posture loaded.
   const formats::PostureLibrary& postures() const { return library_; }
   /// The files loaded, default first.
   const QStringList& files() const { return files_; }
@@ -42,6 +43,7 @@ class GestureLibrary : public QObject {
 class GestureLibraryPanel : public QWidget {
   Q_OBJECT
  public:
+  /// Lists library; applies postures to the current gesture of document.
   GestureLibraryPanel(GestureLibrary* library, ObjectDocument* document, QWidget* parent = nullptr);
 
  private:

@@ -20,6 +20,7 @@ namespace somod::modeler {
 /// Shaders and buffers of one GL context.
 class GlRenderer : protected QOpenGLExtraFunctions {
  public:
+  /// Nothing is allocated until initialize().
   GlRenderer();
   ~GlRenderer();
   GlRenderer(const GlRenderer&) = delete;

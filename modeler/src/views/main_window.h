@@ -40,6 +40,7 @@ struct WindowOptions {
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
+  /// A window with an empty, untitled object.
   explicit MainWindow(const WindowOptions& options = {}, QWidget* parent = nullptr);
   ~MainWindow() override;
 
@@ -62,6 +63,7 @@ class MainWindow : public QMainWindow {
   /// A dock by object name ("tree", "properties", "behaviours", "diagnostics", "history",
   /// "gestures", "motion"), or null.
   QDockWidget* dock(const QString& name) const;
+  /// The panels of the open document (replaced when another is opened).
   Viewport* viewport() const { return viewport_; }
   MotionPanel* motionPanel() const { return motion_; }
   BehaviourEditor* behaviourEditor() const { return behaviours_; }

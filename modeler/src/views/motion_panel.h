@@ -20,6 +20,7 @@ namespace somod::modeler {
 class MotionPanel : public QWidget {
   Q_OBJECT
  public:
+  /// Plays the actions and commands of scene's document in scene.
   explicit MotionPanel(ViewScene* scene, QWidget* parent = nullptr);
 
   /// Chooses what to play: an action or command ref; false when it is neither.

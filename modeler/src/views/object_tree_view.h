@@ -14,7 +14,9 @@ class ObjectTreeModel;
 class ObjectTreeView : public QTreeView {
   Q_OBJECT
  public:
+  /// A tree over document, expanded.
   explicit ObjectTreeView(ObjectDocument* document, QWidget* parent = nullptr);
+  /// The model behind the view.
   ObjectTreeModel* treeModel() const { return model_; }
   /// Starts editing the name of the current item in place.
   void renameCurrent();

@@ -23,6 +23,7 @@ class OrbitCamera {
  public:
   /// Viewport size in device-independent pixels.
   void setViewport(QSize size) { viewport_ = size; }
+  /// Viewport size in device-independent pixels.
   QSize viewport() const { return viewport_; }
   /// Turns about the target: yaw and pitch in radians.
   void orbit(double dYaw, double dPitch);

@@ -56,6 +56,7 @@ class Vec3Edit : public QWidget {
 class ColorButton : public QPushButton {
   Q_OBJECT
  public:
+  /// A button showing the default grey.
   explicit ColorButton(QWidget* parent = nullptr);
   /// Shows a colour (linear RGB in [0, 1]) without emitting edited().
   void setColor(const formats::Vec3& rgb);

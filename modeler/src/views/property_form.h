@@ -24,8 +24,10 @@ namespace somod::modeler {
 class PropertyForm : public QWidget {
   Q_OBJECT
  public:
+  /// An empty form for the item ref of document.
   PropertyForm(ObjectDocument* document, ItemRef ref, QWidget* parent = nullptr);
 
+  /// The document and the item the form edits.
   ObjectDocument* document() const { return document_; }
   ItemRef ref() const { return ref_; }
   /// Re-reads every field from the document.

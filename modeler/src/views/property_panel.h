@@ -15,6 +15,7 @@ class PropertyForm;
 class PropertyPanel : public QScrollArea {
   Q_OBJECT
  public:
+  /// Follows document's current item; postures (may be null) lists named postures.
   PropertyPanel(ObjectDocument* document, const formats::PostureLibrary* postures,
                 QWidget* parent = nullptr);
   /// Builds the form again (after the posture library changed).

@@ -24,6 +24,7 @@ class ViewScene : public QObject {
   ViewScene(ObjectDocument* document, const formats::PostureLibrary* postures,
             QObject* parent = nullptr);
 
+  /// The document shown.
   ObjectDocument* document() const { return document_; }
   /// Previews a pose: action values by action index (metres or radians); nullopt for the
   /// actions' initial values.

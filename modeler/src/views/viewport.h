@@ -27,6 +27,7 @@ class Viewport : public QOpenGLWidget {
   explicit Viewport(ViewScene* scene, QWidget* parent = nullptr, int samples = -1);
   ~Viewport() override;
 
+  /// The scene shown and the camera looking at it.
   ViewScene* scene() const { return scene_; }
   OrbitCamera& camera() { return camera_; }
   /// Aims the camera at the current item, or at everything when nothing is selected.
