@@ -20,6 +20,8 @@ namespace somod::modeler {
 
 namespace {
 
+constexpr qint64 kTypingPauseMs = 2000;  ///< a pause this long ends one undo step of typing
+
 /// Which kinds of names may follow a keyword.
 std::vector<ItemKind> kindsAfter(const QString& previous) {
   if (previous == "goto") return {ItemKind::Position};
@@ -262,6 +264,9 @@ void BehaviourEditor::parseText() {
   }
   if (!(parsed.behaviours == document_->object().behaviours)) {
     applying_ = true;
+    // A pause in typing starts a new undo step; a run of typing is one.
+    if (lastEdit_.isValid() && lastEdit_.elapsed() > kTypingPauseMs) ++session_;
+    lastEdit_.start();
     document_->undoStack()->push(new EditBehavioursCommand(document_, parsed.behaviours, session_));
     applying_ = false;
   }

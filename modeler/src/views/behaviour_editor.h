@@ -3,6 +3,7 @@
 // Each text that parses cleanly replaces the structured behaviours through an undo command.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QPlainTextEdit>
 #include <QTimer>
 
@@ -71,6 +72,7 @@ class BehaviourEditor : public QWidget {
   QLabel* status_;
   QTimer parseTimer_;
   int session_ = 1;
+  QElapsedTimer lastEdit_;
   int errors_ = 0;
   bool applying_ = false;
 };
