@@ -1,5 +1,6 @@
 // A complete object built from nothing through undo commands: it saves, reopens equal, and
 // undoes back to empty and redoes to full.
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -127,6 +128,21 @@ class DocumentTest : public QObject {
     QVERIFY(!renameItem(&doc, ItemRef{ItemKind::Part, 1}, "2 words", &problem));
     QVERIFY(problem.contains("not a name"));
     QCOMPARE(QString::fromStdString(doc.object().parts[1].name), QStringLiteral("part_2"));
+  }
+
+  void selectionStaysOnTheSameItem() {
+    ObjectDocument doc;
+    for (int i = 0; i < 3; ++i) addNewItem(&doc, ItemKind::Part);
+    doc.setCurrentItem(ItemRef{ItemKind::Part, 2});
+    QSignalSpy spy(&doc, &ObjectDocument::currentItemChanged);
+    QVERIFY(removeItem(&doc, ItemRef{ItemKind::Part, 0}, RemovePolicy::Refuse));
+    QCOMPARE(doc.currentItem(), (ItemRef{ItemKind::Part, 1}));
+    QCOMPARE(spy.count(), 1);
+    doc.undoStack()->undo();  // the part comes back in front of the selected one
+    QCOMPARE(doc.currentItem(), (ItemRef{ItemKind::Part, 2}));
+    QCOMPARE(QString::fromStdString(doc.object().parts[2].name), QStringLiteral("part_3"));
+    QVERIFY(removeItem(&doc, ItemRef{ItemKind::Part, 2}, RemovePolicy::Refuse));
+    QVERIFY(!doc.currentItem().valid());
   }
 
   void duplicateGetsAUniqueName() {

@@ -66,8 +66,10 @@ void ObjectDocument::insertItem(int index, const AnyItem& item) {
     using T = typename std::decay_t<decltype(list)>::value_type;
     list.insert(list.begin() + index, std::get<T>(item));
   });
-  if (current_.kind == kind && current_.index >= index) ++current_.index;
+  const bool shifted = current_.kind == kind && current_.valid() && current_.index >= index;
+  if (shifted) ++current_.index;
   emit itemInserted(kind, index);
+  if (shifted) emit currentItemChanged(current_);  // same item, new index
   emit changed();
 }
 
@@ -75,8 +77,10 @@ AnyItem ObjectDocument::takeItem(ItemKind kind, int index) {
   emit itemAboutToBeRemoved(kind, index);
   AnyItem taken = itemAt(object_, kind, index);
   visitList(object_, kind, [&](auto& list) { list.erase(list.begin() + index); });
-  fixCurrentAfterRemoval(kind, index);
+  const bool moved = fixCurrentAfterRemoval(kind, index);
   emit itemRemoved(kind, index);
+  // Only now, with the models consistent again, may views react to the selection.
+  if (moved) emit currentItemChanged(current_);
   emit changed();
   return taken;
 }
@@ -105,11 +109,10 @@ void ObjectDocument::setItems(ItemKind kind, const std::vector<AnyItem>& items) 
     list.clear();
     for (const AnyItem& item : items) list.push_back(std::get<T>(item));
   });
-  if (current_.kind == kind && current_.index >= static_cast<int>(items.size())) {
-    current_ = ItemRef{};
-    emit currentItemChanged(current_);
-  }
+  const bool deselected = current_.kind == kind && current_.index >= static_cast<int>(items.size());
+  if (deselected) current_ = ItemRef{};
   emit itemsReset(kind);
+  if (deselected) emit currentItemChanged(current_);
   emit changed();
 }
 
@@ -142,14 +145,15 @@ void ObjectDocument::setCurrentItem(ItemRef ref) {
   emit currentItemChanged(ref);
 }
 
-void ObjectDocument::fixCurrentAfterRemoval(ItemKind kind, int index) {
-  if (current_.kind != kind || !current_.valid()) return;
+bool ObjectDocument::fixCurrentAfterRemoval(ItemKind kind, int index) {
+  if (current_.kind != kind || !current_.valid()) return false;
   if (current_.index == index) {
     current_ = ItemRef{};
-    emit currentItemChanged(current_);
-  } else if (current_.index > index) {
-    --current_.index;
+    return true;
   }
+  if (current_.index < index) return false;
+  --current_.index;
+  return true;
 }
 
 }  // namespace somod::modeler

@@ -93,7 +93,8 @@ class ObjectDocument : public QObject {
   void modifiedChanged(bool modified);
 
  private:
-  void fixCurrentAfterRemoval(ItemKind kind, int index);
+  /// Keeps the selection on the same item; true when its index changed or it went.
+  bool fixCurrentAfterRemoval(ItemKind kind, int index);
 
   formats::SmartObject object_;
   QString filePath_;
