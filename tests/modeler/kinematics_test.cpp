@@ -14,13 +14,6 @@ using namespace somod::modeler;
 
 namespace {
 
-std::unique_ptr<ObjectDocument> openSample(const char* name) {
-  formats::Diagnostics d;
-  auto doc = ObjectDocument::load(test::samplesObjects() + "/" + name, d);
-  if (!doc) qFatal("cannot open %s", name);
-  return doc;
-}
-
 bool near(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a - b).norm() < 1e-9;
 }
@@ -31,7 +24,7 @@ class KinematicsTest : public QObject {
   Q_OBJECT
  private slots:
   void rotationMovesThePartAndItsChildren() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const formats::SmartObject& o = doc->object();
     const auto rest = partPlacements(o, initialActionValues(o));
     const auto open = partPlacements(o, {M_PI / 2});
@@ -45,7 +38,7 @@ class KinematicsTest : public QObject {
   }
 
   void translationMovesAlongTheAxisInTheParentFrame() {
-    auto doc = openSample("drawer.smobj");
+    auto doc = test::openSample("drawer.smobj");
     const formats::SmartObject& o = doc->object();
     const formats::Action& slide = o.actions.front();
     const int drawer = indexOfName(o, ItemKind::Part, slide.part);
@@ -57,7 +50,7 @@ class KinematicsTest : public QObject {
   }
 
   void commandsPlayAtTheirSpeed() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const formats::SmartObject& o = doc->object();
     const formats::Command* ajar = o.findCommand("ajar");  // to 0.5 rad at 0.5 rad/s
     QVERIFY(ajar);
@@ -68,7 +61,7 @@ class KinematicsTest : public QObject {
   }
 
   void dragsChangeTheRightFields() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     ViewScene scene(doc.get(), nullptr);
     const ItemRef frame{ItemKind::Part, indexOfName(doc->object(), ItemKind::Part, "frame")};
     const AnyItem start = itemAt(doc->object(), ItemKind::Part, frame.index);

@@ -5,6 +5,9 @@
 #include <QString>
 #include <QStringList>
 
+#include <memory>
+
+#include "document/object_document.h"
 #include "somod/formats/diagnostics.h"
 
 namespace somod::modeler::test {
@@ -29,6 +32,14 @@ inline QString joined(const formats::Diagnostics& diagnostics) {
   for (const formats::Diagnostic& d : diagnostics.items())
     out += QString::fromStdString(formats::formatDiagnostic(d)) + "\n";
   return out;
+}
+
+/// Opens samples/objects/NAME; stops the test run when it does not open cleanly.
+inline std::unique_ptr<ObjectDocument> openSample(const char* name) {
+  formats::Diagnostics d;
+  auto doc = ObjectDocument::load(samplesObjects() + "/" + name, d);
+  if (!doc || d.hasErrors()) qFatal("cannot open %s: %s", name, qPrintable(joined(d)));
+  return doc;
 }
 
 }  // namespace somod::modeler::test

@@ -17,13 +17,6 @@ using namespace somod::modeler;
 
 namespace {
 
-std::unique_ptr<ObjectDocument> openSample(const char* name) {
-  formats::Diagnostics d;
-  auto doc = ObjectDocument::load(test::samplesObjects() + "/" + name, d);
-  if (!doc || d.hasErrors()) qFatal("cannot open %s: %s", name, qPrintable(test::joined(d)));
-  return doc;
-}
-
 /// Errors about names that refer to nothing, after a save and a reload.
 QString danglingAfterSave(const ObjectDocument& doc) {
   QTemporaryDir dir;
@@ -47,7 +40,7 @@ class ReferencesTest : public QObject {
   Q_OBJECT
  private slots:
   void renamePositionUsedByBehaviour() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const int front = indexOfName(doc->object(), ItemKind::Position, "front");
     QVERIFY(front >= 0);
     QVERIFY(renameItem(doc.get(), ItemRef{ItemKind::Position, front}, "at_handle"));
@@ -63,7 +56,7 @@ class ReferencesTest : public QObject {
   }
 
   void renamePartFollowsEveryKindOfReference() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const int leaf = indexOfName(doc->object(), ItemKind::Part, "leaf");
     const int handle = indexOfName(doc->object(), ItemKind::Part, "handle");
     QVERIFY(renameItem(doc.get(), ItemRef{ItemKind::Part, leaf}, "panel"));
@@ -78,14 +71,14 @@ class ReferencesTest : public QObject {
   }
 
   void renameActionFollowsCommands() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     QVERIFY(renameItem(doc.get(), ItemRef{ItemKind::Action, 0}, "hinge"));
     for (const formats::Command& c : doc->object().commands)
       QCOMPARE(QString::fromStdString(c.moves.front().action), QStringLiteral("hinge"));
   }
 
   void deleteUsedGestureIsRefused() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const formats::SmartObject before = doc->object();
     std::vector<Reference> refs;
     QVERIFY(!removeItem(doc.get(), ItemRef{ItemKind::Gesture, 0}, RemovePolicy::Refuse, &refs));
@@ -95,7 +88,7 @@ class ReferencesTest : public QObject {
   }
 
   void deleteUsedGestureWithFixLeavesNothingDangling() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const formats::SmartObject before = doc->object();
     QVERIFY(removeItem(doc.get(), ItemRef{ItemKind::Gesture, 0}, RemovePolicy::Fix));
     QVERIFY(doc->object().gestures.empty());
@@ -107,7 +100,7 @@ class ReferencesTest : public QObject {
   }
 
   void deletePartCascades() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const int leaf = indexOfName(doc->object(), ItemKind::Part, "leaf");
     QVERIFY(removeItem(doc.get(), ItemRef{ItemKind::Part, leaf}, RemovePolicy::Fix));
     const formats::SmartObject& o = doc->object();
@@ -119,7 +112,7 @@ class ReferencesTest : public QObject {
   }
 
   void deleteVariablePrunesConditions() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const int locked = indexOfName(doc->object(), ItemKind::Variable, "locked");
     QVERIFY(removeItem(doc.get(), ItemRef{ItemKind::Variable, locked}, RemovePolicy::Fix));
     const formats::Behaviour* open = doc->object().findBehaviour("open");
@@ -130,7 +123,7 @@ class ReferencesTest : public QObject {
   }
 
   void unusedItemIsDeletedWithoutAsking() {
-    auto doc = openSample("door.smobj");
+    auto doc = test::openSample("door.smobj");
     const int count = int(doc->object().commands.size());
     const int ajar = indexOfName(doc->object(), ItemKind::Command, "push_half");
     QVERIFY(!removeItem(doc.get(), ItemRef{ItemKind::Command, ajar}, RemovePolicy::Refuse));
