@@ -82,7 +82,7 @@ class ReferencesTest : public QObject {
     const formats::SmartObject before = doc->object();
     std::vector<Reference> refs;
     QVERIFY(!removeItem(doc.get(), ItemRef{ItemKind::Gesture, 0}, RemovePolicy::Refuse, &refs));
-    QCOMPARE(int(refs.size()), 2);  // both behaviours take the handle
+    QCOMPARE(int(refs.size()), 1);  // "open" takes the handle ("close" pushes the leaf)
     QVERIFY(QString::fromStdString(refs[0].where).contains("gesture grasp_handle"));
     QVERIFY(doc->object() == before);
   }
@@ -91,9 +91,11 @@ class ReferencesTest : public QObject {
     auto doc = test::openSample("door.smobj");
     const formats::SmartObject before = doc->object();
     QVERIFY(removeItem(doc.get(), ItemRef{ItemKind::Gesture, 0}, RemovePolicy::Fix));
-    QVERIFY(doc->object().gestures.empty());
+    QVERIFY(doc->object().findGesture("grasp_handle") == nullptr);
+    QCOMPARE(int(doc->object().gestures.size()), 1);
     for (const formats::Behaviour& b : doc->object().behaviours)
-      for (const formats::Instruction& in : b.instructions) QVERIFY(in.op != formats::Op::Gesture);
+      for (const formats::Instruction& in : b.instructions)
+        if (in.op == formats::Op::Gesture) QCOMPARE(QString::fromStdString(in.target), QStringLiteral("push_leaf"));
     QVERIFY2(danglingAfterSave(*doc).isEmpty(), qPrintable(danglingAfterSave(*doc)));
     doc->undoStack()->undo();
     QVERIFY(doc->object() == before);
