@@ -16,6 +16,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/geometry/import.cpp
   src/geometry/mesh.cpp
   src/geometry/primitives.cpp
+  src/io/look_picture.cpp
   src/io/png.cpp
   src/io/top_view.cpp
   src/io/trace.cpp
@@ -26,12 +27,18 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/model/compile_world.cpp
   src/model/resources.cpp
   src/perception/attention.cpp
+  src/perception/classifiers/knn.cpp
+  src/perception/classifiers/mlp.cpp
+  src/perception/classifiers/model.cpp
+  src/perception/classifiers/som.cpp
   src/perception/features.cpp
   src/perception/foveal.cpp
   src/perception/oracle.cpp
   src/perception/retina_render.cpp
   src/perception/shading.cpp
   src/perception/stereo.cpp
+  src/perception/training.cpp
+  src/perception/training_run.cpp
   src/reasoning/interpreter.cpp
   src/reasoning/queries.cpp
   src/state/near.cpp
@@ -68,6 +75,8 @@ add_executable(somod
   src/cli/print.cpp
   src/cli/fmt.cpp
   src/cli/run.cpp
+  src/cli/perceive.cpp
+  src/cli/train.cpp
 )
 target_link_libraries(somod PRIVATE somod::runtime CLI11::CLI11)
 target_compile_definitions(somod PRIVATE SOMOD_VERSION="${PROJECT_VERSION}")

@@ -33,5 +33,7 @@ void addValidate(CLI::App& app, int* exitCode);
 void addPrint(CLI::App& app, int* exitCode);
 void addFmt(CLI::App& app, int* exitCode);
 void addRun(CLI::App& app, int* exitCode);
+void addTrain(CLI::App& app, int* exitCode);
+void addPerceive(CLI::App& app, int* exitCode);
 
 }  // namespace somod::cli

@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   somod::cli::addPrint(app, &exitCode);
   somod::cli::addFmt(app, &exitCode);
   somod::cli::addRun(app, &exitCode);
+  somod::cli::addTrain(app, &exitCode);
+  somod::cli::addPerceive(app, &exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

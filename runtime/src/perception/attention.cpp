@@ -15,6 +15,20 @@ namespace {
 
 constexpr int kWindow = 7;     // pixels of the block matcher
 constexpr int kMinRegion = 2;  // pixels: narrower runs are noise
+constexpr int kDepthSide = 4;  // pixels on each side of a depth step
+
+// Median of the valid depths in columns [from, to) of the row starting at rowStart; NaN
+// when fewer than three are valid.
+double sideMedian(const std::vector<float>& depth, int rowStart, int from, int to) {
+  std::vector<float> v;
+  for (int x = from; x < to; ++x) {
+    const float d = depth[static_cast<std::size_t>(rowStart + x)];
+    if (!std::isnan(d)) v.push_back(d);
+  }
+  if (v.size() < 3) return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
 
 // Smoothed grey levels (a [1 2 1]/4 kernel along rows).
 std::vector<float> smoothRows(const RetinaImage& img) {
@@ -28,12 +42,6 @@ std::vector<float> smoothRows(const RetinaImage& img) {
   return out;
 }
 
-double median(std::vector<float> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](float f) { return std::isnan(f); }), v.end());
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 struct Geometry {
   const RetinaSpec& spec;
@@ -51,9 +59,39 @@ struct Geometry {
 
 // Splits each row into runs of object pixels, cut at grey-level edges and depth jumps, then
 // joins overlapping runs of neighbouring rows (2D) into regions.
-std::vector<Region> segment(const RetinaImage& img, const std::vector<float>& smooth,
-                            const std::vector<float>& disparity, const Geometry& g,
-                            const PipelineSettings& s) {
+// The disparity of a whole region: sum of absolute differences over its bounding box widened
+// by two pixels, for every shift, the best refined by a parabola; NaN when it does not match.
+double regionDisparity(const RetinaImage& left, const RetinaImage& right, const Region& r, int maxShift) {
+  const int x0 = std::max(0, r.x0 - 2), x1 = std::min(left.width, r.x1 + 2);
+  std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1), std::numeric_limits<double>::infinity());
+  int best = -1;
+  for (int s = -maxShift; s <= maxShift; ++s) {
+    double sad = 0;
+    int n = 0;
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const int xr = x - s;
+        if (xr < 0 || xr >= left.width) continue;
+        sad += std::abs(left.at(x, y) - right.at(xr, y));
+        ++n;
+      }
+    if (n < (x1 - x0) * (r.y1 - r.y0) / 2) continue;
+    cost[static_cast<std::size_t>(s + maxShift)] = sad / n;
+    if (best < 0 || cost[static_cast<std::size_t>(s + maxShift)] < cost[static_cast<std::size_t>(best)]) best = s + maxShift;
+  }
+  if (best < 0) return std::numeric_limits<double>::quiet_NaN();
+  double d = best - maxShift;
+  if (best > 0 && best < 2 * maxShift) {
+    const double a = cost[static_cast<std::size_t>(best - 1)], b = cost[static_cast<std::size_t>(best)],
+                 c = cost[static_cast<std::size_t>(best + 1)];
+    const double curvature = a - 2 * b + c;
+    if (std::isfinite(curvature) && curvature > 1e-9) d += std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);
+  }
+  return d;
+}
+
+std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right, const std::vector<float>& smooth,
+                            const std::vector<float>& disparity, const Geometry& g, const PipelineSettings& s) {
   struct Run {
     int y, x0, x1, label;
   };
@@ -74,8 +112,13 @@ std::vector<Region> segment(const RetinaImage& img, const std::vector<float>& sm
       bool cut = false;
       if (object && start >= 0) {
         cut = std::abs(smooth[i] - smooth[i - 1]) > s.edge;
-        if (!cut && !std::isnan(depth[i]) && !std::isnan(depth[i - 1]))
-          cut = std::abs(depth[i] - depth[i - 1]) > s.depthStep;
+        if (!cut) {
+          // A step in depth between the medians of a few pixels on either side: single
+          // pixels' disparities are too noisy to split on.
+          const double before = sideMedian(depth, y * img.width, std::max(start, x - kDepthSide), x);
+          const double after = sideMedian(depth, y * img.width, x, std::min(img.width, x + kDepthSide));
+          cut = !std::isnan(before) && !std::isnan(after) && std::abs(after - before) > s.depthStep;
+        }
       }
       if ((!object || cut) && start >= 0) {
         if (x - start >= kMinRegion) runs.push_back({y, start, x, -1});
@@ -115,17 +158,12 @@ std::vector<Region> segment(const RetinaImage& img, const std::vector<float>& sm
     reg.y0 = std::min(reg.y0, runs[r].y);
     reg.y1 = std::max(reg.y1, runs[r].y + 1);
   }
-  // Depth and position of each region from the median disparity of its central part.
+  // Depth and position of each region: match its whole extent, outline included (the
+  // outline against the background is what flat, untextured faces give to match).
   std::vector<Region> out;
   for (Region& reg : regions) {
-    const int cx = (reg.x0 + reg.x1) / 2, cy = (reg.y0 + reg.y1) / 2;
-    const int qx = std::max(1, (reg.x1 - reg.x0) / 4), qy = std::max(0, (reg.y1 - reg.y0) / 4);
-    std::vector<float> ds;
-    for (int y = cy - qy; y <= cy + qy; ++y)
-      for (int x = cx - qx; x <= cx + qx; ++x)
-        if (x >= 0 && y >= 0 && x < img.width && y < img.height)
-          ds.push_back(disparity[static_cast<std::size_t>(y * img.width + x)]);
-    const double d = median(ds);
+    const int cy = (reg.y0 + reg.y1) / 2;
+    const double d = regionDisparity(img, right, reg, std::max(4, img.width / 4));
     if (std::isnan(d)) continue;
     const double xc = 0.5 * (reg.x0 + reg.x1), yc = 0.5 * (reg.y0 + reg.y1);
     reg.disparity = d;
@@ -196,7 +234,7 @@ Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, co
     std::copy(row.begin(), row.end(), out.disparity.begin() + y * w);
   }
   const std::vector<float> smooth = smoothRows(out.left);
-  out.regions = segment(out.left, smooth, out.disparity, g, settings);
+  out.regions = segment(out.left, out.right, smooth, out.disparity, g, settings);
   out.focus = policy ? policy(out.regions) : attendNearestCentre(out.regions, w, out.left.height);
   if (out.focus < 0 || out.focus >= static_cast<int>(out.regions.size())) return out;
   Observation obs;

@@ -21,8 +21,11 @@ FeatureExtractor::~FeatureExtractor() = default;
 
 namespace {
 
-constexpr int kWidthSamples = 8;
+constexpr int kWidthSamples = 10;
 constexpr int kShadeSamples = 8;
+constexpr int kCoarseColumns = 6, kCoarseRows = 8;
+constexpr int kGrid = 8;
+constexpr int kSideSamples = 12;
 
 struct Extent {
   int top = -1, bottom = -1;
@@ -80,7 +83,8 @@ class ShapeProfile : public FeatureExtractor {
     manifest_.parameters = {{"width_samples", std::to_string(kWidthSamples)},
                             {"shade_samples", std::to_string(kShadeSamples)},
                             {"pyramid_levels", "3"}};
-    manifest_.outputSize = 5 + kWidthSamples + 4 * kShadeSamples + 9 + 2 + 24;
+    manifest_.outputSize =
+        5 + 2 * kWidthSamples + 4 * kShadeSamples + 9 + 2 + kCoarseColumns * kCoarseRows + kGrid * kGrid + kSideSamples + 2;
   }
   const ExtractorManifest& manifest() const override { return manifest_; }
 
@@ -100,17 +104,24 @@ class ShapeProfile : public FeatureExtractor {
     out.push_back(static_cast<float>(std::log(std::max(height, 1e-3) / std::max(width, 1e-3))));
     out.push_back(f.clippedTop ? 1.0f : 0.0f);
     out.push_back(f.clippedBottom ? 1.0f : 0.0f);
-    // Width from bottom (t = 0) to top (t = 1), relative to the widest row.
-    auto rowAt = [&](double t) {
-      return std::clamp(static_cast<int>(std::lround(e.bottom - t * (e.bottom - e.top))), e.top,
-                        e.bottom);
-    };
+    // The outline from bottom (t = 0) to top (t = 1): each row's left and right edges about
+    // the region's middle, relative to the widest row (a cone tapers, a prism's top comes to
+    // a point, a sphere rounds).
+    auto rowAt = [&](double t) { return std::clamp(static_cast<int>(std::lround(e.bottom - t * (e.bottom - e.top))), e.top, e.bottom); };
+    double centre = 0;
+    int rows = 0;
+    for (int y = e.top; y <= e.bottom; ++y)
+      if (e.left[static_cast<std::size_t>(y)] >= 0) {
+        centre += 0.5 * (e.left[static_cast<std::size_t>(y)] + e.right[static_cast<std::size_t>(y)]);
+        ++rows;
+      }
+    centre /= std::max(rows, 1);
     for (int i = 0; i < kWidthSamples; ++i) {
       const int y = rowAt(kWidthSamples == 1 ? 0.5 : static_cast<double>(i) / (kWidthSamples - 1));
       const int l = e.left[static_cast<std::size_t>(y)];
-      out.push_back(l < 0 ? 0.0f
-                          : static_cast<float>(e.right[static_cast<std::size_t>(y)] - l + 1) /
-                                e.maxWidth);
+      const double half = 0.5 * e.maxWidth;
+      out.push_back(l < 0 ? 0.0f : static_cast<float>((centre - l + 0.5) / half));
+      out.push_back(l < 0 ? 0.0f : static_cast<float>((e.right[static_cast<std::size_t>(y)] + 0.5 - centre) / half));
     }
     // Grey level across the region at three heights, and along its middle column.
     for (double h : {0.25, 0.5, 0.75}) {
@@ -152,14 +163,54 @@ class ShapeProfile : public FeatureExtractor {
     }
     out.push_back(static_cast<float>(meanIntensity));
     out.push_back(static_cast<float>(sd));
-    // A coarse view: the bounding box resampled to 6 x 4, normalised.
-    cv::Mat box = img(cv::Rect(0, e.top, p.width, e.bottom - e.top + 1)), small;
-    cv::resize(box, small, cv::Size(4, 6), 0, 0, cv::INTER_AREA);
+    // A coarse view: the region's bounding box resampled, normalised.
+    int x0 = p.width, x1 = 0;
+    for (int y = e.top; y <= e.bottom; ++y)
+      if (e.left[static_cast<std::size_t>(y)] >= 0) {
+        x0 = std::min(x0, e.left[static_cast<std::size_t>(y)]);
+        x1 = std::max(x1, e.right[static_cast<std::size_t>(y)]);
+      }
+    cv::Mat box = img(cv::Rect(x0, e.top, x1 - x0 + 1, e.bottom - e.top + 1)), small;
+    cv::resize(box, small, cv::Size(kCoarseColumns, kCoarseRows), 0, 0, cv::INTER_AREA);
     cv::Scalar m, s;
     cv::meanStdDev(small, m, s);
     for (int y = 0; y < small.rows; ++y)
       for (int x = 0; x < small.cols; ++x)
         out.push_back(static_cast<float>((small.at<float>(y, x) - m[0]) / (s[0] + 0.02)));
+    // The silhouette on an 8 x 8 grid of its bounding box (share of region pixels per cell).
+    cv::Mat silhouette(p.height, p.width, CV_32F);
+    for (int y = 0; y < p.height; ++y)
+      for (int x = 0; x < p.width; ++x) silhouette.at<float>(y, x) = f.mask[static_cast<std::size_t>(y * p.width + x)] ? 1.0f : 0.0f;
+    cv::Mat outline;
+    cv::resize(silhouette(cv::Rect(x0, e.top, x1 - x0 + 1, e.bottom - e.top + 1)), outline, cv::Size(kGrid, kGrid), 0, 0,
+               cv::INTER_AREA);
+    for (int y = 0; y < kGrid; ++y)
+      for (int x = 0; x < kGrid; ++x) out.push_back(outline.at<float>(y, x));
+    // The sides' grey level across the region, averaged down the middle rows (where side faces
+    // are): flat faces give steps, curved ones smooth slopes; averaging beats the noise.
+    const int r0 = e.top + (e.bottom - e.top + 1) * 3 / 10, r1 = std::max(r0 + 1, e.bottom + 1 - (e.bottom - e.top + 1) / 10);
+    std::vector<double> side(static_cast<std::size_t>(x1 - x0 + 1), 0.0);
+    std::vector<int> count(side.size(), 0);
+    for (int y = r0; y < r1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        if (f.mask[static_cast<std::size_t>(y * p.width + x)]) {
+          side[static_cast<std::size_t>(x - x0)] += p.at(x, y);
+          ++count[static_cast<std::size_t>(x - x0)];
+        }
+    for (std::size_t i = 0; i < side.size(); ++i) side[i] = count[i] ? side[i] / count[i] : 0.0;
+    normalised([&](double t) {
+      const double at = t * (static_cast<double>(side.size()) - 1);
+      const std::size_t i = std::min(static_cast<std::size_t>(at), side.size() - 1), j = std::min(i + 1, side.size() - 1);
+      return (1 - (at - static_cast<double>(i))) * side[i] + (at - static_cast<double>(i)) * side[j];
+    }, kSideSamples, out);
+    double steepest = 0, bend = 0;
+    for (std::size_t i = 1; i + 1 < side.size(); ++i) {
+      steepest = std::max(steepest, std::abs(side[i + 1] - side[i]));
+      bend += std::abs(side[i + 1] - 2 * side[i] + side[i - 1]);
+    }
+    const double range = *std::max_element(side.begin(), side.end()) - *std::min_element(side.begin(), side.end()) + 0.02;
+    out.push_back(static_cast<float>(steepest / range));
+    out.push_back(static_cast<float>(bend / range / std::max<std::size_t>(side.size(), 1)));
   }
 
  private:

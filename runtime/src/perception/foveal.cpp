@@ -23,8 +23,8 @@ Iso3 lookingAt(const Vec3& origin, const Vec3& direction) {
   return f;
 }
 
-// The component of object pixels holding the patch's centre column (flood fill, 4-connected,
-// not across grey-level edges).
+// The component of object pixels holding the patch's centre column (flood fill, 4-connected):
+// the region's silhouette, faces of different shading included.
 std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineSettings& s) {
   std::vector<unsigned char> mask(p.intensity.size(), 0);
   const int cx = p.width / 2;
@@ -43,14 +43,12 @@ std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineS
     const int i = stack.back();
     stack.pop_back();
     const int x = i % p.width, y = i / p.width;
-    const float v = p.intensity[static_cast<std::size_t>(i)];
     const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
     for (int k = 0; k < 4; ++k) {
       if (nx[k] < 0 || ny[k] < 0 || nx[k] >= p.width || ny[k] >= p.height) continue;
       const int j = ny[k] * p.width + nx[k];
       const float u = p.intensity[static_cast<std::size_t>(j)];
-      if (mask[static_cast<std::size_t>(j)] || u <= s.threshold || std::abs(u - v) > s.edge)
-        continue;
+      if (mask[static_cast<std::size_t>(j)] || u <= s.threshold) continue;
       mask[static_cast<std::size_t>(j)] = 1;
       stack.push_back(j);
     }

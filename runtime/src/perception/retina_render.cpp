@@ -102,12 +102,8 @@ RetinaRenderer::ScenePtr RetinaRenderer::scene(const State& state, const std::ve
   out->ambient = options != nullptr && options->ambient >= 0 ? options->ambient : model_.ambient;
   for (std::size_t k = 0; k < instances.size(); ++k) {
     const int i = instances[k];
-    // A stretch in the instance's own frame: world' = P S P^-1 world.
-    Eigen::Affine3d stretch = Eigen::Affine3d::Identity();
-    if (options != nullptr && k < options->scales.size()) {
-      const Iso3& P = model_.instances[static_cast<std::size_t>(i)].pose;
-      stretch = P * Eigen::Scaling(options->scales[k]) * P.inverse();
-    }
+    const Eigen::Affine3d stretch = options != nullptr && k < options->stretch.size() ? options->stretch[k]
+                                                                                     : Eigen::Affine3d::Identity();
     const ObjectModel& om = model_.objects[static_cast<std::size_t>(model_.instances[static_cast<std::size_t>(i)].object)];
     for (std::size_t p = 0; p < om.parts.size(); ++p) {
       const auto proto = impl_->prototypes.find(om.parts[p].mesh.get());

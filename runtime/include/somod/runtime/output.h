@@ -9,6 +9,7 @@
 #include "somod/formats/diagnostics.h"
 #include "somod/runtime/export.h"
 #include "somod/runtime/model.h"
+#include "somod/runtime/perception.h"
 #include "somod/runtime/state.h"
 
 namespace somod::runtime {
@@ -39,5 +40,10 @@ struct TopViewOptions {
 SOMOD_RUNTIME_EXPORT formats::Diagnostics writeTopView(const Model& model, const State& state,
                                                        const std::string& path,
                                                        const TopViewOptions& options = {});
+
+/// Draws one look (both retinas, 1D strips stretched for viewing, the candidate regions, the
+/// attended region's foveal view) with caption lines under it, as a PNG.
+SOMOD_RUNTIME_EXPORT formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::string>& caption,
+                                                           const std::string& path);
 
 }  // namespace somod::runtime

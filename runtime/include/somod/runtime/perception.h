@@ -18,11 +18,11 @@ namespace somod::runtime {
 struct SOMOD_RUNTIME_EXPORT PipelineSettings {
   RetinaSpec retina;                        ///< each eye's overview retina
   std::string extractor = "shape_profile";  ///< feature extractor (see features.h)
-  double threshold = 0.05;                  ///< grey level above the background that is an object
-  double edge = 0.12;            ///< grey-level step between neighbours that splits regions
+  double threshold = 0.04;                  ///< grey level above the background that is an object
+  double edge = 0.35;            ///< grey-level step between neighbours that splits regions
   double depthStep = 0.10;       ///< metres: a larger jump in depth splits regions
-  int fovealColumns = 24;        ///< columns of the foveal view
-  int fovealRows = 16;           ///< rows of the foveal view
+  int fovealColumns = 32;        ///< columns of the foveal view
+  int fovealRows = 24;           ///< rows of the foveal view
   double scanHalfHeight = 0.35;  ///< metres above and below the fixation point first scanned
   bool operator==(const PipelineSettings& o) const;
   bool operator!=(const PipelineSettings& o) const { return !(*this == o); }

@@ -61,12 +61,12 @@ class SOMOD_RUNTIME_EXPORT RetinaRenderer {
     void operator()(Scene* scene) const;
   };
   using ScenePtr = std::unique_ptr<Scene, SceneDeleter>;
-  /// What a scene may change from the world: lighting, and a stretch of each instance in
-  /// its own frame (training renders primitives of many proportions).
+  /// What a scene may change from the world: lighting, and an affine map applied to each
+  /// instance after its pose (training stretches primitives into many proportions).
   struct SceneOptions {
-    std::vector<formats::Light> lights;   ///< replaces the world's lights when not empty
-    double ambient = -1.0;                ///< replaces the world's ambient level when >= 0
-    std::vector<Vec3> scales;             ///< per instance listed, x, y, z factors
+    std::vector<formats::Light> lights;    ///< replaces the world's lights when not empty
+    double ambient = -1.0;                 ///< replaces the world's ambient level when >= 0
+    std::vector<Eigen::Affine3d> stretch;  ///< per instance listed, world to world
   };
   /// A scene of the given instances (the agent's near objects, say).
   ScenePtr scene(const State& state, const std::vector<int>& instances, const SceneOptions* options = nullptr) const;

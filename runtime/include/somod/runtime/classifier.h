@@ -1,0 +1,84 @@
+// Classifiers and trained perception models: from a feature vector to the index of a smart
+// object class (the paper's section 4: "any classifier model could be used here").
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "somod/formats/diagnostics.h"
+#include "somod/runtime/export.h"
+#include "somod/runtime/perception.h"
+
+namespace somod::runtime {
+
+/// A class index (into the model's class list, -1 for unknown) and a confidence in [0, 1].
+struct Prediction {
+  int label = -1;
+  double confidence = 0.0;
+};
+
+/// What a classifier kind is, for tools to list.
+struct ClassifierManifest {
+  std::string name;
+  std::string description;
+  std::vector<std::pair<std::string, std::string>> parameters;  ///< name, default as text
+};
+
+/// Every classifier kind: "mlp" (back-propagation, the paper's BPNN), "som" (a labelled
+/// Kohonen map), "knn" (k nearest neighbours, a baseline).
+SOMOD_RUNTIME_EXPORT std::vector<ClassifierManifest> classifierManifests();
+
+/// Training choices; each kind reads the ones it knows.
+struct ClassifierOptions {
+  int hidden = 40;            ///< mlp: units of the hidden layer
+  int iterations = 2000;      ///< mlp: epochs at most; som: epochs
+  bool rprop = false;         ///< mlp: resilient propagation instead of plain back-propagation
+  int somSide = 14;           ///< som: the map is side x side units
+  int k = 5;                  ///< knn: neighbours
+  std::uint64_t seed = 1;
+};
+
+class Classifier;
+
+/// A trained model: the classifier, the classes it tells apart, the perception settings and
+/// feature normalisation it was trained with. predict() is safe to call from many threads.
+class SOMOD_RUNTIME_EXPORT PerceptionModel {
+ public:
+  PerceptionModel();
+  ~PerceptionModel();
+  PerceptionModel(PerceptionModel&&) noexcept;
+  PerceptionModel& operator=(PerceptionModel&&) noexcept;
+
+  /// Trains a classifier of `kind` on samples (row-major, featureCount per sample).
+  static std::unique_ptr<PerceptionModel> train(const std::string& kind, std::vector<std::string> classes,
+                                                const PipelineSettings& pipeline, const std::vector<float>& samples,
+                                                int featureCount, const std::vector<int>& labels,
+                                                const ClassifierOptions& options, std::string& error);
+  /// Reads a model file; null with a diagnostic (file and reason) when it cannot be used.
+  static std::unique_ptr<PerceptionModel> load(const std::string& path, formats::Diagnostics& out);
+  /// Writes the model (OpenCV FileStorage, YAML) atomically.
+  formats::Diagnostics save(const std::string& path) const;
+
+  /// The class (or -1) and confidence for one feature vector; a confidence below minimum
+  /// gives -1 ("unknown").
+  Prediction predict(const std::vector<float>& features, double minimum = 0.0) const;
+
+  const std::vector<std::string>& classes() const { return classes_; }
+  const PipelineSettings& pipeline() const { return pipeline_; }
+  const std::string& kind() const { return kind_; }
+  int featureCount() const { return static_cast<int>(mean_.size()); }
+  /// Free text about how it was trained (views, noise, seed, accuracy), stored in the file.
+  std::string notes;
+
+ private:
+  std::unique_ptr<Classifier> classifier_;
+  std::string kind_;
+  std::vector<std::string> classes_;
+  PipelineSettings pipeline_;
+  std::vector<float> mean_, scale_;
+};
+
+}  // namespace somod::runtime

@@ -1,0 +1,178 @@
+// somod train OBJECT_FILES... --out MODEL — the paper's off-line training phase.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.h"
+#include "somod/formats/io.h"
+#include "somod/runtime/compile.h"
+#include "somod/runtime/features.h"
+#include "somod/runtime/training.h"
+
+namespace somod::cli {
+
+namespace {
+
+struct Options {
+  std::vector<std::string> objects;
+  std::string out;
+  std::string classifier = "mlp";
+  std::string retina = "1d";
+  int width = 0;
+  double fov = 1.0;
+  int views = 300;
+  double noise = 0.02;
+  std::uint64_t seed = 1;
+  int hidden = 40;
+  bool rprop = false;
+  std::string extractor = "shape_profile";
+  double stretch = 1.6;
+  bool json = false;
+};
+
+class Bar {
+ public:
+  void operator()(double fraction, const std::string& what) {
+    const int percent = static_cast<int>(100 * fraction);
+    const bool tty = ::isatty(STDERR_FILENO) != 0;
+    if (percent == last_ && what == stage_) return;
+    if (!tty && what == stage_ && percent / 10 == last_ / 10) return;
+    last_ = percent;
+    stage_ = what;
+    const int filled = percent * 30 / 100;
+    std::fprintf(stderr, "%s[%s%s] %3d%% %s%s", tty ? "\r" : "", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(30 - filled), '.').c_str(), percent, what.c_str(), tty ? "   " : "\n");
+  }
+  ~Bar() {
+    if (::isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  int last_ = -1;
+  std::string stage_;
+};
+
+int run(const Options& o) {
+  std::vector<runtime::ObjectModel> objects;
+  runtime::MeshCache meshes;
+  bool bad = false;
+  for (const std::string& path : o.objects) {
+    formats::ObjectRead read = formats::readObjectFile(path);
+    printDiagnostics(read.diagnostics);
+    if (!read.ok()) {
+      bad = true;
+      continue;
+    }
+    formats::Diagnostics d;
+    auto compiled = runtime::compileObject(std::make_shared<const formats::SmartObject>(std::move(*read.object)), {}, meshes, d);
+    printDiagnostics(d);
+    if (!compiled) {
+      bad = true;
+      continue;
+    }
+    objects.push_back(std::move(*compiled));
+  }
+  if (bad) {
+    std::cerr << "somod train: fix the object files above first\n";
+    return kUsage;
+  }
+  runtime::TrainingOptions t;
+  t.classifier = o.classifier;
+  t.views = o.views;
+  t.noise = o.noise;
+  t.seed = o.seed;
+  t.classifierOptions.hidden = o.hidden;
+  t.classifierOptions.rprop = o.rprop;
+  t.classifierOptions.seed = o.seed;
+  t.pipeline.retina.fieldOfView = o.fov;
+  t.pipeline.extractor = o.extractor;
+  t.stretch = o.stretch;
+  if (o.retina == "2d") {
+    t.pipeline.retina.width = o.width > 0 ? o.width : 64;
+    t.pipeline.retina.height = t.pipeline.retina.width;
+  } else {
+    t.pipeline.retina.width = o.width > 0 ? o.width : 128;
+    t.pipeline.retina.height = 1;
+  }
+  runtime::TrainingReport report;
+  std::string error;
+  std::unique_ptr<runtime::PerceptionModel> model;
+  {
+    Bar bar;
+    model = runtime::trainPerception(objects, t, report, error, std::ref(bar));
+  }
+  if (!model) {
+    std::cerr << "somod train: " << error << "\n";
+    return kFailed;
+  }
+  char notes[256];
+  std::snprintf(notes, sizeof notes, "%d views per class, noise %.3f, seed %llu, held-out accuracy %.4f", o.views, o.noise,
+                static_cast<unsigned long long>(o.seed), report.test.accuracy);
+  model->notes = notes;
+  const formats::Diagnostics saved = model->save(o.out);
+  printDiagnostics(saved);
+  if (saved.hasErrors()) return kUsage;
+  const runtime::Evaluation& e = report.test;
+  std::printf("%s classifier, %s; %zu training views, %zu held-out views; rendering %.1f s, training %.1f s\n", o.classifier.c_str(),
+              t.pipeline.describe().c_str(), report.trainViews, report.testViews, report.renderSeconds, report.trainSeconds);
+  std::printf("\n%-12s %8s\n", "class", "accuracy");
+  for (std::size_t c = 0; c < e.classes.size(); ++c) std::printf("%-12s %7.2f%%\n", e.classes[c].c_str(), 100 * e.perClass[c]);
+  std::printf("%-12s %7.2f%%\n\nconfusion (rows: true class, columns: predicted)\n%-12s", "all", 100 * e.accuracy, "");
+  for (std::size_t c = 0; c < e.classes.size(); ++c) std::printf(" %8.8s", e.classes[c].c_str());
+  std::printf(" %8s\n", "unknown");
+  for (std::size_t r = 0; r < e.classes.size(); ++r) {
+    std::printf("%-12s", e.classes[r].c_str());
+    for (int v : e.confusion[r]) std::printf(" %8d", v);
+    std::printf("\n");
+  }
+  std::printf("\nmodel written to %s\n", o.out.c_str());
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["model"] = o.out;
+    j["classifier"] = o.classifier;
+    j["retina"] = o.retina;
+    j["classes"] = e.classes;
+    j["train_views"] = report.trainViews;
+    j["test_views"] = report.testViews;
+    j["accuracy"] = e.accuracy;
+    nlohmann::ordered_json per = nlohmann::ordered_json::object();
+    for (std::size_t c = 0; c < e.classes.size(); ++c) per[e.classes[c]] = e.perClass[c];
+    j["per_class"] = per;
+    j["confusion"] = e.confusion;
+    j["render_seconds"] = report.renderSeconds;
+    j["train_seconds"] = report.trainSeconds;
+    std::printf("%s\n", j.dump().c_str());
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void addTrain(CLI::App& app, int* exitCode) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("train", "Train perception on the perceptible classes of some objects");
+  cmd->add_option("objects", o->objects, "Object files (.smobj)")->required();
+  cmd->add_option("--out", o->out, "Model file to write (OpenCV FileStorage, .yml)")->required();
+  cmd->add_option("--classifier", o->classifier, "mlp (back-propagation), som or knn")->check(CLI::IsMember({"mlp", "som", "knn"}));
+  cmd->add_option("--retina", o->retina, "1d strips or 2d images")->check(CLI::IsMember({"1d", "2d"}));
+  cmd->add_option("--width", o->width, "Retina width in pixels (128 for 1d, 64 for 2d)")->check(CLI::Range(8, 1024));
+  cmd->add_option("--fov", o->fov, "Horizontal field of view, radians")->check(CLI::Range(0.1, 3.0));
+  cmd->add_option("--views", o->views, "Views rendered per class")->check(CLI::Range(10, 100000));
+  cmd->add_option("--noise", o->noise, "Retina noise standard deviation")->check(CLI::Range(0.0, 0.5));
+  cmd->add_option("--seed", o->seed, "Seed of the views and the training");
+  cmd->add_option("--hidden", o->hidden, "Hidden units of the MLP")->check(CLI::Range(2, 1000));
+  cmd->add_flag("--rprop", o->rprop, "Train the MLP with resilient propagation");
+  std::vector<std::string> extractors;
+  for (const runtime::ExtractorManifest& m : runtime::extractorManifests()) extractors.push_back(m.name);
+  cmd->add_option("--extractor", o->extractor, "Feature extractor")->check(CLI::IsMember(extractors));
+  cmd->add_option("--stretch", o->stretch, "Primitives are trained stretched by 1/S to S per axis (1: not at all)")
+      ->check(CLI::Range(1.0, 4.0));
+  cmd->add_flag("--json", o->json, "End with a JSON summary");
+  cmd->footer("Exit status: 0 trained, 1 training failed, 2 bad input.");
+  cmd->callback([o, exitCode] { *exitCode = run(*o); });
+}
+
+}  // namespace somod::cli

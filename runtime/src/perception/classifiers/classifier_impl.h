@@ -1,0 +1,36 @@
+// Internal: the classifier interface every kind implements, and the factory.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "somod/runtime/classifier.h"
+
+namespace somod::runtime {
+
+/// One classifier kind. Samples are normalised features, one per row (CV_32F).
+class Classifier {
+ public:
+  virtual ~Classifier() = default;
+  virtual std::string kind() const = 0;
+  /// Trains; returns an error message or "".
+  virtual std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
+                            const ClassifierOptions& options) = 0;
+  /// Scores of each class for one sample (1 x features); thread-safe.
+  virtual Prediction predict(const cv::Mat& sample) const = 0;
+  /// Writes itself under the current FileStorage node.
+  virtual void write(cv::FileStorage& fs) const = 0;
+  /// Reads itself from a node; returns an error message or "" (sizes are checked).
+  virtual std::string read(const cv::FileNode& node, int features, int classes) = 0;
+};
+
+/// A new, untrained classifier of a kind, or null for an unknown kind.
+std::unique_ptr<Classifier> makeClassifier(const std::string& kind);
+
+/// Turns class scores into a prediction: the best class, confidence by a softmax.
+Prediction fromScores(const float* scores, int classes, double sharpness);
+
+}  // namespace somod::runtime

@@ -1,0 +1,65 @@
+// k nearest neighbours on OpenCV's KNearest: a baseline. Confidence is the share of the k
+// neighbours that agree.
+#include <opencv2/ml.hpp>
+
+#include "classifier_impl.h"
+
+namespace somod::runtime {
+
+namespace {
+
+class Knn : public Classifier {
+ public:
+  std::string kind() const override { return "knn"; }
+
+  std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
+                    const ClassifierOptions& options) override {
+    (void)classes;
+    k_ = std::max(1, options.k);
+    knn_ = cv::ml::KNearest::create();
+    knn_->setDefaultK(k_);
+    knn_->setIsClassifier(true);
+    cv::Mat responses(static_cast<int>(labels.size()), 1, CV_32F);
+    for (std::size_t i = 0; i < labels.size(); ++i) responses.at<float>(static_cast<int>(i)) = static_cast<float>(labels[i]);
+    if (!knn_->train(samples, cv::ml::ROW_SAMPLE, responses)) return "k nearest neighbours did not train";
+    return "";
+  }
+
+  Prediction predict(const cv::Mat& sample) const override {
+    cv::Mat result, neighbours;
+    knn_->findNearest(sample, k_, result, neighbours);
+    Prediction p;
+    p.label = static_cast<int>(result.at<float>(0));
+    int agree = 0;
+    for (int i = 0; i < neighbours.cols; ++i) agree += static_cast<int>(neighbours.at<float>(0, i)) == p.label ? 1 : 0;
+    p.confidence = static_cast<double>(agree) / std::max(1, neighbours.cols);
+    return p;
+  }
+
+  void write(cv::FileStorage& fs) const override {
+    fs << "k" << k_;
+    knn_->write(fs);
+  }
+
+  std::string read(const cv::FileNode& node, int features, int classes) override {
+    (void)classes;
+    k_ = static_cast<int>(node["k"]);
+    knn_ = cv::ml::KNearest::create();
+    knn_->read(node);
+    if (k_ < 1 || !knn_->isTrained()) return "the neighbours in the file are not a trained k-nearest-neighbours model";
+    if (knn_->getVarCount() != features)
+      return "the neighbours have " + std::to_string(knn_->getVarCount()) + " features, the model says " + std::to_string(features);
+    knn_->setDefaultK(k_);
+    return "";
+  }
+
+ private:
+  cv::Ptr<cv::ml::KNearest> knn_;
+  int k_ = 5;
+};
+
+}  // namespace
+
+std::unique_ptr<Classifier> makeKnn() { return std::make_unique<Knn>(); }
+
+}  // namespace somod::runtime

@@ -1,0 +1,77 @@
+// The multi-layer perceptron trained by back-propagation (the paper's BPNN), on OpenCV's
+// ANN_MLP. Resilient propagation is an option.
+#include <opencv2/ml.hpp>
+
+#include <cmath>
+
+#include "classifier_impl.h"
+
+namespace somod::runtime {
+
+namespace {
+
+class Mlp : public Classifier {
+ public:
+  std::string kind() const override { return "mlp"; }
+
+  std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
+                    const ClassifierOptions& options) override {
+    cv::theRNG().state = options.seed;  // OpenCV draws initial weights from it
+    net_ = cv::ml::ANN_MLP::create();
+    net_->setLayerSizes(std::vector<int>{samples.cols, options.hidden, classes});
+    net_->setActivationFunction(cv::ml::ANN_MLP::SIGMOID_SYM, 1.0, 1.0);
+    if (options.rprop) {
+      net_->setTrainMethod(cv::ml::ANN_MLP::RPROP, 0.1, 1e-6);
+    } else {
+      net_->setTrainMethod(cv::ml::ANN_MLP::BACKPROP, 0.05, 0.1);
+    }
+    net_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, options.iterations, 1e-6));
+    cv::Mat targets = cv::Mat::zeros(samples.rows, classes, CV_32F);
+    for (int i = 0; i < samples.rows; ++i) targets.at<float>(i, labels[static_cast<std::size_t>(i)]) = 1.0f;
+    if (!net_->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, targets))) return "the network did not train";
+    return "";
+  }
+
+  Prediction predict(const cv::Mat& sample) const override {
+    cv::Mat out;
+    net_->predict(sample, out);
+    return fromScores(out.ptr<float>(0), out.cols, 4.0);
+  }
+
+  void write(cv::FileStorage& fs) const override { net_->write(fs); }
+
+  std::string read(const cv::FileNode& node, int features, int classes) override {
+    // OpenCV's trap: a failed read still leaves a non-empty object; check what it read.
+    net_ = cv::ml::ANN_MLP::create();
+    net_->read(node);
+    const cv::Mat layers = net_->getLayerSizes();
+    if (!net_->isTrained() || layers.total() < 3) return "the network in the file is not a trained multi-layer perceptron";
+    if (layers.at<int>(0) != features || layers.at<int>(static_cast<int>(layers.total()) - 1) != classes)
+      return "the network takes " + std::to_string(layers.at<int>(0)) + " features and gives " +
+             std::to_string(layers.at<int>(static_cast<int>(layers.total()) - 1)) + " classes, but the model says " +
+             std::to_string(features) + " and " + std::to_string(classes);
+    return "";
+  }
+
+ private:
+  cv::Ptr<cv::ml::ANN_MLP> net_;
+};
+
+}  // namespace
+
+std::unique_ptr<Classifier> makeMlp() { return std::make_unique<Mlp>(); }
+
+Prediction fromScores(const float* scores, int classes, double sharpness) {
+  Prediction p;
+  if (classes <= 0) return p;
+  int best = 0;
+  for (int c = 1; c < classes; ++c)
+    if (scores[c] > scores[best]) best = c;
+  double sum = 0;
+  for (int c = 0; c < classes; ++c) sum += std::exp(sharpness * (scores[c] - scores[best]));
+  p.label = best;
+  p.confidence = 1.0 / sum;
+  return p;
+}
+
+}  // namespace somod::runtime

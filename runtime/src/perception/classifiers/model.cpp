@@ -1,0 +1,186 @@
+// Trained perception models: classes, pipeline settings, feature normalisation and the
+// classifier, in one OpenCV FileStorage file. Loading checks everything it reads: OpenCV
+// readers happily return half-filled objects.
+#include <opencv2/core.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "classifier_impl.h"
+#include "somod/formats/io.h"
+#include "somod/runtime/features.h"
+
+namespace somod::runtime {
+
+std::unique_ptr<Classifier> makeMlp();
+std::unique_ptr<Classifier> makeSom();
+std::unique_ptr<Classifier> makeKnn();
+
+namespace {
+constexpr int kModelFormat = 1;
+
+formats::Diagnostic problem(const std::string& path, std::string message) {
+  formats::Diagnostic d;
+  d.code = "bad-model";
+  d.file = path;
+  d.message = std::move(message);
+  return d;
+}
+}  // namespace
+
+std::unique_ptr<Classifier> makeClassifier(const std::string& kind) {
+  if (kind == "mlp") return makeMlp();
+  if (kind == "som") return makeSom();
+  if (kind == "knn") return makeKnn();
+  return nullptr;
+}
+
+std::vector<ClassifierManifest> classifierManifests() {
+  return {
+      {"mlp", "multi-layer perceptron trained by back-propagation (the paper's BPNN); RPROP as an option",
+       {{"hidden", "40"}, {"iterations", "2000"}, {"rprop", "false"}}},
+      {"som", "self-organising (Kohonen) map with units labelled by the samples they win", {{"side", "14"}, {"epochs", "60"}}},
+      {"knn", "k nearest neighbours (a baseline)", {{"k", "5"}}},
+  };
+}
+
+PerceptionModel::PerceptionModel() = default;
+PerceptionModel::~PerceptionModel() = default;
+PerceptionModel::PerceptionModel(PerceptionModel&&) noexcept = default;
+PerceptionModel& PerceptionModel::operator=(PerceptionModel&&) noexcept = default;
+
+std::unique_ptr<PerceptionModel> PerceptionModel::train(const std::string& kind, std::vector<std::string> classes,
+                                                        const PipelineSettings& pipeline, const std::vector<float>& samples,
+                                                        int featureCount, const std::vector<int>& labels,
+                                                        const ClassifierOptions& options, std::string& error) {
+  auto model = std::make_unique<PerceptionModel>();
+  model->classifier_ = makeClassifier(kind);
+  model->kind_ = kind;
+  if (!model->classifier_) {
+    error = "unknown classifier '" + kind + "' (mlp, som or knn)";
+    return nullptr;
+  }
+  const int n = static_cast<int>(labels.size());
+  if (n == 0 || featureCount <= 0 || samples.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(featureCount)) {
+    error = "no training samples";
+    return nullptr;
+  }
+  cv::Mat data(n, featureCount, CV_32F, const_cast<float*>(samples.data()));
+  data = data.clone();
+  model->mean_.assign(static_cast<std::size_t>(featureCount), 0.0f);
+  model->scale_.assign(static_cast<std::size_t>(featureCount), 1.0f);
+  for (int f = 0; f < featureCount; ++f) {
+    cv::Scalar m, s;
+    cv::meanStdDev(data.col(f), m, s);
+    model->mean_[static_cast<std::size_t>(f)] = static_cast<float>(m[0]);
+    model->scale_[static_cast<std::size_t>(f)] = static_cast<float>(1.0 / (s[0] + 1e-3));
+    data.col(f) = (data.col(f) - m[0]) * model->scale_[static_cast<std::size_t>(f)];
+  }
+  model->classes_ = std::move(classes);
+  model->pipeline_ = pipeline;
+  error = model->classifier_->train(data, labels, static_cast<int>(model->classes_.size()), options);
+  if (!error.empty()) return nullptr;
+  return model;
+}
+
+Prediction PerceptionModel::predict(const std::vector<float>& features, double minimum) const {
+  Prediction p;
+  if (!classifier_ || features.size() != mean_.size()) return p;
+  cv::Mat row(1, static_cast<int>(features.size()), CV_32F);
+  for (std::size_t f = 0; f < features.size(); ++f) row.at<float>(0, static_cast<int>(f)) = (features[f] - mean_[f]) * scale_[f];
+  p = classifier_->predict(row);
+  if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || p.confidence < minimum) p.label = -1;
+  return p;
+}
+
+formats::Diagnostics PerceptionModel::save(const std::string& path) const {
+  formats::Diagnostics out;
+  try {
+    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    fs << "somod_model" << kModelFormat << "classifier" << classifier_->kind() << "classes" << classes_;
+    fs << "pipeline" << "{";
+    fs << "width" << pipeline_.retina.width << "height" << pipeline_.retina.height << "field_of_view" << pipeline_.retina.fieldOfView
+       << "extractor" << pipeline_.extractor << "threshold" << pipeline_.threshold << "edge" << pipeline_.edge << "depth_step"
+       << pipeline_.depthStep << "foveal_columns" << pipeline_.fovealColumns << "foveal_rows" << pipeline_.fovealRows
+       << "scan_half_height" << pipeline_.scanHalfHeight;
+    fs << "}";
+    fs << "feature_mean" << mean_ << "feature_scale" << scale_ << "notes" << notes;
+    fs << "classifier_data" << "{";
+    classifier_->write(fs);
+    fs << "}";
+    const std::string text = fs.releaseAndGetString();
+    out.append(formats::writeFileAtomic(path, text));
+  } catch (const cv::Exception& e) {
+    out.add(problem(path, std::string("cannot write the model: ") + e.what()));
+  }
+  return out;
+}
+
+std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path, formats::Diagnostics& out) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    out.add(problem(path, "model file does not exist"));
+    return nullptr;
+  }
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) {
+      out.add(problem(path, "not an OpenCV FileStorage file"));
+      return nullptr;
+    }
+    if (fs["somod_model"].empty() || static_cast<int>(fs["somod_model"]) != kModelFormat) {
+      out.add(problem(path, "not a somod perception model (format " + std::to_string(kModelFormat) + ")"));
+      return nullptr;
+    }
+    auto model = std::make_unique<PerceptionModel>();
+    const std::string kind = static_cast<std::string>(fs["classifier"]);
+    model->classifier_ = makeClassifier(kind);
+    model->kind_ = kind;
+    if (!model->classifier_) {
+      out.add(problem(path, "unknown classifier '" + kind + "'"));
+      return nullptr;
+    }
+    fs["classes"] >> model->classes_;
+    const cv::FileNode p = fs["pipeline"];
+    PipelineSettings& s = model->pipeline_;
+    s.retina.width = static_cast<int>(p["width"]);
+    s.retina.height = static_cast<int>(p["height"]);
+    s.retina.fieldOfView = static_cast<double>(p["field_of_view"]);
+    s.extractor = static_cast<std::string>(p["extractor"]);
+    s.threshold = static_cast<double>(p["threshold"]);
+    s.edge = static_cast<double>(p["edge"]);
+    s.depthStep = static_cast<double>(p["depth_step"]);
+    s.fovealColumns = static_cast<int>(p["foveal_columns"]);
+    s.fovealRows = static_cast<int>(p["foveal_rows"]);
+    s.scanHalfHeight = static_cast<double>(p["scan_half_height"]);
+    fs["feature_mean"] >> model->mean_;
+    fs["feature_scale"] >> model->scale_;
+    model->notes = static_cast<std::string>(fs["notes"]);
+    const std::unique_ptr<FeatureExtractor> extractor = makeExtractor(s.extractor);
+    std::string error;
+    if (model->classes_.empty()) {
+      error = "the model lists no classes";
+    } else if (!extractor) {
+      error = "unknown feature extractor '" + s.extractor + "'";
+    } else if (s.retina.width < 4 || s.retina.height < 1 || !(s.retina.fieldOfView > 0) || s.fovealColumns < 2 || s.fovealRows < 2) {
+      error = "the pipeline settings are incomplete";
+    } else if (model->mean_.size() != static_cast<std::size_t>(extractor->manifest().outputSize) ||
+               model->scale_.size() != model->mean_.size()) {
+      error = "the feature normalisation has " + std::to_string(model->mean_.size()) + " values but '" + s.extractor + "' gives " +
+              std::to_string(extractor->manifest().outputSize) + " features (retrain the model)";
+    } else {
+      error = model->classifier_->read(fs["classifier_data"], static_cast<int>(model->mean_.size()),
+                                       static_cast<int>(model->classes_.size()));
+    }
+    if (!error.empty()) {
+      out.add(problem(path, error));
+      return nullptr;
+    }
+    return model;
+  } catch (const cv::Exception& e) {
+    out.add(problem(path, std::string("cannot read the model: ") + e.what()));
+    return nullptr;
+  }
+}
+
+}  // namespace somod::runtime
