@@ -34,6 +34,8 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/perception/features.cpp
   src/perception/foveal.cpp
   src/perception/oracle.cpp
+  src/perception/perceivers.cpp
+  src/perception/retina_perceiver.cpp
   src/perception/retina_render.cpp
   src/perception/shading.cpp
   src/perception/stereo.cpp

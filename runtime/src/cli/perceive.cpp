@@ -6,6 +6,8 @@
 #include "somod/formats/io.h"
 #include "somod/runtime/compile.h"
 #include "somod/runtime/output.h"
+#include "somod/runtime/perceivers.h"
+#include "somod/runtime/step.h"
 #include "somod/runtime/training.h"
 
 namespace somod::cli {
@@ -37,7 +39,8 @@ int trainingView(const Options& o) {
     printDiagnostics(read.diagnostics);
     if (!read.ok()) return kUsage;
     formats::Diagnostics d;
-    auto compiled = runtime::compileObject(std::make_shared<const formats::SmartObject>(std::move(*read.object)), {}, meshes, d);
+    auto compiled = runtime::compileObject(
+        std::make_shared<const formats::SmartObject>(std::move(*read.object)), {}, meshes, d);
     printDiagnostics(d);
     if (!compiled) return kUsage;
     objects.push_back(std::move(*compiled));
@@ -51,12 +54,14 @@ int trainingView(const Options& o) {
   int label = -1;
   double distance = 0;
   const runtime::Look look = scenes.look(o.view, t, 1, label, distance);
-  std::vector<std::string> caption{"training view " + std::to_string(o.view) + ": " + scenes.classes()[static_cast<std::size_t>(label)] +
-                                   " at " + fixed(distance, 2) + " m, " + t.pipeline.describe()};
+  std::vector<std::string> caption{"training view " + std::to_string(o.view) + ": " +
+                                   scenes.classes()[static_cast<std::size_t>(label)] + " at " +
+                                   fixed(distance, 2) + " m, " + t.pipeline.describe()};
   if (look.observation) {
     const runtime::Foveal& f = look.observation->fovea;
-    caption.push_back("foveal view " + std::to_string(f.patch.width) + " x " + std::to_string(f.patch.height) + ", " +
-                      fixed(1000 * f.metresPerColumn, 1) + " mm per column, " + fixed(1000 * f.metresPerRow, 1) + " mm per row");
+    caption.push_back("foveal view " + std::to_string(f.patch.width) + " x " +
+                      std::to_string(f.patch.height) + ", " + fixed(1000 * f.metresPerColumn, 1) +
+                      " mm per column, " + fixed(1000 * f.metresPerRow, 1) + " mm per row");
     std::string features;
     for (std::size_t i = 0; i < std::min<std::size_t>(look.observation->features.size(), 13); ++i)
       features += fixed(look.observation->features[i], 2) + " ";
@@ -69,26 +74,111 @@ int trainingView(const Options& o) {
   return d.hasErrors() ? kUsage : kOk;
 }
 
+int worldView(const Options& o) {
+  runtime::CompileResult compiled = runtime::compileWorldFile(o.world);
+  printDiagnostics(compiled.diagnostics);
+  if (!compiled.ok()) {
+    std::cerr << o.world << ": cannot run the world: fix the errors above\n";
+    return kUsage;
+  }
+  const runtime::Model& model = *compiled.model;
+  int agent = o.agent.empty() && model.agents.size() == 1 ? 0 : model.findAgent(o.agent);
+  if (agent < 0) {
+    std::cerr << o.world << ": "
+              << (o.agent.empty() ? "give --agent:" : "no agent '" + o.agent + "':")
+              << " the world's agents are";
+    for (const runtime::AgentModel& a : model.agents) std::cerr << " '" << a.name << "'";
+    std::cerr << "\n";
+    return kUsage;
+  }
+  formats::Diagnostics loading;
+  auto perceivers = runtime::makePerceivers(model, "", loading);
+  printDiagnostics(loading);
+  if (!perceivers) return kUsage;
+  // The eyes of the picture: the agent's own retina perceiver, or one with --model.
+  std::unique_ptr<runtime::RetinaPerceiver> own;
+  const runtime::RetinaPerceiver* eyes =
+      dynamic_cast<const runtime::RetinaPerceiver*>(&perceivers->of(agent));
+  if (eyes == nullptr || !o.model.empty()) {
+    const std::string file = o.model.empty() ? runtime::perceptionModelFile(model, agent) : o.model;
+    formats::Diagnostics d;
+    std::shared_ptr<const runtime::PerceptionModel> classifier =
+        runtime::PerceptionModel::load(file, d);
+    if (classifier) d.append(runtime::checkPerceptionModel(model, agent, *classifier, file));
+    printDiagnostics(d);
+    if (d.hasErrors()) return kUsage;
+    own = std::make_unique<runtime::RetinaPerceiver>(model, classifier);
+    eyes = own.get();
+  }
+  runtime::State state = runtime::makeState(model);
+  while (state.tick < o.tick) runtime::step(model, state, *perceivers);
+  runtime::Rng rng =
+      runtime::Rng::stream(state.seed, state.tick, 0x9e3779b9u + static_cast<std::uint64_t>(agent));
+  const runtime::RetinaPerceiver::Glance g = eyes->glance(
+      model, state, agent, rng, state.agents[static_cast<std::size_t>(agent)].percepts);
+  const runtime::AgentModel& am = model.agents[static_cast<std::size_t>(agent)];
+  std::vector<std::string> caption{am.name + " at tick " + std::to_string(state.tick) + " (" +
+                                   fixed(state.time, 2) + " s), " +
+                                   eyes->classifier().pipeline().describe() + ", " +
+                                   std::to_string(g.look.regions.size()) + " region(s)"};
+  if (g.percept) {
+    const runtime::Percept& p = *g.percept;
+    std::string what =
+        p.classIndex >= 0 ? model.classes[static_cast<std::size_t>(p.classIndex)] : "unknown";
+    what += " (" + fixed(100 * p.confidence, 0) + "%)";
+    if (p.instance >= 0) {
+      what += p.whole ? ": instance " : ": part ";
+      what += model.instances[static_cast<std::size_t>(p.instance)].name;
+      if (p.part >= 0)
+        what += "/" + model
+                          .objects[static_cast<std::size_t>(
+                              model.instances[static_cast<std::size_t>(p.instance)].object)]
+                          .parts[static_cast<std::size_t>(p.part)]
+                          .name;
+    }
+    caption.push_back("attended: " + what + " at " + fixed(p.distance, 2) + " m (+/- " +
+                      fixed(p.error, 3) + " m)");
+    const int truth = g.look.observation->truthInstance;
+    caption.push_back(
+        "really there: " +
+        (truth >= 0 ? model.instances[static_cast<std::size_t>(truth)].name : "nothing"));
+  } else {
+    caption.push_back(g.look.regions.empty() ? "nothing in view" : "no region attended");
+  }
+  for (const std::string& line : caption) std::cout << line << "\n";
+  const formats::Diagnostics d = runtime::writeLookPicture(g.look, caption, o.png);
+  printDiagnostics(d);
+  return d.hasErrors() ? kUsage : kOk;
+}
+
 }  // namespace
 
 void addPerceive(CLI::App& app, int* exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("perceive", "Picture what an agent's retinas see (or a training view)");
+  CLI::App* cmd =
+      app.add_subcommand("perceive", "Picture what an agent's retinas see (or a training view)");
   cmd->add_option("world", o->world, "World file (.world.json)");
   cmd->add_option("--agent", o->agent, "The agent whose eyes to show");
   cmd->add_option("--tick", o->tick, "Run this many ticks first")->check(CLI::NonNegativeNumber);
   cmd->add_option("--png", o->png, "Picture to write")->required();
-  cmd->add_option("--training", o->training, "Show a training view of these object files instead of a world");
+  cmd->add_option("--training", o->training,
+                  "Show a training view of these object files instead of a world");
   cmd->add_option("--view", o->view, "Which training view")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--retina", o->retina, "Training views: 1d or 2d")->check(CLI::IsMember({"1d", "2d"}));
-  cmd->add_option("--model", o->model, "Perception model (default: the world's, or resources/models/default.yml)");
+  cmd->add_option("--retina", o->retina, "Training views: 1d or 2d")
+      ->check(CLI::IsMember({"1d", "2d"}));
+  cmd->add_option("--model", o->model,
+                  "Perception model (default: the agent's, or the shipped default for its retina)");
   cmd->callback([o, exitCode] {
     if (!o->training.empty()) {
       *exitCode = trainingView(*o);
       return;
     }
-    std::cerr << "somod perceive: give a world and --agent, or --training OBJECTS\n";
-    *exitCode = kUsage;
+    if (o->world.empty()) {
+      std::cerr << "somod perceive: give a world (and --agent), or --training OBJECTS\n";
+      *exitCode = kUsage;
+      return;
+    }
+    *exitCode = worldView(*o);
   });
 }
 

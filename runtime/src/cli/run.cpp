@@ -9,6 +9,7 @@
 #include "cli_common.h"
 #include "somod/runtime/compile.h"
 #include "somod/runtime/output.h"
+#include "somod/runtime/perceivers.h"
 #include "somod/runtime/step.h"
 
 namespace somod::cli {
@@ -43,16 +44,15 @@ int run(const Options& o) {
     return kUsage;
   }
   const runtime::Model& model = *compiled.model;
-  std::string wanted = o.perceiver;
-  for (const runtime::AgentModel& a : model.agents) {
-    const std::string p = wanted.empty() ? a.perception.perceiver : wanted;
-    if (p != "oracle") {
-      std::cerr << o.world << ": agent '" << a.name << "' perceives with '" << p
-                << "', which this build does not have; run with --perceiver oracle\n";
-      return kUsage;
-    }
+  formats::Diagnostics loading;
+  std::unique_ptr<runtime::AgentPerceivers> perceivers =
+      runtime::makePerceivers(model, o.perceiver, loading);
+  printDiagnostics(loading);
+  if (!perceivers) {
+    std::cerr << o.world
+              << ": cannot perceive: fix the errors above, or run with --perceiver oracle\n";
+    return kUsage;
   }
-  runtime::OraclePerceiver oracle;
   runtime::State state = runtime::makeState(model, o.seed);
   std::ofstream traceFile;
   std::unique_ptr<runtime::TraceWriter> trace;
@@ -87,7 +87,7 @@ int run(const Options& o) {
       1, static_cast<std::int64_t>(std::lround(o.frameEvery / model.timeStep)));
   const auto started = std::chrono::steady_clock::now();
   while (state.tick < limit && !runtime::missionsEnded(state)) {
-    runtime::step(model, state, oracle);
+    runtime::step(model, state, *perceivers);
     if (!o.quiet)
       for (const runtime::Event& e : state.events) std::cout << line(model, e) << "\n";
     if (trace) trace->write(model, state);

@@ -17,8 +17,10 @@ namespace {
 using Kind = formats::MissionStep::Kind;
 enum class Result { Done, Blocked, Failed };
 
-constexpr double kSearchRate = 0.8;       // rad/s the gaze sweeps round while searching
-constexpr double kSearchTilt = -0.35;     // radians: look a little down while searching
+constexpr double kSearchRate = 0.5;  // rad/s the gaze sweeps round while searching
+// While it sweeps round the gaze also nods between these tilts (radians) once per period
+// (seconds), so that a 1D retina's strip crosses objects on the floor, on tables and higher.
+constexpr double kSearchTiltHigh = -0.05, kSearchTiltLow = -0.75, kSearchNod = 1.2;
 constexpr double kWorkspaceMargin = 0.5;  // metres beyond the arms' reach and the body
 
 std::string fixed(double x, int digits = 1) {
@@ -85,6 +87,7 @@ struct Runner {
     if (!m.stepBegun) {
       m.stepBegun = true;
       m.searchClock = 0;
+      m.searchHeading = a.yaw + a.pan;
       emit(state, agent, "searching",
            "looking for a " + s.className + (s.tag.empty() ? "" : " tagged " + s.tag));
     }
@@ -94,7 +97,7 @@ struct Runner {
     const Percept* best = nullptr;
     bool bestAvailable = false;
     for (const Percept& p : a.percepts) {
-      if (p.classIndex != s.classIndex || p.instance < 0 || p.distance > s.within ||
+      if (!p.whole || p.classIndex != s.classIndex || p.instance < 0 || p.distance > s.within ||
           !hasTag(model, p.instance, s.tag))
         continue;
       bool available = true;
@@ -124,9 +127,12 @@ struct Runner {
     // Search: the gaze sweeps round; beyond the neck's range the body turns with it.
     m.searchClock += model.timeStep;
     const EyePoses eyes = eyePoses(model, state, agent);
-    const double heading = a.yaw + a.pan + kSearchRate * model.timeStep * 8.0;
-    const Vec3 dir(std::cos(heading) * std::cos(kSearchTilt),
-                   std::sin(heading) * std::cos(kSearchTilt), std::sin(kSearchTilt));
+    const double heading = m.searchHeading + kSearchRate * m.searchClock;
+    const double phase = std::fmod(m.searchClock / kSearchNod, 1.0);
+    const double tilt =
+        kSearchTiltHigh + (kSearchTiltLow - kSearchTiltHigh) * (1.0 - std::abs(2.0 * phase - 1.0));
+    const Vec3 dir(std::cos(heading) * std::cos(tilt), std::sin(heading) * std::cos(tilt),
+                   std::sin(tilt));
     lookAt(state, agent, eyes.center + 3.0 * dir);
     return Result::Blocked;
   }
@@ -223,8 +229,8 @@ struct Runner {
         continue;
       if (t.steps.empty() || t.steps[0].kind != Kind::Find) continue;
       for (const Percept& p : a.percepts) {
-        if (p.classIndex != t.steps[0].classIndex || p.instance < 0 || p.distance > radius ||
-            !hasTag(model, p.instance, t.steps[0].tag))
+        if (!p.whole || p.classIndex != t.steps[0].classIndex || p.instance < 0 ||
+            p.distance > radius || !hasTag(model, p.instance, t.steps[0].tag))
           continue;
         emit(state, agent, "task-preempted",
              "task '" + t.name + "' (priority " + std::to_string(t.priority) + ") preempts '" +

@@ -42,7 +42,6 @@ std::vector<float> smoothRows(const RetinaImage& img) {
   return out;
 }
 
-
 struct Geometry {
   const RetinaSpec& spec;
   Iso3 left, right;
@@ -60,10 +59,13 @@ struct Geometry {
 // Splits each row into runs of object pixels, cut at grey-level edges and depth jumps, then
 // joins overlapping runs of neighbouring rows (2D) into regions.
 // The disparity of a whole region: sum of absolute differences over its bounding box widened
-// by two pixels, for every shift, the best refined by a parabola; NaN when it does not match.
-double regionDisparity(const RetinaImage& left, const RetinaImage& right, const Region& r, int maxShift) {
-  const int x0 = std::max(0, r.x0 - 2), x1 = std::min(left.width, r.x1 + 2);
-  std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1), std::numeric_limits<double>::infinity());
+// by four pixels, for every shift, the best refined by a parabola; 0 (the vergence distance)
+// when no shift is clearly best; NaN when it cannot be matched at all.
+double regionDisparity(const RetinaImage& left, const RetinaImage& right, const Region& r,
+                       int maxShift) {
+  const int x0 = std::max(0, r.x0 - 4), x1 = std::min(left.width, r.x1 + 4);
+  std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1),
+                           std::numeric_limits<double>::infinity());
   int best = -1;
   for (int s = -maxShift; s <= maxShift; ++s) {
     double sad = 0;
@@ -77,21 +79,32 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
       }
     if (n < (x1 - x0) * (r.y1 - r.y0) / 2) continue;
     cost[static_cast<std::size_t>(s + maxShift)] = sad / n;
-    if (best < 0 || cost[static_cast<std::size_t>(s + maxShift)] < cost[static_cast<std::size_t>(best)]) best = s + maxShift;
+    if (best < 0 ||
+        cost[static_cast<std::size_t>(s + maxShift)] < cost[static_cast<std::size_t>(best)])
+      best = s + maxShift;
   }
   if (best < 0) return std::numeric_limits<double>::quiet_NaN();
+  // Not unique (a small, faint region): trust the vergence, which puts the fixated point at
+  // disparity zero.
+  double rival = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 2 * maxShift; ++k)
+    if (std::abs(k - best) >= 3) rival = std::min(rival, cost[static_cast<std::size_t>(k)]);
+  if (!(cost[static_cast<std::size_t>(best)] < 0.85 * rival)) return 0.0;
   double d = best - maxShift;
   if (best > 0 && best < 2 * maxShift) {
-    const double a = cost[static_cast<std::size_t>(best - 1)], b = cost[static_cast<std::size_t>(best)],
+    const double a = cost[static_cast<std::size_t>(best - 1)],
+                 b = cost[static_cast<std::size_t>(best)],
                  c = cost[static_cast<std::size_t>(best + 1)];
     const double curvature = a - 2 * b + c;
-    if (std::isfinite(curvature) && curvature > 1e-9) d += std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);
+    if (std::isfinite(curvature) && curvature > 1e-9)
+      d += std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);
   }
   return d;
 }
 
-std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right, const std::vector<float>& smooth,
-                            const std::vector<float>& disparity, const Geometry& g, const PipelineSettings& s) {
+std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
+                            const std::vector<float>& smooth, const std::vector<float>& disparity,
+                            const Geometry& g, const PipelineSettings& s) {
   struct Run {
     int y, x0, x1, label;
   };
@@ -115,8 +128,10 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right, co
         if (!cut) {
           // A step in depth between the medians of a few pixels on either side: single
           // pixels' disparities are too noisy to split on.
-          const double before = sideMedian(depth, y * img.width, std::max(start, x - kDepthSide), x);
-          const double after = sideMedian(depth, y * img.width, x, std::min(img.width, x + kDepthSide));
+          const double before =
+              sideMedian(depth, y * img.width, std::max(start, x - kDepthSide), x);
+          const double after =
+              sideMedian(depth, y * img.width, x, std::min(img.width, x + kDepthSide));
           cut = !std::isnan(before) && !std::isnan(after) && std::abs(after - before) > s.depthStep;
         }
       }

@@ -81,8 +81,26 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
   }
   Iso3 eye = lookingAt(leftEye.translation(), toCentre);
   RetinaImage first;
-  renderer.render(scene, eye, coarse, range, noise, &rng, first);
-  std::vector<unsigned char> mask = centreComponent(first, settings);
+  std::vector<unsigned char> mask;
+  // Widen the view while the region runs off its sides, and heighten it while it runs off
+  // its top or bottom (the overview may have seen only part of a large object).
+  constexpr double kWidest = 1.4;  // radians
+  for (int widen = 0; widen < 4; ++widen) {
+    renderer.render(scene, eye, coarse, range, noise, &rng, first);
+    mask = centreComponent(first, settings);
+    bool sides = false, ends = false;
+    for (int y = 0; y < first.height; ++y)
+      sides |= mask[static_cast<std::size_t>(y * first.width)] ||
+               mask[static_cast<std::size_t>(y * first.width + first.width - 1)];
+    for (int x = 0; x < first.width; ++x)
+      ends |= mask[static_cast<std::size_t>(x)] ||
+              mask[static_cast<std::size_t>((first.height - 1) * first.width + x)];
+    const bool wider = sides && coarse.fieldOfView < kWidest;
+    const bool taller = ends && coarse.verticalFieldOfView < kWidest && overview.height == 1;
+    if (!wider && !taller) break;
+    if (wider) coarse.fieldOfView = std::min(2.0 * coarse.fieldOfView, kWidest);
+    if (taller) coarse.verticalFieldOfView = std::min(2.0 * coarse.verticalFieldOfView, kWidest);
+  }
   int top = first.height, bottom = -1;
   for (int y = 0; y < first.height; ++y)
     for (int x = 0; x < first.width; ++x)

@@ -94,7 +94,8 @@ RetinaRenderer::RetinaRenderer(const Model& model)
 
 RetinaRenderer::~RetinaRenderer() = default;
 
-RetinaRenderer::ScenePtr RetinaRenderer::scene(const State& state, const std::vector<int>& instances,
+RetinaRenderer::ScenePtr RetinaRenderer::scene(const State& state,
+                                               const std::vector<int>& instances,
                                                const SceneOptions* options) const {
   ScenePtr out(new Scene);
   out->handle = rtcNewScene(impl_->device);
@@ -102,13 +103,16 @@ RetinaRenderer::ScenePtr RetinaRenderer::scene(const State& state, const std::ve
   out->ambient = options != nullptr && options->ambient >= 0 ? options->ambient : model_.ambient;
   for (std::size_t k = 0; k < instances.size(); ++k) {
     const int i = instances[k];
-    const Eigen::Affine3d stretch = options != nullptr && k < options->stretch.size() ? options->stretch[k]
-                                                                                     : Eigen::Affine3d::Identity();
-    const ObjectModel& om = model_.objects[static_cast<std::size_t>(model_.instances[static_cast<std::size_t>(i)].object)];
+    const Eigen::Affine3d stretch = options != nullptr && k < options->stretch.size()
+                                        ? options->stretch[k]
+                                        : Eigen::Affine3d::Identity();
+    const ObjectModel& om = model_.objects[static_cast<std::size_t>(
+        model_.instances[static_cast<std::size_t>(i)].object)];
     for (std::size_t p = 0; p < om.parts.size(); ++p) {
       const auto proto = impl_->prototypes.find(om.parts[p].mesh.get());
       if (proto == impl_->prototypes.end()) continue;
-      const Eigen::Affine3d pose = stretch * state.instances[static_cast<std::size_t>(i)].partWorld[p];
+      const Eigen::Affine3d pose =
+          stretch * state.instances[static_cast<std::size_t>(i)].partWorld[p];
       RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE);
       rtcSetGeometryInstancedScene(g, proto->second);
       const Eigen::Matrix4f m = pose.matrix().cast<float>();
@@ -116,7 +120,8 @@ RetinaRenderer::ScenePtr RetinaRenderer::scene(const State& state, const std::ve
       rtcCommitGeometry(g);
       rtcAttachGeometryByID(out->handle, g, static_cast<unsigned>(out->entries.size()));
       rtcReleaseGeometry(g);
-      out->entries.push_back({i, static_cast<int>(p), om.parts[p].mesh.get(), pose.linear().inverse().transpose()});
+      out->entries.push_back(
+          {i, static_cast<int>(p), om.parts[p].mesh.get(), pose.linear().inverse().transpose()});
     }
   }
   rtcCommitScene(out->handle);
@@ -145,8 +150,8 @@ void shadePixel(const Model& model, const RetinaRenderer::Scene& scene, const Ve
     const Vec3 point = origin + static_cast<double>(h.t) * dir;
     const ObjectModel& om = model.objects[static_cast<std::size_t>(
         model.instances[static_cast<std::size_t>(e.instance)].object)];
-    value = detail::phong(scene.lights, scene.ambient, om.parts[static_cast<std::size_t>(e.part)].material,
-                          point, normal, -dir);
+    value = detail::phong(scene.lights, scene.ambient,
+                          om.parts[static_cast<std::size_t>(e.part)].material, point, normal, -dir);
     out.depth[index] = h.t;
     out.instance[index] = e.instance;
     out.part[index] = e.part;

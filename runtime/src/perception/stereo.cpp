@@ -35,6 +35,12 @@ std::vector<float> stripDisparity(const float* left, const float* right, int wid
                  c = cost[static_cast<std::size_t>(best + 1)];
     const double curvature = a - 2 * b + c;
     if (!(curvature > 1e-6)) continue;  // a flat cost: no texture to match
+    // Unique: every shift two or more away must cost clearly more, or the pixel sits in a
+    // uniform face where any shift matches as well.
+    double rival = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 2 * maxShift; ++k)
+      if (std::abs(k - best) >= 2) rival = std::min(rival, cost[static_cast<std::size_t>(k)]);
+    if (!(b < 0.8 * rival)) continue;
     out[static_cast<std::size_t>(x)] =
         static_cast<float>(best - maxShift + 0.5 * (a - c) / curvature);
   }

@@ -12,18 +12,25 @@ namespace somod::runtime {
 
 namespace {
 
-double uniform(Rng& rng, double lo, double hi) { return lo + (hi - lo) * rng.uniform(); }
+double uniform(Rng& rng, double lo, double hi) {
+  return lo + (hi - lo) * rng.uniform();
+}
 
 // Objects of one primitive part are shape classes: trained in many proportions.
 // Stretch factors from 1/f to f, even on a log scale.
-double factor(Rng& rng, double f) { return std::exp(uniform(rng, -std::log(f), std::log(f))); }
+double factor(Rng& rng, double f) {
+  return std::exp(uniform(rng, -std::log(f), std::log(f)));
+}
 
 Vec3 stretchFor(const ObjectModel& om, double f, Rng& rng) {
   const formats::SmartObject& def = *om.definition;
-  if (f <= 1.0 || def.parts.size() != 1 || def.parts[0].geometry.kind != formats::Geometry::Kind::Primitive) return Vec3::Ones();
+  if (f <= 1.0 || def.parts.size() != 1 ||
+      def.parts[0].geometry.kind != formats::Geometry::Kind::Primitive)
+    return Vec3::Ones();
   const formats::PrimitiveKind kind = def.parts[0].geometry.primitive;
   if (kind == formats::PrimitiveKind::Sphere) return Vec3::Constant(factor(rng, f));
-  if (kind == formats::PrimitiveKind::Box) return Vec3(factor(rng, f), factor(rng, f), factor(rng, f));
+  if (kind == formats::PrimitiveKind::Box)
+    return Vec3(factor(rng, f), factor(rng, f), factor(rng, f));
   const double radial = factor(rng, f);
   return Vec3(radial, radial, factor(rng, f));
 }
@@ -57,14 +64,16 @@ struct TrainingScenes::Impl {
   State base;
 };
 
-TrainingScenes::TrainingScenes(const std::vector<ObjectModel>& objects) : impl_(std::make_unique<Impl>()) {
+TrainingScenes::TrainingScenes(const std::vector<ObjectModel>& objects)
+    : impl_(std::make_unique<Impl>()) {
   classes_ = perceptibleClasses(objects);
   impl_->world.objects = objects;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     InstanceModel im;
     im.name = objects[i].className;
     im.object = static_cast<int>(i);
-    for (const formats::Variable& v : objects[i].variables) im.initialVariables.push_back(v.initial);
+    for (const formats::Variable& v : objects[i].variables)
+      im.initialVariables.push_back(v.initial);
     impl_->world.instances.push_back(im);
     if (objects[i].perceptible) impl_->perceptible.push_back(static_cast<int>(i));
   }
@@ -74,28 +83,34 @@ TrainingScenes::TrainingScenes(const std::vector<ObjectModel>& objects) : impl_(
 
 TrainingScenes::~TrainingScenes() = default;
 
-Look TrainingScenes::look(int view, const TrainingOptions& options, std::uint64_t seed, int& label, double& distance) const {
-  const int instance = impl_->perceptible[static_cast<std::size_t>(view % static_cast<int>(impl_->perceptible.size()))];
+Look TrainingScenes::look(int view, const TrainingOptions& options, std::uint64_t seed, int& label,
+                          double& distance) const {
+  const int instance = impl_->perceptible[static_cast<std::size_t>(
+      view % static_cast<int>(impl_->perceptible.size()))];
   const ObjectModel& om = impl_->world.objects[static_cast<std::size_t>(instance)];
-  label = static_cast<int>(std::find(classes_.begin(), classes_.end(), om.className) - classes_.begin());
+  label = static_cast<int>(std::find(classes_.begin(), classes_.end(), om.className) -
+                           classes_.begin());
   Rng rng = Rng::stream(seed, view, 7);
   State state = impl_->base;
   InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
-  for (std::size_t a = 0; a < om.actions.size(); ++a) is.actions[a] = uniform(rng, om.actions[a].min, om.actions[a].max);
+  for (std::size_t a = 0; a < om.actions.size(); ++a)
+    is.actions[a] = uniform(rng, om.actions[a].min, om.actions[a].max);
   Iso3 pose = Iso3::Identity();
   pose.translate(Vec3(0, 0, uniform(rng, 0.0, 1.1)));
   pose.rotate(Eigen::AngleAxisd(uniform(rng, 0, 2 * M_PI), Vec3::UnitZ()));
   partPoses(om, pose, is.actions, is.placed, is.partWorld);
   // Stretch the posed object in its own frame: pose * S * pose^-1.
   RetinaRenderer::SceneOptions scene;
-  const Eigen::Affine3d stretch = pose * Eigen::Scaling(stretchFor(om, options.stretch, rng)) * pose.inverse();
+  const Eigen::Affine3d stretch =
+      pose * Eigen::Scaling(stretchFor(om, options.stretch, rng)) * pose.inverse();
   scene.stretch.push_back(stretch);
   Aabb bounds;
   for (std::size_t p = 0; p < om.parts.size(); ++p) {
     const Aabb& b = om.parts[p].bounds;
     for (int c = 0; c < 8; ++c)
-      bounds.add(stretch * (is.partWorld[p] *
-                            Vec3((c & 1) ? b.max.x() : b.min.x(), (c & 2) ? b.max.y() : b.min.y(), (c & 4) ? b.max.z() : b.min.z())));
+      bounds.add(stretch * (is.partWorld[p] * Vec3((c & 1) ? b.max.x() : b.min.x(),
+                                                   (c & 2) ? b.max.y() : b.min.y(),
+                                                   (c & 4) ? b.max.z() : b.min.z())));
   }
   const int lights = 1 + static_cast<int>(rng.next() % 2);
   for (int l = 0; l < lights; ++l) {
@@ -110,8 +125,10 @@ Look TrainingScenes::look(int view, const TrainingOptions& options, std::uint64_
   const Vec3 centre = bounds.center();
   distance = uniform(rng, options.minDistance, options.maxDistance);
   const double around = uniform(rng, 0, 2 * M_PI);
-  const Vec3 eye(centre.x() + distance * std::cos(around), centre.y() + distance * std::sin(around), uniform(rng, 1.0, 1.75));
-  const Vec3 target = centre + distance * Vec3(uniform(rng, -0.02, 0.02), uniform(rng, -0.02, 0.02), uniform(rng, -0.02, 0.02));
+  const Vec3 eye(centre.x() + distance * std::cos(around), centre.y() + distance * std::sin(around),
+                 uniform(rng, 1.0, 1.75));
+  const Vec3 target = centre + distance * Vec3(uniform(rng, -0.02, 0.02), uniform(rng, -0.02, 0.02),
+                                               uniform(rng, -0.02, 0.02));
   const double baseline = uniform(rng, 0.06, 0.13);
   EyePoses eyes;
   eyes.head = lookAtFrame(eye, target);
@@ -122,13 +139,15 @@ Look TrainingScenes::look(int view, const TrainingOptions& options, std::uint64_
   eyes.leftDir = (target - eyes.left).normalized();
   eyes.rightDir = (target - eyes.right).normalized();
   const RetinaRenderer::ScenePtr s = impl_->renderer->scene(state, {instance}, &scene);
-  Look out = runtime::look(*impl_->renderer, *s, eyes, options.pipeline, 8.0, options.noise, rng, {});
+  Look out =
+      runtime::look(*impl_->renderer, *s, eyes, options.pipeline, 8.0, options.noise, rng, {});
   if (out.observation && out.observation->truthInstance != instance) out.observation.reset();
   return out;
 }
 
-std::vector<TrainingView> renderViews(const std::vector<ObjectModel>& objects, const TrainingOptions& options, int views,
-                                      std::uint64_t seed, const Progress& progress) {
+std::vector<TrainingView> renderViews(const std::vector<ObjectModel>& objects,
+                                      const TrainingOptions& options, int views, std::uint64_t seed,
+                                      const Progress& progress) {
   const TrainingScenes scenes(objects);
   std::size_t perceptible = 0;
   for (const ObjectModel& o : objects) perceptible += o.perceptible ? 1 : 0;
@@ -151,7 +170,9 @@ std::vector<TrainingView> renderViews(const std::vector<ObjectModel>& objects, c
       progress(static_cast<double>(done) / total, "rendering views");
     }
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const TrainingView& v) { return v.label < 0; }), out.end());
+  out.erase(
+      std::remove_if(out.begin(), out.end(), [](const TrainingView& v) { return v.label < 0; }),
+      out.end());
   return out;
 }
 

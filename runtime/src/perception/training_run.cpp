@@ -6,7 +6,8 @@
 
 namespace somod::runtime {
 
-Evaluation evaluate(const PerceptionModel& model, const std::vector<std::string>& classes, const std::vector<TrainingView>& views) {
+Evaluation evaluate(const PerceptionModel& model, const std::vector<std::string>& classes,
+                    const std::vector<TrainingView>& views) {
   Evaluation e;
   e.classes = classes;
   const std::size_t n = classes.size();
@@ -21,19 +22,23 @@ Evaluation evaluate(const PerceptionModel& model, const std::vector<std::string>
     const Prediction p = model.predict(v.features);
     const int predicted = p.label >= 0 ? modelIndex[static_cast<std::size_t>(p.label)] : -1;
     ++total[static_cast<std::size_t>(v.label)];
-    ++e.confusion[static_cast<std::size_t>(v.label)][predicted >= 0 ? static_cast<std::size_t>(predicted) : n];
+    ++e.confusion[static_cast<std::size_t>(v.label)]
+                 [predicted >= 0 ? static_cast<std::size_t>(predicted) : n];
     if (predicted == v.label) ++right[static_cast<std::size_t>(v.label)];
     ++e.samples;
   }
   e.perClass.resize(n);
-  for (std::size_t c = 0; c < n; ++c) e.perClass[c] = total[c] ? static_cast<double>(right[c]) / total[c] : 0.0;
+  for (std::size_t c = 0; c < n; ++c)
+    e.perClass[c] = total[c] ? static_cast<double>(right[c]) / total[c] : 0.0;
   const int correct = std::accumulate(right.begin(), right.end(), 0);
   e.accuracy = e.samples ? static_cast<double>(correct) / static_cast<double>(e.samples) : 0.0;
   return e;
 }
 
-std::unique_ptr<PerceptionModel> trainPerception(const std::vector<ObjectModel>& objects, const TrainingOptions& options,
-                                                 TrainingReport& report, std::string& error, const Progress& progress) {
+std::unique_ptr<PerceptionModel> trainPerception(const std::vector<ObjectModel>& objects,
+                                                 const TrainingOptions& options,
+                                                 TrainingReport& report, std::string& error,
+                                                 const Progress& progress) {
   report = TrainingReport();
   report.classes = perceptibleClasses(objects);
   if (report.classes.empty()) {
@@ -41,13 +46,15 @@ std::unique_ptr<PerceptionModel> trainPerception(const std::vector<ObjectModel>&
     return nullptr;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<TrainingView> views = renderViews(objects, options, options.views, options.seed, progress);
+  std::vector<TrainingView> views =
+      renderViews(objects, options, options.views, options.seed, progress);
   const auto t1 = std::chrono::steady_clock::now();
   report.renderSeconds = std::chrono::duration<double>(t1 - t0).count();
   // Hold out a share of the viewpoints, chosen by the seed: none of them is trained on.
   Rng rng(options.seed ^ 0x5EEDULL);
   std::vector<TrainingView> train, test;
-  for (TrainingView& v : views) (rng.uniform() < options.testFraction ? test : train).push_back(std::move(v));
+  for (TrainingView& v : views)
+    (rng.uniform() < options.testFraction ? test : train).push_back(std::move(v));
   if (train.empty()) {
     error = "no view could be rendered";
     return nullptr;
@@ -61,9 +68,11 @@ std::unique_ptr<PerceptionModel> trainPerception(const std::vector<ObjectModel>&
     labels.push_back(v.label);
   }
   if (progress) progress(1.0, "training the " + options.classifier + " classifier");
-  std::unique_ptr<PerceptionModel> model = PerceptionModel::train(options.classifier, report.classes, options.pipeline, samples,
-                                                                  features, labels, options.classifierOptions, error);
-  report.trainSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  std::unique_ptr<PerceptionModel> model =
+      PerceptionModel::train(options.classifier, report.classes, options.pipeline, samples,
+                             features, labels, options.classifierOptions, error);
+  report.trainSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   if (!model) return nullptr;
   report.trainViews = train.size();
   report.testViews = test.size();

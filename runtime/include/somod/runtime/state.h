@@ -22,6 +22,8 @@ struct Percept {
   double error = 0.0;            ///< estimated position error, metres
   double distance = 0.0;         ///< from the eyes, metres
   double confidence = 1.0;       ///< in [0, 1]
+  double seenAt = 0.0;           ///< when the eyes last saw it, seconds
+  double classifiedAt = 0.0;     ///< when it was last classified, seconds
 };
 
 /// One arm's joints, fingers, and what it is doing.
@@ -96,6 +98,7 @@ struct MissionState {
   std::vector<int> taskDone;  ///< per task: 0 pending, 1 completed, 2 abandoned
   int suspended = -1;         ///< task to resume after a preemption
   double searchClock = 0.0;   ///< seconds spent searching
+  double searchHeading = 0.0;  ///< radians: where the search sweep began
   std::string lastRefusal;
   std::string failure;
 };

@@ -1,0 +1,87 @@
+// The perceivers a world's agents use: the simulated retinas with a trained classifier, and
+// the choice of perceiver per agent from the world file.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "somod/formats/diagnostics.h"
+#include "somod/runtime/classifier.h"
+#include "somod/runtime/export.h"
+#include "somod/runtime/perceiver.h"
+#include "somod/runtime/retina.h"
+
+namespace somod::runtime {
+
+/// Perception through the agent's own eyes (the paper's section 6.1). Each tick an agent
+/// renders its near objects into both retinas, finds candidate regions, attends one (the
+/// one it knows least about), saccades to it, classifies its foveal view with the trained
+/// model, localises it by stereo and maps the class index to the smart object there. What
+/// it saw stays in its percepts for a short while (2.5 s), refreshed whenever it is in view.
+class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
+ public:
+  /// The classifier must have been trained with the retina of the agents it serves
+  /// (checkPerceptionModel()).
+  RetinaPerceiver(const Model& model, std::shared_ptr<const PerceptionModel> classifier);
+  ~RetinaPerceiver() override;
+  std::string name() const override { return "retina"; }
+  void perceive(const Model& model, const State& state, int agent, Rng& rng,
+                std::vector<Percept>& out) override;
+  /// One look of an agent given what it remembers: the retinas, the regions, the region
+  /// attended and, when one was, the percept it gave (classIndex -1 when not recognised).
+  struct Glance {
+    Look look;
+    Prediction prediction;
+    std::optional<Percept> percept;
+  };
+  Glance glance(const Model& model, const State& state, int agent, Rng& rng,
+                const std::vector<Percept>& memory) const;
+  const PerceptionModel& classifier() const { return *classifier_; }
+  const RetinaRenderer& renderer() const { return renderer_; }
+
+ private:
+  void associate(const Model& model, const State& state, const AgentState& a, Percept& p) const;
+  const Model& model_;
+  RetinaRenderer renderer_;
+  std::shared_ptr<const PerceptionModel> classifier_;
+  std::vector<int> classMap_;  ///< classifier label to Model::classes index (-1: not in the world)
+};
+
+/// Why a model cannot serve an agent: its retina differs from the agent's, or it knows none
+/// of the world's classes. Errors name the world file and the agent's perception pointer.
+SOMOD_RUNTIME_EXPORT formats::Diagnostics checkPerceptionModel(const Model& model, int agent,
+                                                               const PerceptionModel& classifier,
+                                                               const std::string& modelFile);
+
+/// Where an agent's trained model is: its perception.model relative to the world file, else
+/// the default model shipped in resourceDir()/models for its retina ("default-1d.yml",
+/// "default-2d.yml").
+SOMOD_RUNTIME_EXPORT std::string perceptionModelFile(const Model& model, int agent);
+
+/// One perceiver per agent, each agent's own (oracle or retina; agents sharing a model file
+/// share one retina perceiver).
+class SOMOD_RUNTIME_EXPORT AgentPerceivers : public Perceiver {
+ public:
+  std::string name() const override;
+  void perceive(const Model& model, const State& state, int agent, Rng& rng,
+                std::vector<Percept>& out) override;
+  /// The perceiver of one agent.
+  Perceiver& of(int agent) const { return *perAgent_[static_cast<std::size_t>(agent)]; }
+
+ private:
+  friend SOMOD_RUNTIME_EXPORT std::unique_ptr<AgentPerceivers> makePerceivers(
+      const Model&, const std::string&, formats::Diagnostics&);
+  std::vector<std::unique_ptr<Perceiver>> owned_;
+  std::vector<Perceiver*> perAgent_;
+};
+
+/// The perceivers of a world's agents: each agent's perception.perceiver, or `override`
+/// ("oracle" or "retina") for all when not empty. Retina agents' models are loaded and
+/// checked; null with the reasons in `out` when one cannot be used.
+SOMOD_RUNTIME_EXPORT std::unique_ptr<AgentPerceivers> makePerceivers(const Model& model,
+                                                                     const std::string& override,
+                                                                     formats::Diagnostics& out);
+
+}  // namespace somod::runtime

@@ -1,0 +1,156 @@
+// The retina perceiver: what agents know of the world comes from their simulated eyes. Each
+// tick an agent looks once: its near objects are ray-traced into both retinas, candidate
+// regions found, one attended (the one it knows least about), classified by the trained
+// model, localised by stereo, and mapped to a smart object instance. What it saw recently
+// stays in its percepts for a while (a short visual memory).
+#include <algorithm>
+#include <cmath>
+
+#include "somod/runtime/perceivers.h"
+
+namespace somod::runtime {
+
+namespace {
+
+constexpr double kMemorySeconds = 2.5;   // percepts not seen again for this long are forgotten
+constexpr double kRefreshSeconds = 1.0;  // a known region is classified again after this long
+constexpr double kSameObject = 0.15;     // metres: a region this near a percept is that percept
+constexpr double kPartMargin = 0.05;     // metres around an instance's bounds for parts
+
+double matchRadius(const Percept& p) {
+  return std::max(kSameObject, 3.0 * p.error);
+}
+
+}  // namespace
+
+RetinaPerceiver::RetinaPerceiver(const Model& model,
+                                 std::shared_ptr<const PerceptionModel> classifier)
+    : model_(model), renderer_(model), classifier_(std::move(classifier)) {
+  for (const std::string& name : classifier_->classes())
+    classMap_.push_back(model.classIndex(name));
+}
+
+RetinaPerceiver::~RetinaPerceiver() = default;
+
+RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State& state, int agent,
+                                                Rng& rng,
+                                                const std::vector<Percept>& memory) const {
+  const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
+  const formats::PerceptionSettings& settings =
+      model.agents[static_cast<std::size_t>(agent)].perception;
+  std::vector<int> instances;
+  for (const auto& [instance, distance] : a.near) {
+    (void)distance;
+    instances.push_back(instance);
+  }
+  const EyePoses eyes = eyePoses(model, state, agent);
+  const RetinaRenderer::ScenePtr scene = renderer_.scene(state, instances);
+  // Attend the region known least: unknown first, else the one classified longest ago.
+  const AttentionPolicy policy = [&](const std::vector<Region>& regions) {
+    int best = -1;
+    double bestScore = -1e18;
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      double age = 1e6;  // unknown
+      for (const Percept& p : memory)
+        if ((p.position - regions[i].position).norm() < matchRadius(p))
+          age = std::min(age, state.time - p.classifiedAt);
+      const double centre = std::abs(0.5 * (regions[i].x0 + regions[i].x1) - 0.5 * settings.width);
+      const double score = std::min(age, 100.0) - 0.01 * centre;
+      if (score > bestScore) {
+        bestScore = score;
+        best = static_cast<int>(i);
+      }
+    }
+    if (best >= 0 && bestScore < kRefreshSeconds) return -1;  // everything in view is fresh
+    return best;
+  };
+  Glance g;
+  g.look = runtime::look(renderer_, *scene, eyes, classifier_->pipeline(), settings.range,
+                         settings.noise, rng, policy);
+  if (g.look.observation) {
+    const Observation& obs = *g.look.observation;
+    g.prediction = classifier_->predict(obs.features, settings.confidence);
+    Percept p;
+    p.classIndex =
+        g.prediction.label >= 0 ? classMap_[static_cast<std::size_t>(g.prediction.label)] : -1;
+    p.confidence = g.prediction.confidence;
+    p.position = obs.region.position;
+    p.error = obs.region.error;
+    p.distance = obs.region.depth;
+    p.whole = !(obs.region.besideObject || obs.fovea.attachedAbove);
+    p.seenAt = p.classifiedAt = state.time;
+    associate(model, state, a, p);
+    g.percept = p;
+  }
+  return g;
+}
+
+void RetinaPerceiver::perceive(const Model& model, const State& state, int agent, Rng& rng,
+                               std::vector<Percept>& out) {
+  const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
+  // Memory: what was seen recently.
+  out.clear();
+  for (const Percept& p : a.percepts)
+    if (state.time - p.seenAt < kMemorySeconds) out.push_back(p);
+  const Glance g = glance(model, state, agent, rng, out);
+  // Every region in view refreshes the percept it matches.
+  for (const Region& r : g.look.regions)
+    for (Percept& p : out)
+      if ((p.position - r.position).norm() < matchRadius(p)) {
+        p.position = r.position;
+        p.error = r.error;
+        p.distance = r.depth;
+        p.seenAt = state.time;
+      }
+  if (g.percept) {
+    const Percept& p = *g.percept;
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](const Percept& q) {
+                               return (q.position - p.position).norm() < matchRadius(q);
+                             }),
+              out.end());
+    if (p.classIndex >= 0) out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Percept& x, const Percept& y) { return x.distance < y.distance; });
+}
+
+void RetinaPerceiver::associate(const Model& model, const State& state, const AgentState& a,
+                                Percept& p) const {
+  // The class index fetches the smart object: the instance of that class where the eyes put
+  // the object (a whole object), or the instance whose bounds hold it (a part of one).
+  double best = 1e18;
+  for (const auto& [instance, distance] : a.near) {
+    (void)distance;
+    const InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
+    const ObjectModel& om = model.objects[static_cast<std::size_t>(
+        model.instances[static_cast<std::size_t>(instance)].object)];
+    if (p.whole) {
+      if (om.classIndex != p.classIndex) continue;
+      const double d = (is.bounds.center() - p.position).norm();
+      const double limit = std::max(0.3, 3.0 * p.error) + 0.5 * is.bounds.size().head<2>().norm();
+      if (d < limit && d < best) {
+        best = d;
+        p.instance = instance;
+      }
+    } else {
+      Aabb inflated = is.bounds;
+      inflated.add(is.bounds.min - Vec3::Constant(kPartMargin));
+      inflated.add(is.bounds.max + Vec3::Constant(kPartMargin));
+      if ((p.position.array() < inflated.min.array()).any() ||
+          (p.position.array() > inflated.max.array()).any())
+        continue;
+      for (std::size_t part = 0; part < om.parts.size(); ++part) {
+        const double d =
+            (om.parts[part].bounds.transformed(is.partWorld[part]).center() - p.position).norm();
+        if (d < best) {
+          best = d;
+          p.instance = instance;
+          p.part = static_cast<int>(part);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace somod::runtime
