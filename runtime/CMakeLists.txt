@@ -27,6 +27,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/perception/oracle.cpp
   src/reasoning/interpreter.cpp
   src/reasoning/queries.cpp
+  src/run/run.cpp
   src/state/near.cpp
   src/state/state.cpp
   src/step.cpp
@@ -53,6 +54,7 @@ if(NOT SOMOD_SHARED)
   target_compile_definitions(somod_runtime PUBLIC SOMOD_RUNTIME_STATIC_DEFINE)
 endif()
 somod_warnings(somod_runtime)
+target_link_libraries(somod_runtime PRIVATE ${CMAKE_DL_LIBS})  # dladdr, for resourceDir()
 
 add_executable(somod
   src/cli/main.cpp

@@ -1,3 +1,5 @@
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -8,15 +10,43 @@ namespace somod::runtime {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// PREFIX/share/somod for a binary installed in PREFIX/bin, PREFIX/lib or a multiarch
+// PREFIX/lib/TRIPLET; empty when there is none.
+fs::path installedBeside(const fs::path& binary) {
+  std::error_code ec;
+  const fs::path dir = binary.parent_path();
+  for (const fs::path& prefix : {dir.parent_path(), dir.parent_path().parent_path()}) {
+    const fs::path candidate = prefix / "share" / "somod";
+    if (fs::is_directory(candidate / "schema", ec)) return candidate;
+  }
+  return {};
+}
+
+// The file this library was loaded from: programs that embed somod (a Python interpreter,
+// a C program) find the resources of the prefix the library is installed in.
+fs::path libraryFile() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<const void*>(&installedBeside), &info) == 0 ||
+      info.dli_fname == nullptr)
+    return {};
+  std::error_code ec;
+  const fs::path file = fs::canonical(info.dli_fname, ec);
+  return ec ? fs::path() : file;
+}
+
+}  // namespace
+
 std::string resourceDir() {
   if (const char* env = std::getenv("SOMOD_RESOURCE_DIR"); env != nullptr && *env != '\0')
     return env;
   std::error_code ec;
+  if (const fs::path lib = libraryFile(); !lib.empty())
+    if (const fs::path dir = installedBeside(lib); !dir.empty()) return dir.string();
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "somod";
-    if (fs::is_directory(installed / "schema", ec)) return installed.string();
-  }
+  if (!ec)
+    if (const fs::path dir = installedBeside(exe); !dir.empty()) return dir.string();
   if (fs::is_directory(fs::path(SOMOD_SOURCE_RESOURCE_DIR) / "schema", ec))
     return SOMOD_SOURCE_RESOURCE_DIR;
   return SOMOD_INSTALL_RESOURCE_DIR;

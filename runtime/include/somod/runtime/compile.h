@@ -43,8 +43,8 @@ SOMOD_RUNTIME_EXPORT std::optional<ObjectModel> compileObject(
 /// A body spec compiled: arms ordered left then right, each arm's reach computed.
 SOMOD_RUNTIME_EXPORT BodyModel compileBody(const formats::BodySpec& spec);
 
-/// The resource folder: $SOMOD_RESOURCE_DIR, else share/somod beside the running
-/// executable, else the source tree's resources/.
+/// The resource folder: $SOMOD_RESOURCE_DIR, else PREFIX/share/somod of the prefix this
+/// library or the running executable is installed in, else the source tree's resources/.
 SOMOD_RUNTIME_EXPORT std::string resourceDir();
 
 /// The default gesture library (resources/gestures/postures.json plus $SOMOD_POSTURES).

@@ -1,0 +1,79 @@
+// Runs of compiled worlds, and the perceivers a run can be given by name.
+#include "somod/runtime/run.h"
+
+#include <utility>
+
+#include "somod/runtime/step.h"
+
+namespace somod::runtime {
+
+namespace {
+
+formats::Diagnostic runError(const std::string& file, std::string message,
+                             std::string suggestion = "") {
+  formats::Diagnostic d;
+  d.code = "unavailable";
+  d.file = file;
+  d.message = std::move(message);
+  d.suggestion = std::move(suggestion);
+  return d;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> perceiverNames() { return {"oracle"}; }
+
+std::unique_ptr<Perceiver> makePerceiver(const std::string& name) {
+  if (name == "oracle") return std::make_unique<OraclePerceiver>();
+  return nullptr;
+}
+
+std::unique_ptr<Run> Run::start(std::shared_ptr<const Model> model, std::uint64_t seed,
+                                const std::string& perceiver, formats::Diagnostics& diagnostics) {
+  if (model == nullptr) {
+    diagnostics.add(runError("", "no compiled world to run"));
+    return nullptr;
+  }
+  const std::string available = "this build has " + joinNames(perceiverNames());
+  std::string chosen = perceiver;
+  if (chosen.empty()) {
+    // step() drives every agent with one perceiver, so the agents must agree on it.
+    for (const AgentModel& a : model->agents) {
+      if (chosen.empty()) {
+        chosen = a.perception.perceiver;
+      } else if (a.perception.perceiver != chosen) {
+        diagnostics.add(runError(model->file,
+                                 "agents perceive with different perceivers ('" + chosen +
+                                     "' and '" + a.perception.perceiver + "' of agent '" +
+                                     a.name + "'); a run uses one",
+                                 "choose one perceiver for the run"));
+        return nullptr;
+      }
+    }
+    if (chosen.empty()) chosen = perceiverNames().front();  // no agents: nothing perceives
+  }
+  std::unique_ptr<Perceiver> p = makePerceiver(chosen);
+  if (p == nullptr) {
+    diagnostics.add(runError(model->file, "perceiver '" + chosen + "' is not in this build (" +
+                                              available + ")",
+                             "run with perceiver 'oracle'"));
+    return nullptr;
+  }
+  State state = makeState(*model, seed);
+  return std::unique_ptr<Run>(new Run(std::move(model), std::move(state), std::move(p)));
+}
+
+Run::Run(std::shared_ptr<const Model> model, State state, std::unique_ptr<Perceiver> perceiver)
+    : model_(std::move(model)), state_(std::move(state)), perceiver_(std::move(perceiver)) {}
+
+void Run::step() { runtime::step(*model_, state_, *perceiver_); }
+
+bool Run::missionsEnded() const { return runtime::missionsEnded(state_); }
+
+}  // namespace somod::runtime

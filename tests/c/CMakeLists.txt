@@ -1,0 +1,12 @@
+# The C API driven from C: C11 programs compiled as C, linked to somod::c only.
+enable_language(C)
+foreach(name c_objects_test c_bad_input_test c_runs_test)
+  add_executable(${name} ${name}.c)
+  set_target_properties(${name} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(${name} PRIVATE somod::c m)
+  set(tmp ${CMAKE_CURRENT_BINARY_DIR}/${name}.tmp)
+  file(MAKE_DIRECTORY ${tmp})
+  add_test(NAME c.${name} COMMAND ${name} ${SOMOD_SAMPLES_DIR} ${tmp})
+  set_tests_properties(c.${name} PROPERTIES LABELS c)
+endforeach()
