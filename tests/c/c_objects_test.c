@@ -124,8 +124,9 @@ static void test_round_trip(const char* samples, const char* tmp) {
   snprintf(saved, sizeof saved, "%s/no/such/dir/door.smobj", tmp);
   somod_diagnostics* diags = NULL;
   CHECK_STATUS(somod_object_save(again, saved, &diags), SOMOD_ERROR_IO);
-  CHECK(somod_diagnostics_count(diags) >= 1);
   CHECK_CONTAINS(somod_last_error(), "door.smobj");
+  CHECK(somod_diagnostics_count(diags) >= 1);
+  CHECK_STR(somod_last_error(), ""); /* a call that succeeds clears the last error */
   somod_diagnostics_destroy(diags);
   somod_free(text);
   somod_free(text2);

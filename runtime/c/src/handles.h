@@ -30,6 +30,8 @@ class TextStore {
 somod_transform toC(const formats::Transform& t);
 /// A value in C form; the string points into value.
 somod_value toC(const formats::Value& value);
+/// A hand in C form.
+somod_hand toC(formats::Hand hand);
 /// Copies an Eigen vector into a C array.
 void copy3(const Eigen::Vector3d& v, double out[3]);
 

@@ -33,12 +33,6 @@ somod_value toC(const f::Value& value) {
   return out;
 }
 
-void copy3(const Eigen::Vector3d& v, double out[3]) {
-  for (int i = 0; i < 3; ++i) out[i] = v[i];
-}
-
-namespace {
-
 somod_hand toC(f::Hand hand) {
   switch (hand) {
     case f::Hand::Left: return SOMOD_HAND_LEFT;
@@ -47,6 +41,12 @@ somod_hand toC(f::Hand hand) {
   }
   return SOMOD_HAND_ANY;
 }
+
+void copy3(const Eigen::Vector3d& v, double out[3]) {
+  for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+
+namespace {
 
 somod_part partInfo(const f::Part& p) {
   somod_part out{};

@@ -14,12 +14,6 @@ namespace {
 
 namespace rt = somod::runtime;
 
-somod_hand toC(formats::Hand hand) {
-  return hand == formats::Hand::Left    ? SOMOD_HAND_LEFT
-         : hand == formats::Hand::Right ? SOMOD_HAND_RIGHT
-                                        : SOMOD_HAND_ANY;
-}
-
 const char* instanceName(const rt::Model& m, int instance) {
   return instance >= 0 ? m.instances[static_cast<std::size_t>(instance)].name.c_str() : "";
 }
