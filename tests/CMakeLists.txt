@@ -17,6 +17,17 @@ endif()
 # numbered examples, and a downstream project built against an installed prefix.
 if(SOMOD_BUILD_TESTS AND SOMOD_BUILD_RUNTIME)
   add_subdirectory(c)
+  if(SOMOD_BUILD_PYTHON)
+    add_subdirectory(python)
+  endif()
+  add_subdirectory(${SOMOD_SAMPLES_DIR}/examples ${CMAKE_BINARY_DIR}/examples)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME consumer.install
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.py
+              --build ${CMAKE_BINARY_DIR} --source ${SOMOD_SOURCE_DIR}
+              --work ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+    set_tests_properties(consumer.install PROPERTIES LABELS consumer RUN_SERIAL TRUE TIMEOUT 1800)
+  endif()
 endif()
 if(SOMOD_BUILD_BENCHMARKS)
   add_subdirectory(bench)

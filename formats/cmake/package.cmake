@@ -58,12 +58,18 @@ endif()
 
 # The CMake package.
 set(SOMOD_PACKAGE_COMPONENTS ${somod_components})
+if(TARGET somod_python)
+  set(SOMOD_PACKAGE_HAS_PYTHON TRUE)
+else()
+  set(SOMOD_PACKAGE_HAS_PYTHON FALSE)
+  set(SOMOD_PYTHON_INSTALL_DIR lib/python3/dist-packages)  # named in the config, not used
+endif()
 install(EXPORT somodTargets NAMESPACE somod:: FILE somodTargets.cmake
   DESTINATION ${SOMOD_INSTALL_CMAKEDIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/somodConfig.cmake.in
   ${PROJECT_BINARY_DIR}/package/somodConfig.cmake
   INSTALL_DESTINATION ${SOMOD_INSTALL_CMAKEDIR}
-  PATH_VARS CMAKE_INSTALL_DATADIR)
+  PATH_VARS CMAKE_INSTALL_DATADIR SOMOD_PYTHON_INSTALL_DIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/package/somodConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/package/somodConfig.cmake

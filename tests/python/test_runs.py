@@ -1,0 +1,65 @@
+"""Worlds and runs from Python: load, compile, step, read agent and object state."""
+import numpy as np
+import pytest
+
+import somod
+
+
+def test_world_reads_and_round_trips(samples):
+    path = samples / "worlds" / "grasp.world.json"
+    world = somod.load_world(path)
+    assert world.name == "grasp" and world.time_step == 0.02
+    assert [o.name for o in world.objects] == ["counter", "cone", "cylinder", "sphere"]
+    assert world.agents[0].perception.perceiver == "oracle"
+    assert world.agents[0].mission == "../missions/grasp.mission"
+    assert somod.write_world(world) == path.read_text(encoding="utf-8")
+
+
+def test_the_papers_grasp_experiment(samples):
+    run = somod.Run(samples / "worlds" / "grasp.world.json")
+    assert run.perceiver == "oracle" and run.tick == 0
+    assert run.model.classes == ["cone", "counter", "cylinder", "sphere"]
+    held = set()
+    events = []
+    while not run.missions_ended and run.tick < 20000:
+        events += run.step(10)
+        for name in ("cone", "cylinder", "sphere"):
+            if run.instance(name).variables["held"]:
+                held.add(name)
+                ana = run.agent("ana")
+                assert ana.held_mass > 0 or ana.behaviour in ("grasp", "release")
+    assert held == {"cone", "cylinder", "sphere"}
+    assert any(e.kind == "task-started" for e in events)
+    ana = run.agent(0)
+    assert ana.mission_status == "completed" and ana.failure == ""
+    assert ana.pose.shape == (4, 4) and ana.pose[0, 3] == pytest.approx(ana.x)
+    assert len(ana.arms) == 2 and ana.arms[0].fingers.shape == (16,)
+    cone = run.instance("cone")
+    assert cone.class_name == "cone" and cone.part_poses["body"].shape == (4, 4)
+    assert np.allclose(cone.part_poses["body"][3], [0, 0, 0, 1])
+
+
+def test_door_actions_and_enum_variables(samples):
+    run = somod.Run(samples / "worlds" / "door.world.json", seed=3, perceiver="oracle")
+    widest, states = 0.0, set()
+    while not run.missions_ended and run.tick < 20000:
+        run.step(5)
+        door = run.instance("door")
+        widest = max(widest, door.actions["swing"])
+        states.add(door.variables["state"])
+    assert states == {"closed", "open"}
+    assert widest == pytest.approx(1.570796, abs=1e-3)
+
+
+def test_a_world_built_in_python_runs(samples):
+    world = somod.load_world(samples / "worlds" / "grasp.world.json")
+    world.agents[0].pose.translation = (-2.0, 0.0, 0.0)
+    world.objects = [o for o in world.objects if o.name in ("counter", "cone")]
+    world.agents[0].mission = ""
+    model = somod.compile_world(world)
+    assert model.instances == ["counter", "cone"]
+    run = somod.Run(model)
+    run.step(3)
+    assert run.tick == 3 and run.missions_ended
+    assert run.agent("ana").x == pytest.approx(-2.0)
+    assert run.agent("ana").mission_status == "idle"
