@@ -13,8 +13,11 @@ if(SOMOD_BUILD_TESTS)
     add_subdirectory(cli)
   endif()
 endif()
-# Use from other programs: the C API from C, the Python module, the docs check, the
+# Use from other programs: the docs check, the C API from C, the Python module, the
 # numbered examples, and a downstream project built against an installed prefix.
+if(SOMOD_BUILD_TESTS)
+  add_subdirectory(docs)
+endif()
 if(SOMOD_BUILD_TESTS AND SOMOD_BUILD_RUNTIME)
   add_subdirectory(c)
   if(SOMOD_BUILD_PYTHON)

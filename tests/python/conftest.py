@@ -8,8 +8,6 @@ import pathlib
 
 import pytest
 
-import somod
-
 
 @pytest.fixture(scope="session")
 def samples() -> pathlib.Path:
@@ -20,10 +18,3 @@ def samples() -> pathlib.Path:
 def objects(samples) -> pathlib.Path:
     return samples / "objects"
 
-
-def test_imports_the_expected_module():
-    expected = os.environ.get("SOMOD_PYTHON_DIR")
-    if expected is None:
-        pytest.skip("SOMOD_PYTHON_DIR not set")
-    here = pathlib.Path(somod.__file__).resolve().parent.parent
-    assert here == pathlib.Path(expected).resolve()

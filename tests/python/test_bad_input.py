@@ -84,3 +84,19 @@ def test_run_misuse(samples):
         run.agent(5)
     with pytest.raises(ValueError, match="ticks must be at least 1"):
         run.step(0)
+
+
+@pytest.mark.parametrize("change, pointer", [
+    (lambda w: setattr(w, "ambient", 1.5), "/ambient"),
+    (lambda w: setattr(w.lights[0], "color", (1.0, 2.0, 0.0)), "/lights/0/color"),
+    (lambda w: setattr(w.lights[0], "intensity", -1.0), "/lights/0/intensity"),
+    (lambda w: setattr(w, "time_step", 2.0), "/time_step"),
+    (lambda w: setattr(w.agents[0].perception, "width", 5000), "/agents/0/perception/width"),
+])
+def test_world_values_outside_their_documented_ranges(samples, change, pointer):
+    world = somod.load_world(samples / "worlds" / "grasp.world.json")
+    change(world)
+    with pytest.raises(somod.Error) as caught:
+        somod.compile_world(world)
+    assert [d.pointer for d in caught.value.errors] == [pointer]
+    assert caught.value.errors[0].code == "out-of-range"

@@ -140,6 +140,16 @@ CompileResult compileWorld(const formats::WorldSpec& world, const CompileOptions
   model->places = world.places;
   if (!(world.timeStep > 0.0 && world.timeStep <= 1.0))
     report.error("/time_step", "out-of-range", "'time_step' must be in (0, 1] seconds");
+  if (!(world.ambient >= 0.0 && world.ambient <= 1.0))
+    report.error("/ambient", "out-of-range", "'ambient' must be in [0, 1]");
+  for (std::size_t i = 0; i < world.lights.size(); ++i) {
+    const std::string ptr = "/lights/" + std::to_string(i);
+    const formats::Light& l = world.lights[i];
+    if (!(l.color.minCoeff() >= 0.0 && l.color.maxCoeff() <= 1.0))
+      report.error(ptr + "/color", "out-of-range", "light 'color' components must be in [0, 1]");
+    if (!(l.intensity >= 0.0))
+      report.error(ptr + "/intensity", "out-of-range", "light 'intensity' must be >= 0");
+  }
   checkUniqueNames(world.objects, "objects", "object instance", report);
   checkUniqueNames(world.agents, "agents", "agent", report);
   checkUniqueNames(world.places, "places", "place", report);
