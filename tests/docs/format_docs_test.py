@@ -3,7 +3,8 @@
 For every object kind of the schemas (each subschema with "properties"), the field table
 of its section in docs/format.md (| field | type | units | default | constraints |) must
 list exactly the schema's properties; every value an "enum" or "const" allows must be named
-in the field's row; instructions (| op | members | meaning |) and conditions (| form |
+in the field's row; the complete examples must be copies of the sample files they name;
+instructions (| op | members | meaning |) and conditions (| form |
 meaning |) are checked against the schema's oneOf branches. Every table of the document
 must be claimed by some schema location, so that a field documented for nothing fails too.
 
@@ -223,6 +224,22 @@ for branch in at(schema, CONDITIONS[1])["oneOf"]:
 for keys in forms:
     fail("%s: documents a condition form with members %s that the schema lacks"
          % (args.docs, sorted(keys)))
+
+# --- the complete examples are the sample files they say they are -----------------------
+root = os.path.dirname(os.path.dirname(os.path.abspath(args.docs)))
+text = open(args.docs, encoding="utf-8").read()
+examples = re.findall(r"<!-- file: (\S+)[^>]*-->\n```json\n(.*?)```", text, re.S)
+if len(examples) < 2:
+    fail("%s: expected a complete object and a complete world example" % args.docs)
+for path, block in examples:
+    try:
+        same = open(os.path.join(root, path), encoding="utf-8").read() == block
+    except OSError as e:
+        fail("%s: the example names %s, which cannot be read: %s" % (args.docs, path, e))
+        continue
+    if not same:
+        fail("%s: the example of %s differs from the file (copy the file in again)"
+             % (args.docs, path))
 
 # --- every field table belongs to something ----------------------------------------------
 for section, section_tables in tables.items():
