@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   namespace f = somod::formats;
   // Readers never throw or print: they return the definition and diagnostics.
   const f::ObjectRead read = f::readObjectFile(argv[1]);
-  for (const f::Diagnostic& d : read.diagnostics.items()) std::cerr << f::formatDiagnostic(d) << "\n";
+  for (const f::Diagnostic& d : read.diagnostics.items())
+    std::cerr << f::formatDiagnostic(d) << "\n";
   if (!read.ok()) return 1;
   const f::SmartObject& object = *read.object;
 
@@ -24,8 +25,9 @@ int main(int argc, char** argv) {
             << "  purpose: " << object.description.purpose << "\n";
   for (const f::Part& p : object.parts)
     std::cout << "  part " << p.name << ": "
-              << (p.geometry.kind == f::Geometry::Kind::Mesh ? p.geometry.mesh
-                                                             : f::primitiveName(p.geometry.primitive))
+              << (p.geometry.kind == f::Geometry::Kind::Mesh
+                      ? p.geometry.mesh
+                      : f::primitiveName(p.geometry.primitive))
               << ", " << p.mass << " kg\n";
   for (const f::Action& a : object.actions)
     std::cout << "  action " << a.name << " moves " << a.part << " in [" << a.min << ", " << a.max

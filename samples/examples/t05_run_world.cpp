@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   if (!compiled.ok()) return 2;
 
   somod::formats::Diagnostics problems;
-  std::unique_ptr<rt::Run> run = rt::Run::start(compiled.model, /*seed=*/0, /*perceiver=*/"", problems);
+  std::unique_ptr<rt::Run> run =
+      rt::Run::start(compiled.model, /*seed=*/0, /*perceiver=*/"", problems);
   if (run == nullptr) {
     for (const somod::formats::Diagnostic& d : problems.items())
       std::cerr << somod::formats::formatDiagnostic(d) << "\n";
@@ -32,12 +33,13 @@ int main(int argc, char** argv) {
   const long ticksPerSecond = static_cast<long>(1.0 / model.timeStep + 0.5);
   while (!run->missionsEnded() && run->state().tick < 30000) {
     run->step();
-    for (const rt::Event& e : run->state().events) std::printf("%8.2f s  %s\n", e.time, e.message.c_str());
+    for (const rt::Event& e : run->state().events)
+      std::printf("%8.2f s  %s\n", e.time, e.message.c_str());
     if (run->state().tick % ticksPerSecond == 0)
       for (std::size_t i = 0; i < model.agents.size(); ++i) {
         const rt::AgentState& a = run->state().agents[i];
-        std::printf("%8.2f s  %s at (%.2f, %.2f)\n", run->state().time, model.agents[i].name.c_str(),
-                    a.x, a.y);
+        std::printf("%8.2f s  %s at (%.2f, %.2f)\n", run->state().time,
+                    model.agents[i].name.c_str(), a.x, a.y);
       }
   }
   bool completed = true;  // every mission completed (or there was none)

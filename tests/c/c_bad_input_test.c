@@ -149,7 +149,9 @@ int main(int argc, char** argv) {
   test_null_handles();
   test_out_of_range(argv[1]);
   CHECK_STR(somod_status_name(SOMOD_ERROR_IO), "SOMOD_ERROR_IO");
-  if (check_failures > 0) fprintf(stderr, "%d check(s) failed\n", check_failures);
-  else printf("c_bad_input_test: all checks passed\n");
+  if (check_failures > 0)
+    fprintf(stderr, "%d check(s) failed\n", check_failures);
+  else
+    printf("c_bad_input_test: all checks passed\n");
   return check_failures > 0 ? 1 : 0;
 }

@@ -145,7 +145,9 @@ int main(int argc, char** argv) {
   test_box(argv[1]);
   test_commands(argv[1]);
   test_round_trip(argv[1], argv[2]);
-  if (check_failures > 0) fprintf(stderr, "%d check(s) failed\n", check_failures);
-  else printf("c_objects_test: all checks passed\n");
+  if (check_failures > 0)
+    fprintf(stderr, "%d check(s) failed\n", check_failures);
+  else
+    printf("c_objects_test: all checks passed\n");
   return check_failures > 0 ? 1 : 0;
 }

@@ -98,9 +98,9 @@ static void test_grasp_run(const char* samples) {
 
 static void test_door_state(const char* samples) {
   somod_run* run = NULL;
-  CHECK_STATUS(somod_run_create_file(world_path(samples, "door.world.json"), 7, "oracle", &run,
-                                     NULL),
-               SOMOD_OK);
+  CHECK_STATUS(
+      somod_run_create_file(world_path(samples, "door.world.json"), 7, "oracle", &run, NULL),
+      SOMOD_OK);
   if (run == NULL) return;
   const int64_t door = somod_run_find_instance(run, "door");
   double widest = 0.0;
@@ -141,9 +141,9 @@ static void test_runs_that_cannot_start(const char* samples, const char* tmp) {
   somod_world_destroy(world);
 
   /* A perceiver this build does not have. */
-  CHECK_STATUS(somod_run_create_file(world_path(samples, "grasp.world.json"), 0, "sonar", &run,
-                                     &diags),
-               SOMOD_ERROR_UNSUPPORTED);
+  CHECK_STATUS(
+      somod_run_create_file(world_path(samples, "grasp.world.json"), 0, "sonar", &run, &diags),
+      SOMOD_ERROR_UNSUPPORTED);
   CHECK(run == NULL);
   CHECK_CONTAINS(somod_last_error(), "'sonar'");
   somod_diagnostics_destroy(diags);
@@ -165,7 +165,9 @@ int main(int argc, char** argv) {
   test_grasp_run(argv[1]);
   test_door_state(argv[1]);
   test_runs_that_cannot_start(argv[1], argv[2]);
-  if (check_failures > 0) fprintf(stderr, "%d check(s) failed\n", check_failures);
-  else printf("c_runs_test: all checks passed\n");
+  if (check_failures > 0)
+    fprintf(stderr, "%d check(s) failed\n", check_failures);
+  else
+    printf("c_runs_test: all checks passed\n");
   return check_failures > 0 ? 1 : 0;
 }

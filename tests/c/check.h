@@ -10,25 +10,24 @@
 static int check_failures = 0;
 
 /** Checks a condition; on failure prints it with somod's last error. */
-#define CHECK(cond)                                                                      \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
-      fprintf(stderr, "%s:%d: CHECK failed: %s (last error: %s)\n", __FILE__, __LINE__, \
-              #cond, somod_last_error());                                                \
-      ++check_failures;                                                                  \
-    }                                                                                    \
+#define CHECK(cond)                                                                            \
+  do {                                                                                         \
+    if (!(cond)) {                                                                             \
+      fprintf(stderr, "%s:%d: CHECK failed: %s (last error: %s)\n", __FILE__, __LINE__, #cond, \
+              somod_last_error());                                                             \
+      ++check_failures;                                                                        \
+    }                                                                                          \
   } while (0)
 
 /** Checks that a call returned the expected status. */
-#define CHECK_STATUS(call, expected)                                                    \
-  do {                                                                                  \
-    somod_status got_ = (call);                                                         \
-    if (got_ != (expected)) {                                                           \
-      fprintf(stderr, "%s:%d: %s gave %s, expected %s (last error: %s)\n", __FILE__,    \
-              __LINE__, #call, somod_status_name(got_), somod_status_name(expected),    \
-              somod_last_error());                                                      \
-      ++check_failures;                                                                 \
-    }                                                                                   \
+#define CHECK_STATUS(call, expected)                                                            \
+  do {                                                                                          \
+    somod_status got_ = (call);                                                                 \
+    if (got_ != (expected)) {                                                                   \
+      fprintf(stderr, "%s:%d: %s gave %s, expected %s (last error: %s)\n", __FILE__, __LINE__,  \
+              #call, somod_status_name(got_), somod_status_name(expected), somod_last_error()); \
+      ++check_failures;                                                                         \
+    }                                                                                           \
   } while (0)
 
 /** Checks two C strings for equality (NULL is never equal). */

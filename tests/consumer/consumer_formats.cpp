@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   namespace f = somod::formats;
   const std::string path = std::string(argv[1]) + "/objects/door.smobj";
   const f::ObjectRead read = f::readObjectFile(path);
-  for (const f::Diagnostic& d : read.diagnostics.items()) std::cerr << f::formatDiagnostic(d) << "\n";
+  for (const f::Diagnostic& d : read.diagnostics.items())
+    std::cerr << f::formatDiagnostic(d) << "\n";
   if (!read.ok()) return 1;
   const f::Diagnostics problems = f::validateObject(*read.object);
   if (problems.hasErrors()) return 1;

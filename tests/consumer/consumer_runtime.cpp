@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   while (!run->missionsEnded() && run->state().tick < 20000) run->step();
   const rt::MissionState& mission = run->state().agents.at(0).mission;
   std::cout << "consumer_runtime: " << run->state().tick << " ticks, mission "
-            << (mission.status == rt::MissionState::Status::Completed ? "completed" : "not completed")
+            << (mission.status == rt::MissionState::Status::Completed ? "completed"
+                                                                      : "not completed")
             << "\n";
   return mission.status == rt::MissionState::Status::Completed ? 0 : 1;
 }

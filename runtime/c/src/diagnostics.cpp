@@ -8,9 +8,12 @@ namespace {
 
 somod_severity toC(formats::Severity s) {
   switch (s) {
-    case formats::Severity::Error: return SOMOD_SEVERITY_ERROR;
-    case formats::Severity::Warning: return SOMOD_SEVERITY_WARNING;
-    case formats::Severity::Note: return SOMOD_SEVERITY_NOTE;
+    case formats::Severity::Error:
+      return SOMOD_SEVERITY_ERROR;
+    case formats::Severity::Warning:
+      return SOMOD_SEVERITY_WARNING;
+    case formats::Severity::Note:
+      return SOMOD_SEVERITY_NOTE;
   }
   return SOMOD_SEVERITY_ERROR;
 }
@@ -46,8 +49,7 @@ std::string firstError(const formats::Diagnostics& diagnostics) {
   return "";
 }
 
-somod_status readStatus(bool produced, const formats::Diagnostics& diagnostics,
-                        const char* what) {
+somod_status readStatus(bool produced, const formats::Diagnostics& diagnostics, const char* what) {
   if (produced && !diagnostics.hasErrors()) return SOMOD_OK;
   const std::string first = firstError(diagnostics);
   const std::size_t errors = diagnostics.count(formats::Severity::Error);
@@ -90,6 +92,8 @@ const somod_diagnostic* somod_diagnostics_get(const somod_diagnostics* diagnosti
   });
 }
 
-void somod_diagnostics_destroy(somod_diagnostics* diagnostics) { delete diagnostics; }
+void somod_diagnostics_destroy(somod_diagnostics* diagnostics) {
+  delete diagnostics;
+}
 
 }  // extern "C"

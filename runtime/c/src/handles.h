@@ -67,8 +67,7 @@ void buildObjectInfos(const formats::SmartObject& object, ObjectInfos& infos);
 void giveDiagnostics(somod_diagnostics** out, const formats::Diagnostics& diagnostics);
 /// The status a read ends with, and the last error it leaves: OK, IO when the file could
 /// not be read, INVALID_INPUT when there are errors.
-somod_status readStatus(bool produced, const formats::Diagnostics& diagnostics,
-                        const char* what);
+somod_status readStatus(bool produced, const formats::Diagnostics& diagnostics, const char* what);
 /// Hands the caller a NUL-terminated copy of text (freed with somod_free).
 somod_status giveText(const std::string& text, char** out, size_t* length);
 /// The first error's formatted text, for the last error message.

@@ -62,8 +62,8 @@ somod_status somod_object_load_text(const char* text, size_t length, const char*
   return guard(__func__, [&](const char* fn) {
     if (text == nullptr) return failNull(fn, "text");
     if (object == nullptr) return failNull(fn, "object");
-    return giveObject(f::readObjectText(std::string_view(text, length), path ? path : ""),
-                      object, diagnostics);
+    return giveObject(f::readObjectText(std::string_view(text, length), path ? path : ""), object,
+                      diagnostics);
   });
 }
 
@@ -101,7 +101,9 @@ somod_status somod_object_write_text(const somod_object* object, char** text, si
   });
 }
 
-void somod_object_destroy(somod_object* object) { delete object; }
+void somod_object_destroy(somod_object* object) {
+  delete object;
+}
 
 int somod_object_file_version(const somod_object* object) {
   return guardValue<int>(__func__, 0, [&](const char* fn) {

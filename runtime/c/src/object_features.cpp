@@ -16,13 +16,20 @@ bool featureNames(const formats::SmartObject& o, somod_feature feature,
     return true;
   };
   switch (feature) {
-    case SOMOD_FEATURE_PARTS: return add(o.parts);
-    case SOMOD_FEATURE_ACTIONS: return add(o.actions);
-    case SOMOD_FEATURE_COMMANDS: return add(o.commands);
-    case SOMOD_FEATURE_POSITIONS: return add(o.positions);
-    case SOMOD_FEATURE_GESTURES: return add(o.gestures);
-    case SOMOD_FEATURE_VARIABLES: return add(o.variables);
-    case SOMOD_FEATURE_BEHAVIOURS: return add(o.behaviours);
+    case SOMOD_FEATURE_PARTS:
+      return add(o.parts);
+    case SOMOD_FEATURE_ACTIONS:
+      return add(o.actions);
+    case SOMOD_FEATURE_COMMANDS:
+      return add(o.commands);
+    case SOMOD_FEATURE_POSITIONS:
+      return add(o.positions);
+    case SOMOD_FEATURE_GESTURES:
+      return add(o.gestures);
+    case SOMOD_FEATURE_VARIABLES:
+      return add(o.variables);
+    case SOMOD_FEATURE_BEHAVIOURS:
+      return add(o.behaviours);
   }
   return false;
 }
@@ -42,8 +49,8 @@ const V* objectItem(const char* function, const somod_object* object,
 
 // The item at index of a nested info list (a command's moves, a behaviour's instructions).
 template <typename V>
-const V* nestedItem(const char* function, const std::vector<std::vector<V>>& lists, const char* outer, size_t i,
-                    const char* inner, size_t index) {
+const V* nestedItem(const char* function, const std::vector<std::vector<V>>& lists,
+                    const char* outer, size_t i, const char* inner, size_t index) {
   const std::vector<V>* list = itemAt(function, outer, lists, i);
   return list == nullptr ? nullptr : itemAt(function, inner, *list, index);
 }
@@ -99,8 +106,7 @@ const somod_command_parameter* somod_object_command_parameter(const somod_object
                                                               size_t command, size_t index) {
   return guardValue<const somod_command_parameter*>(__func__, nullptr, [&](const char* fn) {
     if (object == nullptr) return missing<const somod_command_parameter*>(fn, "object");
-    return nestedItem(fn, object->infos.parameters, "command", command, "parameter",
-                      index);
+    return nestedItem(fn, object->infos.parameters, "command", command, "parameter", index);
   });
 }
 
@@ -138,13 +144,13 @@ const somod_behaviour* somod_object_behaviour(const somod_object* object, size_t
 
 const somod_instruction* somod_object_instruction(const somod_object* object, size_t behaviour,
                                                   size_t index) {
-  return guardValue<const somod_instruction*>(__func__, nullptr,
-                                              [&](const char* fn) -> const somod_instruction* {
-    if (object == nullptr) return missing<const somod_instruction*>(fn, "object");
-    const InstructionInfos* list =
-        itemAt(fn, "behaviour", object->infos.instructions, behaviour);
-    return list == nullptr ? nullptr : itemAt(fn, "instruction", list->items, index);
-  });
+  return guardValue<const somod_instruction*>(
+      __func__, nullptr, [&](const char* fn) -> const somod_instruction* {
+        if (object == nullptr) return missing<const somod_instruction*>(fn, "object");
+        const InstructionInfos* list =
+            itemAt(fn, "behaviour", object->infos.instructions, behaviour);
+        return list == nullptr ? nullptr : itemAt(fn, "instruction", list->items, index);
+      });
 }
 
 }  // extern "C"

@@ -35,9 +35,12 @@ somod_value toC(const f::Value& value) {
 
 somod_hand toC(f::Hand hand) {
   switch (hand) {
-    case f::Hand::Left: return SOMOD_HAND_LEFT;
-    case f::Hand::Right: return SOMOD_HAND_RIGHT;
-    case f::Hand::Any: return SOMOD_HAND_ANY;
+    case f::Hand::Left:
+      return SOMOD_HAND_LEFT;
+    case f::Hand::Right:
+      return SOMOD_HAND_RIGHT;
+    case f::Hand::Any:
+      return SOMOD_HAND_ANY;
   }
   return SOMOD_HAND_ANY;
 }
@@ -88,8 +91,8 @@ somod_action actionInfo(const f::Action& a) {
 }
 
 void addCommand(const f::Command& c, ObjectInfos& infos) {
-  infos.commands.push_back({c.name.c_str(), c.description.c_str(), c.parameters.size(),
-                            c.moves.size()});
+  infos.commands.push_back(
+      {c.name.c_str(), c.description.c_str(), c.parameters.size(), c.moves.size()});
   std::vector<somod_command_parameter>& params = infos.parameters.emplace_back();
   for (const f::CommandParameter& p : c.parameters)
     params.push_back({p.name.c_str(), p.min, p.max, p.defaultValue});
@@ -141,9 +144,12 @@ void addVariable(const f::Variable& v, ObjectInfos& infos) {
 
 const char* setModeText(f::SetMode mode) {
   switch (mode) {
-    case f::SetMode::Add: return "+=";
-    case f::SetMode::Subtract: return "-=";
-    case f::SetMode::Assign: return "=";
+    case f::SetMode::Add:
+      return "+=";
+    case f::SetMode::Subtract:
+      return "-=";
+    case f::SetMode::Assign:
+      return "=";
   }
   return "=";
 }
@@ -192,8 +198,8 @@ void addBehaviour(const f::Behaviour& b, ObjectInfos& infos) {
 void buildObjectInfos(const f::SmartObject& object, ObjectInfos& infos) {
   const f::Description& d = object.description;
   for (const std::string& t : d.tags) infos.tags.push_back(t.c_str());
-  infos.description = {d.name.c_str(),         d.className.c_str(), d.purpose.c_str(),
-                       d.designIntent.c_str(), d.text.c_str(),      infos.tags.size(),
+  infos.description = {d.name.c_str(),         d.className.c_str(),  d.purpose.c_str(),
+                       d.designIntent.c_str(), d.text.c_str(),       infos.tags.size(),
                        infos.tags.data(),      d.perceptible ? 1 : 0};
   for (const f::Part& p : object.parts) infos.parts.push_back(partInfo(p));
   for (const f::Action& a : object.actions) infos.actions.push_back(actionInfo(a));

@@ -56,8 +56,7 @@ somod_status somod_run_create(const somod_world* world, uint64_t seed, const cha
   return guard(__func__, [&](const char* fn) {
     if (world == nullptr) return failNull(fn, "world");
     if (run == nullptr) return failNull(fn, "run");
-    return startRun(somod::runtime::compileWorld(world->world), seed, perceiver, run,
-                    diagnostics);
+    return startRun(somod::runtime::compileWorld(world->world), seed, perceiver, run, diagnostics);
   });
 }
 
@@ -82,7 +81,9 @@ somod_status somod_run_create_file(const char* path, uint64_t seed, const char* 
   });
 }
 
-void somod_run_destroy(somod_run* run) { delete run; }
+void somod_run_destroy(somod_run* run) {
+  delete run;
+}
 
 somod_status somod_run_step(somod_run* run, int64_t ticks) {
   return guard(__func__, [&](const char* fn) {

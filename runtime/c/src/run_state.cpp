@@ -19,7 +19,8 @@ const char* instanceName(const rt::Model& m, int instance) {
 }
 
 const rt::ObjectModel& objectOf(const rt::Model& m, int instance) {
-  return m.objects[static_cast<std::size_t>(m.instances[static_cast<std::size_t>(instance)].object)];
+  return m
+      .objects[static_cast<std::size_t>(m.instances[static_cast<std::size_t>(instance)].object)];
 }
 
 somod_agent_state agentInfo(const rt::Model& m, const rt::State& s, std::size_t i) {
@@ -143,39 +144,40 @@ int64_t somod_run_find_agent(const somod_run* run, const char* name) {
 }
 
 const somod_agent_state* somod_run_agent(const somod_run* run, size_t index) {
-  return guardValue<const somod_agent_state*>(__func__, nullptr,
-                                              [&](const char* fn) -> const somod_agent_state* {
-    if (!checkAgent(fn, run, index)) return nullptr;
-    run->agents[index] = agentInfo(run->run->model(), run->run->state(), index);
-    return &run->agents[index];
-  });
+  return guardValue<const somod_agent_state*>(
+      __func__, nullptr, [&](const char* fn) -> const somod_agent_state* {
+        if (!checkAgent(fn, run, index)) return nullptr;
+        run->agents[index] = agentInfo(run->run->model(), run->run->state(), index);
+        return &run->agents[index];
+      });
 }
 
 const somod_arm_state* somod_run_agent_arm(const somod_run* run, size_t agent, size_t arm) {
-  return guardValue<const somod_arm_state*>(__func__, nullptr,
-                                            [&](const char* fn) -> const somod_arm_state* {
-    if (!checkAgent(fn, run, agent)) return nullptr;
-    const rt::State& s = run->run->state();
-    const std::size_t n = s.agents[agent].arms.size();
-    if (arm >= n) return failIndex(fn, "arm", arm, n), nullptr;
-    std::vector<somod_arm_state>& infos = run->arms[agent];
-    infos.resize(n);
-    infos[arm] = armInfo(run->run->model(), s, agent, arm);
-    return &infos[arm];
-  });
+  return guardValue<const somod_arm_state*>(
+      __func__, nullptr, [&](const char* fn) -> const somod_arm_state* {
+        if (!checkAgent(fn, run, agent)) return nullptr;
+        const rt::State& s = run->run->state();
+        const std::size_t n = s.agents[agent].arms.size();
+        if (arm >= n) return failIndex(fn, "arm", arm, n), nullptr;
+        std::vector<somod_arm_state>& infos = run->arms[agent];
+        infos.resize(n);
+        infos[arm] = armInfo(run->run->model(), s, agent, arm);
+        return &infos[arm];
+      });
 }
 
 const somod_percept* somod_run_agent_percept(const somod_run* run, size_t agent, size_t index) {
-  return guardValue<const somod_percept*>(__func__, nullptr,
-                                          [&](const char* fn) -> const somod_percept* {
-    if (!checkAgent(fn, run, agent)) return nullptr;
-    const std::vector<rt::Percept>& percepts = run->run->state().agents[agent].percepts;
-    if (index >= percepts.size()) return failIndex(fn, "percept", index, percepts.size()), nullptr;
-    std::vector<somod_percept>& infos = run->percepts[agent];
-    infos.resize(percepts.size());
-    infos[index] = perceptInfo(run->run->model(), percepts[index]);
-    return &infos[index];
-  });
+  return guardValue<const somod_percept*>(
+      __func__, nullptr, [&](const char* fn) -> const somod_percept* {
+        if (!checkAgent(fn, run, agent)) return nullptr;
+        const std::vector<rt::Percept>& percepts = run->run->state().agents[agent].percepts;
+        if (index >= percepts.size())
+          return failIndex(fn, "percept", index, percepts.size()), nullptr;
+        std::vector<somod_percept>& infos = run->percepts[agent];
+        infos.resize(percepts.size());
+        infos[index] = perceptInfo(run->run->model(), percepts[index]);
+        return &infos[index];
+      });
 }
 
 size_t somod_run_instance_count(const somod_run* run) {
@@ -193,64 +195,65 @@ int64_t somod_run_find_instance(const somod_run* run, const char* name) {
 }
 
 const somod_instance_state* somod_run_instance(const somod_run* run, size_t index) {
-  return guardValue<const somod_instance_state*>(__func__, nullptr,
-                                                 [&](const char* fn) -> const somod_instance_state* {
-    return checkInstance(fn, run, index) ? &run->instances[index] : nullptr;
-  });
+  return guardValue<const somod_instance_state*>(
+      __func__, nullptr, [&](const char* fn) -> const somod_instance_state* {
+        return checkInstance(fn, run, index) ? &run->instances[index] : nullptr;
+      });
 }
 
 const somod_variable_state* somod_run_instance_variable(const somod_run* run, size_t instance,
                                                         size_t index) {
-  return guardValue<const somod_variable_state*>(__func__, nullptr,
-                                                 [&](const char* fn) -> const somod_variable_state* {
-    if (!checkInstance(fn, run, instance)) return nullptr;
-    const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
-    if (index >= om.variables.size())
-      return failIndex(fn, "variable", index, om.variables.size()), nullptr;
-    std::vector<somod_variable_state>& infos = run->variables[instance];
-    infos.resize(om.variables.size());
-    const somod::formats::Variable& v = om.variables[index];
-    infos[index] = {v.name.c_str(), static_cast<somod_variable_type>(v.type),
-                    toC(run->run->state().instances[instance].variables[index])};
-    return &infos[index];
-  });
+  return guardValue<const somod_variable_state*>(
+      __func__, nullptr, [&](const char* fn) -> const somod_variable_state* {
+        if (!checkInstance(fn, run, instance)) return nullptr;
+        const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
+        if (index >= om.variables.size())
+          return failIndex(fn, "variable", index, om.variables.size()), nullptr;
+        std::vector<somod_variable_state>& infos = run->variables[instance];
+        infos.resize(om.variables.size());
+        const somod::formats::Variable& v = om.variables[index];
+        infos[index] = {v.name.c_str(), static_cast<somod_variable_type>(v.type),
+                        toC(run->run->state().instances[instance].variables[index])};
+        return &infos[index];
+      });
 }
 
 const somod_action_state* somod_run_instance_action(const somod_run* run, size_t instance,
                                                     size_t index) {
-  return guardValue<const somod_action_state*>(__func__, nullptr,
-                                               [&](const char* fn) -> const somod_action_state* {
-    if (!checkInstance(fn, run, instance)) return nullptr;
-    const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
-    if (index >= om.actions.size()) return failIndex(fn, "action", index, om.actions.size()), nullptr;
-    const rt::InstanceState& s = run->run->state().instances[instance];
-    std::vector<somod_action_state>& infos = run->actions[instance];
-    infos.resize(om.actions.size());
-    infos[index] = {om.actions[index].name.c_str(), s.actions[index],
-                    s.actionOwner[index] >= 0 ? 1 : 0};
-    return &infos[index];
-  });
+  return guardValue<const somod_action_state*>(
+      __func__, nullptr, [&](const char* fn) -> const somod_action_state* {
+        if (!checkInstance(fn, run, instance)) return nullptr;
+        const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
+        if (index >= om.actions.size())
+          return failIndex(fn, "action", index, om.actions.size()), nullptr;
+        const rt::InstanceState& s = run->run->state().instances[instance];
+        std::vector<somod_action_state>& infos = run->actions[instance];
+        infos.resize(om.actions.size());
+        infos[index] = {om.actions[index].name.c_str(), s.actions[index],
+                        s.actionOwner[index] >= 0 ? 1 : 0};
+        return &infos[index];
+      });
 }
 
 const somod_part_pose* somod_run_instance_part(const somod_run* run, size_t instance,
                                                size_t index) {
-  return guardValue<const somod_part_pose*>(__func__, nullptr,
-                                            [&](const char* fn) -> const somod_part_pose* {
-    if (!checkInstance(fn, run, instance)) return nullptr;
-    const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
-    if (index >= om.parts.size()) return failIndex(fn, "part", index, om.parts.size()), nullptr;
-    const rt::Iso3& pose = run->run->state().instances[instance].partWorld[index];
-    std::vector<somod_part_pose>& infos = run->parts[instance];
-    infos.resize(om.parts.size());
-    somod_part_pose& out = infos[index];
-    out.name = om.parts[index].name.c_str();
-    copy3(pose.translation(), out.translation);
-    const Eigen::Matrix3d r = pose.linear();
-    for (int row = 0; row < 3; ++row)
-      for (int col = 0; col < 3; ++col) out.rotation[3 * row + col] = r(row, col);
-    rpyOf(r, out.rpy);
-    return &out;
-  });
+  return guardValue<const somod_part_pose*>(
+      __func__, nullptr, [&](const char* fn) -> const somod_part_pose* {
+        if (!checkInstance(fn, run, instance)) return nullptr;
+        const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
+        if (index >= om.parts.size()) return failIndex(fn, "part", index, om.parts.size()), nullptr;
+        const rt::Iso3& pose = run->run->state().instances[instance].partWorld[index];
+        std::vector<somod_part_pose>& infos = run->parts[instance];
+        infos.resize(om.parts.size());
+        somod_part_pose& out = infos[index];
+        out.name = om.parts[index].name.c_str();
+        copy3(pose.translation(), out.translation);
+        const Eigen::Matrix3d r = pose.linear();
+        for (int row = 0; row < 3; ++row)
+          for (int col = 0; col < 3; ++col) out.rotation[3 * row + col] = r(row, col);
+        rpyOf(r, out.rpy);
+        return &out;
+      });
 }
 
 }  // extern "C"

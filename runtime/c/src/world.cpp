@@ -78,7 +78,9 @@ somod_status somod_world_write_text(const somod_world* world, char** text, size_
   });
 }
 
-void somod_world_destroy(somod_world* world) { delete world; }
+void somod_world_destroy(somod_world* world) {
+  delete world;
+}
 
 const char* somod_world_name(const somod_world* world) {
   return guardValue<const char*>(__func__, nullptr, [&](const char* fn) {

@@ -27,8 +27,9 @@ py::tuple worldRead(const f::WorldRead& r) {
 
 void bindObjects(py::module_& m) {
   m.def(
-      "read_object_file", [](const std::string& path) { return objectRead(f::readObjectFile(path)); },
-      py::arg("path"), "Reads an object file: (SmartObject or None, diagnostics, file version).");
+      "read_object_file",
+      [](const std::string& path) { return objectRead(f::readObjectFile(path)); }, py::arg("path"),
+      "Reads an object file: (SmartObject or None, diagnostics, file version).");
   m.def(
       "read_object_text",
       [](const std::string& text, const std::string& path) {
@@ -89,8 +90,7 @@ void bindBehaviourText(py::module_& m) {
         return py::make_tuple(listToPy(p.behaviours, behaviourToPy),
                               diagnosticsToPy(p.diagnostics));
       },
-      py::arg("text"), py::arg("file") = "",
-      "Parses behaviour blocks: (behaviours, diagnostics).");
+      py::arg("text"), py::arg("file") = "", "Parses behaviour blocks: (behaviours, diagnostics).");
   m.def(
       "parse_instructions",
       [](const std::string& text, const std::string& file, int firstLine) {

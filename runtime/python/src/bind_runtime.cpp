@@ -69,11 +69,13 @@ void bindModel(py::module_& m) {
           "Names of the agents, in world order.");
   m.def(
       "compile_world_file",
-      [](const std::string& path) { return compiled(rt::compileWorldFile(path)); },
-      py::arg("path"), "Reads and compiles a world file: (Model or None, diagnostics).");
+      [](const std::string& path) { return compiled(rt::compileWorldFile(path)); }, py::arg("path"),
+      "Reads and compiles a world file: (Model or None, diagnostics).");
   m.def(
-      "compile_world", [](py::handle world) { return compiled(rt::compileWorld(worldFromPy(world))); },
-      py::arg("world"), "Compiles a World (its path anchors its files): (Model or None, diagnostics).");
+      "compile_world",
+      [](py::handle world) { return compiled(rt::compileWorld(worldFromPy(world))); },
+      py::arg("world"),
+      "Compiles a World (its path anchors its files): (Model or None, diagnostics).");
   m.def("perceiver_names", &rt::perceiverNames, "The perceivers this build can make.");
 }
 
@@ -92,9 +94,8 @@ void bindRun(py::module_& m) {
                 events.insert(events.end(), e.begin(), e.end());
               }
             }
-            return listToPy(events, [&r](const rt::Event& e) {
-              return eventToPy(r.run->model(), e);
-            });
+            return listToPy(events,
+                            [&r](const rt::Event& e) { return eventToPy(r.run->model(), e); });
           },
           py::arg("ticks") = 1, "Advances ticks ticks; returns their events.")
       .def_property_readonly(

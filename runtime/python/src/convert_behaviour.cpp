@@ -9,19 +9,26 @@ namespace {
 
 const char* conditionKindName(f::Condition::Kind kind) {
   switch (kind) {
-    case f::Condition::Kind::All: return "all";
-    case f::Condition::Kind::Any: return "any";
-    case f::Condition::Kind::Not: return "not";
-    case f::Condition::Kind::Compare: return "compare";
+    case f::Condition::Kind::All:
+      return "all";
+    case f::Condition::Kind::Any:
+      return "any";
+    case f::Condition::Kind::Not:
+      return "not";
+    case f::Condition::Kind::Compare:
+      return "compare";
   }
   return "compare";
 }
 
 const char* setModeName(f::SetMode mode) {
   switch (mode) {
-    case f::SetMode::Add: return "+=";
-    case f::SetMode::Subtract: return "-=";
-    case f::SetMode::Assign: return "=";
+    case f::SetMode::Add:
+      return "+=";
+    case f::SetMode::Subtract:
+      return "-=";
+    case f::SetMode::Assign:
+      return "=";
   }
   return "=";
 }

@@ -9,7 +9,9 @@ namespace f = somod::formats;
 
 namespace {
 
-py::object cls(const char* name) { return pyClass("objects", name); }
+py::object cls(const char* name) {
+  return pyClass("objects", name);
+}
 
 // An enumeration field: one of the names, by a parser of the format library.
 template <typename T, typename Parse>
@@ -83,8 +85,8 @@ f::Material materialFromPy(py::handle value, const std::string& where) {
 
 py::object partToPy(const f::Part& p) {
   py::object com = p.centerOfMass ? py::object(vec3ToPy(*p.centerOfMass)) : py::none();
-  return cls("Part")(p.name, geometryToPy(p.geometry), transformToPy(p.transform), p.parent,
-                     p.mass, com, materialToPy(p.material), jsonToPy(p.extra));
+  return cls("Part")(p.name, geometryToPy(p.geometry), transformToPy(p.transform), p.parent, p.mass,
+                     com, materialToPy(p.material), jsonToPy(p.extra));
 }
 
 f::Part partFromPy(py::handle value, const std::string& where) {
@@ -103,9 +105,9 @@ f::Part partFromPy(py::handle value, const std::string& where) {
 }
 
 py::object actionToPy(const f::Action& a) {
-  return cls("Action")(a.name, a.part, a.type == f::ActionType::Rotation ? "rotation" : "translation",
-                       vec3ToPy(a.axis), vec3ToPy(a.pivot), a.min, a.max, a.initial, a.speed,
-                       jsonToPy(a.extra));
+  return cls("Action")(
+      a.name, a.part, a.type == f::ActionType::Rotation ? "rotation" : "translation",
+      vec3ToPy(a.axis), vec3ToPy(a.pivot), a.min, a.max, a.initial, a.speed, jsonToPy(a.extra));
 }
 
 f::Action actionFromPy(py::handle value, const std::string& where) {
@@ -188,8 +190,8 @@ f::Gesture gestureFromPy(py::handle value, const std::string& where) {
   g.name = in.as<std::string>("name");
   g.hand = handFromPy(in, "hand");
   g.posture.name = in.as<std::string>("posture");
-  g.posture.joints = listFromPy<double>(
-      in.get("posture_joints"), in.at("posture_joints"), numberFromPy);
+  g.posture.joints =
+      listFromPy<double>(in.get("posture_joints"), in.at("posture_joints"), numberFromPy);
   g.part = in.as<std::string>("part");
   g.site = vec3FromPy(in.get("site"), in.at("site"));
   g.approach = vec3FromPy(in.get("approach"), in.at("approach"));
@@ -198,9 +200,9 @@ f::Gesture gestureFromPy(py::handle value, const std::string& where) {
 }
 
 py::object variableToPy(const f::Variable& v) {
-  return cls("Variable")(v.name, f::varTypeName(v.type), valueToPy(v.initial),
-                         v.min ? py::cast(*v.min) : py::none(), v.max ? py::cast(*v.max) : py::none(),
-                         v.values, v.description, jsonToPy(v.extra));
+  return cls("Variable")(
+      v.name, f::varTypeName(v.type), valueToPy(v.initial), v.min ? py::cast(*v.min) : py::none(),
+      v.max ? py::cast(*v.max) : py::none(), v.values, v.description, jsonToPy(v.extra));
 }
 
 f::Variable variableFromPy(py::handle value, const std::string& where) {
@@ -221,12 +223,11 @@ f::Variable variableFromPy(py::handle value, const std::string& where) {
 
 py::object objectToPy(const f::SmartObject& o) {
   py::object source = o.source.text ? py::cast(SourceRef{o.source.text}) : py::none();
-  return cls("SmartObject")(descriptionToPy(o.description), listToPy(o.parts, partToPy),
-                            listToPy(o.actions, actionToPy), listToPy(o.commands, commandToPy),
-                            listToPy(o.positions, positionToPy), listToPy(o.gestures, gestureToPy),
-                            listToPy(o.variables, variableToPy),
-                            listToPy(o.behaviours, behaviourToPy), jsonToPy(o.extra), o.version,
-                            o.source.path, source);
+  return cls("SmartObject")(
+      descriptionToPy(o.description), listToPy(o.parts, partToPy), listToPy(o.actions, actionToPy),
+      listToPy(o.commands, commandToPy), listToPy(o.positions, positionToPy),
+      listToPy(o.gestures, gestureToPy), listToPy(o.variables, variableToPy),
+      listToPy(o.behaviours, behaviourToPy), jsonToPy(o.extra), o.version, o.source.path, source);
 }
 
 f::SmartObject objectFromPy(py::handle value) {

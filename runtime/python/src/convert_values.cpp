@@ -39,7 +39,8 @@ double Fields::as<double>(const char* name) const {
 template <>
 int Fields::as<int>(const char* name) const {
   py::object v = get(name);
-  if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__index__")) typeError(at(name), "an int", v);
+  if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__index__"))
+    typeError(at(name), "an int", v);
   const long long n = py::int_(v).cast<long long>();
   if (n < INT32_MIN || n > INT32_MAX) throw py::value_error(at(name) + ": out of range");
   return static_cast<int>(n);
@@ -48,7 +49,8 @@ int Fields::as<int>(const char* name) const {
 template <>
 std::int64_t Fields::as<std::int64_t>(const char* name) const {
   py::object v = get(name);
-  if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__index__")) typeError(at(name), "an int", v);
+  if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__index__"))
+    typeError(at(name), "an int", v);
   return py::int_(v).cast<std::int64_t>();
 }
 
@@ -90,7 +92,9 @@ f::Value valueFromPy(py::handle v, const std::string& where) {
   typeError(where, "a bool, int, float or str", v);
 }
 
-py::tuple vec3ToPy(const Eigen::Vector3d& v) { return py::make_tuple(v.x(), v.y(), v.z()); }
+py::tuple vec3ToPy(const Eigen::Vector3d& v) {
+  return py::make_tuple(v.x(), v.y(), v.z());
+}
 
 Eigen::Vector3d vec3FromPy(py::handle v, const std::string& where) {
   if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 3)

@@ -7,7 +7,9 @@ namespace f = somod::formats;
 
 namespace {
 
-py::object cls(const char* name) { return pyClass("worlds", name); }
+py::object cls(const char* name) {
+  return pyClass("worlds", name);
+}
 
 py::object lightToPy(const f::Light& l) {
   return cls("Light")(vec3ToPy(l.position), vec3ToPy(l.color), l.intensity, jsonToPy(l.extra));
@@ -40,8 +42,7 @@ f::Place placeFromPy(py::handle value, const std::string& where) {
 py::object instanceToPy(const f::ObjectInstance& o) {
   py::dict variables;
   for (const auto& [name, value] : o.variables) variables[py::str(name)] = valueToPy(value);
-  return cls("ObjectInstance")(o.name, o.file, transformToPy(o.pose), variables,
-                               jsonToPy(o.extra));
+  return cls("ObjectInstance")(o.name, o.file, transformToPy(o.pose), variables, jsonToPy(o.extra));
 }
 
 f::ObjectInstance instanceFromPy(py::handle value, const std::string& where) {
@@ -84,8 +85,8 @@ f::PerceptionSettings perceptionFromPy(py::handle value, const std::string& wher
 }
 
 py::object agentToPy(const f::AgentSpec& a) {
-  return cls("Agent")(a.name, jsonToPy(a.body), transformToPy(a.pose),
-                      perceptionToPy(a.perception), a.mission, jsonToPy(a.extra));
+  return cls("Agent")(a.name, jsonToPy(a.body), transformToPy(a.pose), perceptionToPy(a.perception),
+                      a.mission, jsonToPy(a.extra));
 }
 
 f::AgentSpec agentFromPy(py::handle value, const std::string& where) {

@@ -13,7 +13,9 @@ namespace rt = somod::runtime;
 
 namespace {
 
-py::object cls(const char* name) { return pyClass("state", name); }
+py::object cls(const char* name) {
+  return pyClass("state", name);
+}
 
 py::array_t<double> array(const double* data, std::size_t n) {
   return py::array_t<double>(static_cast<py::ssize_t>(n), data);
@@ -29,7 +31,8 @@ py::array_t<double> pose(const rt::Iso3& iso) {
 }
 
 const rt::ObjectModel& objectOf(const rt::Model& m, int instance) {
-  return m.objects[static_cast<std::size_t>(m.instances[static_cast<std::size_t>(instance)].object)];
+  return m
+      .objects[static_cast<std::size_t>(m.instances[static_cast<std::size_t>(instance)].object)];
 }
 
 std::string instanceName(const rt::Model& m, int instance) {
@@ -44,20 +47,28 @@ std::string partName(const rt::Model& m, int instance, int part) {
 
 const char* armModeName(rt::ArmState::Mode mode) {
   switch (mode) {
-    case rt::ArmState::Mode::Resting: return "resting";
-    case rt::ArmState::Mode::Reaching: return "reaching";
-    case rt::ArmState::Mode::Holding: return "holding";
-    case rt::ArmState::Mode::Idle: return "idle";
+    case rt::ArmState::Mode::Resting:
+      return "resting";
+    case rt::ArmState::Mode::Reaching:
+      return "reaching";
+    case rt::ArmState::Mode::Holding:
+      return "holding";
+    case rt::ArmState::Mode::Idle:
+      return "idle";
   }
   return "idle";
 }
 
 const char* missionStatusName(rt::MissionState::Status status) {
   switch (status) {
-    case rt::MissionState::Status::Running: return "running";
-    case rt::MissionState::Status::Completed: return "completed";
-    case rt::MissionState::Status::Failed: return "failed";
-    case rt::MissionState::Status::Idle: return "idle";
+    case rt::MissionState::Status::Running:
+      return "running";
+    case rt::MissionState::Status::Completed:
+      return "completed";
+    case rt::MissionState::Status::Failed:
+      return "failed";
+    case rt::MissionState::Status::Idle:
+      return "idle";
   }
   return "idle";
 }
@@ -65,11 +76,10 @@ const char* missionStatusName(rt::MissionState::Status status) {
 py::object armToPy(const rt::Model& m, const rt::AgentState& a, const rt::ArmModel& arm,
                    const rt::ArmState& s) {
   const Eigen::Vector3d palm = rt::palmPose(arm, rt::bodyPose(a), s.joints).translation();
-  return cls("ArmState")(formats::handName(arm.side), armModeName(s.mode),
-                         array(s.joints.data(), s.joints.size()),
-                         array(s.fingers.data(), s.fingers.size()), array(palm.data(), 3),
-                         instanceName(m, s.attachedInstance),
-                         partName(m, s.attachedInstance, s.attachedPart));
+  return cls("ArmState")(
+      formats::handName(arm.side), armModeName(s.mode), array(s.joints.data(), s.joints.size()),
+      array(s.fingers.data(), s.fingers.size()), array(palm.data(), 3),
+      instanceName(m, s.attachedInstance), partName(m, s.attachedInstance, s.attachedPart));
 }
 
 py::object perceptToPy(const rt::Model& m, const rt::Percept& p) {
@@ -94,14 +104,13 @@ py::object agentStateToPy(const rt::Model& m, const rt::State& s, std::size_t i)
       a.run.active && a.run.behaviour >= 0
           ? objectOf(m, a.run.instance).behaviours[static_cast<std::size_t>(a.run.behaviour)].name
           : "";
-  return cls("AgentState")(
-      am.name, pose(rt::bodyPose(a)), a.x, a.y, a.z, a.yaw, a.pan, a.tilt, a.vergence,
-      missionStatusName(a.mission.status), am.missionName,
-      hasTask ? py::cast(a.mission.task) : py::none(),
-      hasTask ? am.tasks[static_cast<std::size_t>(a.mission.task)].name : "",
-      hasTask ? py::cast(a.mission.step) : py::none(), a.mission.failure,
-      a.run.active ? instanceName(m, a.run.instance) : "", behaviour, a.contact, a.heldMass, arms,
-      percepts);
+  return cls("AgentState")(am.name, pose(rt::bodyPose(a)), a.x, a.y, a.z, a.yaw, a.pan, a.tilt,
+                           a.vergence, missionStatusName(a.mission.status), am.missionName,
+                           hasTask ? py::cast(a.mission.task) : py::none(),
+                           hasTask ? am.tasks[static_cast<std::size_t>(a.mission.task)].name : "",
+                           hasTask ? py::cast(a.mission.step) : py::none(), a.mission.failure,
+                           a.run.active ? instanceName(m, a.run.instance) : "", behaviour,
+                           a.contact, a.heldMass, arms, percepts);
 }
 
 py::object instanceStateToPy(const rt::Model& m, const rt::State& s, std::size_t i) {

@@ -27,7 +27,9 @@ std::string joinNames(const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::vector<std::string> perceiverNames() { return {"oracle"}; }
+std::vector<std::string> perceiverNames() {
+  return {"oracle"};
+}
 
 std::unique_ptr<Perceiver> makePerceiver(const std::string& name) {
   if (name == "oracle") return std::make_unique<OraclePerceiver>();
@@ -50,8 +52,8 @@ std::unique_ptr<Run> Run::start(std::shared_ptr<const Model> model, std::uint64_
       } else if (a.perception.perceiver != chosen) {
         diagnostics.add(runError(model->file,
                                  "agents perceive with different perceivers ('" + chosen +
-                                     "' and '" + a.perception.perceiver + "' of agent '" +
-                                     a.name + "'); a run uses one",
+                                     "' and '" + a.perception.perceiver + "' of agent '" + a.name +
+                                     "'); a run uses one",
                                  "choose one perceiver for the run"));
         return nullptr;
       }
@@ -60,8 +62,8 @@ std::unique_ptr<Run> Run::start(std::shared_ptr<const Model> model, std::uint64_
   }
   std::unique_ptr<Perceiver> p = makePerceiver(chosen);
   if (p == nullptr) {
-    diagnostics.add(runError(model->file, "perceiver '" + chosen + "' is not in this build (" +
-                                              available + ")",
+    diagnostics.add(runError(model->file,
+                             "perceiver '" + chosen + "' is not in this build (" + available + ")",
                              "run with perceiver 'oracle'"));
     return nullptr;
   }
@@ -72,8 +74,12 @@ std::unique_ptr<Run> Run::start(std::shared_ptr<const Model> model, std::uint64_
 Run::Run(std::shared_ptr<const Model> model, State state, std::unique_ptr<Perceiver> perceiver)
     : model_(std::move(model)), state_(std::move(state)), perceiver_(std::move(perceiver)) {}
 
-void Run::step() { runtime::step(*model_, state_, *perceiver_); }
+void Run::step() {
+  runtime::step(*model_, state_, *perceiver_);
+}
 
-bool Run::missionsEnded() const { return runtime::missionsEnded(state_); }
+bool Run::missionsEnded() const {
+  return runtime::missionsEnded(state_);
+}
 
 }  // namespace somod::runtime
