@@ -52,6 +52,21 @@ std::optional<Op> parseOpName(std::string_view text) {
 
 bool isAgentOp(Op op) { return detail::opInfo(op).agent; }
 
+const char* setModeText(SetMode mode) {
+  switch (mode) {
+    case SetMode::Add: return "+=";
+    case SetMode::Subtract: return "-=";
+    case SetMode::Assign: return "=";
+  }
+  return "=";
+}
+
+std::optional<SetMode> parseSetMode(std::string_view text) {
+  for (SetMode m : {SetMode::Assign, SetMode::Add, SetMode::Subtract})
+    if (text == setModeText(m)) return m;
+  return std::nullopt;
+}
+
 const char* compareOpText(CompareOp op) {
   switch (op) {
     case CompareOp::Eq: return "==";

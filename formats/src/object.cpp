@@ -22,6 +22,16 @@ std::optional<PrimitiveKind> parsePrimitive(std::string_view text) {
   return std::nullopt;
 }
 
+const char* actionTypeName(ActionType type) {
+  return type == ActionType::Rotation ? "rotation" : "translation";
+}
+
+std::optional<ActionType> parseActionType(std::string_view text) {
+  if (text == "rotation") return ActionType::Rotation;
+  if (text == "translation") return ActionType::Translation;
+  return std::nullopt;
+}
+
 bool Description::operator==(const Description& o) const {
   return name == o.name && className == o.className && purpose == o.purpose &&
          designIntent == o.designIntent && text == o.text && tags == o.tags &&

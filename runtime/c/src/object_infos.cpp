@@ -80,7 +80,7 @@ somod_action actionInfo(const f::Action& a) {
   somod_action out{};
   out.name = a.name.c_str();
   out.part = a.part.c_str();
-  out.type = a.type == f::ActionType::Rotation ? "rotation" : "translation";
+  out.type = f::actionTypeName(a.type);
   copy3(a.axis, out.axis);
   copy3(a.pivot, out.pivot);
   out.min = a.min;
@@ -142,18 +142,6 @@ void addVariable(const f::Variable& v, ObjectInfos& infos) {
   infos.variables.push_back(out);
 }
 
-const char* setModeText(f::SetMode mode) {
-  switch (mode) {
-    case f::SetMode::Add:
-      return "+=";
-    case f::SetMode::Subtract:
-      return "-=";
-    case f::SetMode::Assign:
-      return "=";
-  }
-  return "=";
-}
-
 void addBehaviour(const f::Behaviour& b, ObjectInfos& infos) {
   TextStore& texts = infos.texts;
   // Infos point into the inner vectors' buffers, which stay put when the outer ones grow.
@@ -172,7 +160,7 @@ void addBehaviour(const f::Behaviour& b, ObjectInfos& infos) {
     out.condition = in.condition ? texts.keep(f::printCondition(*in.condition)) : "";
     out.has_timeout = in.timeout ? 1 : 0;
     out.timeout = in.timeout.value_or(0.0);
-    out.mode = setModeText(in.mode);
+    out.mode = f::setModeText(in.mode);
     out.value = toC(in.value);
     out.wait = in.wait ? 1 : 0;
     out.seconds = in.seconds;

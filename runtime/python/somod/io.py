@@ -33,6 +33,13 @@ class ReadResult(Generic[_T]):
         return self.value is not None and not any(d.is_error for d in self.diagnostics)
 
 
+def _value_or_raise(result: ReadResult[_T], path: PathLike) -> _T:
+    raise_on_errors(os.fspath(path), result.diagnostics)
+    if result.value is None:  # not reachable: no value always comes with an error
+        raise Error("%s: could not be read" % os.fspath(path), result.diagnostics)
+    return result.value
+
+
 def read_object(path: PathLike) -> ReadResult[SmartObject]:
     """Reads an object file (.smobj), migrating older versions; never raises for bad input."""
     return ReadResult(*_somod.read_object_file(os.fspath(path)))
@@ -46,10 +53,7 @@ def read_object_text(text: str, path: PathLike = "") -> ReadResult[SmartObject]:
 def load_object(path: PathLike) -> SmartObject:
     """Reads an object file; raises :class:`somod.Error` (with the diagnostics) when it
     cannot be read or has errors."""
-    result = read_object(path)
-    raise_on_errors(os.fspath(path), result.diagnostics)
-    assert result.value is not None
-    return result.value
+    return _value_or_raise(read_object(path), path)
 
 
 def write_object(obj: SmartObject) -> str:
@@ -83,10 +87,7 @@ def read_world_text(text: str, path: PathLike = "") -> ReadResult[World]:
 def load_world(path: PathLike) -> World:
     """Reads a world file; raises :class:`somod.Error` when it cannot be read or has
     errors."""
-    result = read_world(path)
-    raise_on_errors(os.fspath(path), result.diagnostics)
-    assert result.value is not None
-    return result.value
+    return _value_or_raise(read_world(path), path)
 
 
 def write_world(world: World) -> str:

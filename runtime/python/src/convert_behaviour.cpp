@@ -21,18 +21,6 @@ const char* conditionKindName(f::Condition::Kind kind) {
   return "compare";
 }
 
-const char* setModeName(f::SetMode mode) {
-  switch (mode) {
-    case f::SetMode::Add:
-      return "+=";
-    case f::SetMode::Subtract:
-      return "-=";
-    case f::SetMode::Assign:
-      return "=";
-  }
-  return "=";
-}
-
 }  // namespace
 
 py::object conditionToPy(const f::Condition& c) {
@@ -73,7 +61,7 @@ py::object instructionToPy(const f::Instruction& in) {
   py::object condition = in.condition ? conditionToPy(*in.condition) : py::none();
   py::object timeout = in.timeout ? py::cast(*in.timeout) : py::none();
   return pyClass("behaviours", "Instruction")(
-      f::opName(in.op), in.target, condition, timeout, setModeName(in.mode), valueToPy(in.value),
+      f::opName(in.op), in.target, condition, timeout, f::setModeText(in.mode), valueToPy(in.value),
       arguments, in.wait, in.seconds, f::handName(in.hand), in.comment, jsonToPy(in.extra));
 }
 
@@ -89,15 +77,9 @@ f::Instruction instructionFromPy(py::handle value, const std::string& where) {
     out.condition = conditionFromPy(in.get("condition"), in.at("condition"));
   out.timeout = in.optionalNumber("timeout");
   const std::string mode = in.as<std::string>("mode");
-  if (mode == "=") {
-    out.mode = f::SetMode::Assign;
-  } else if (mode == "+=") {
-    out.mode = f::SetMode::Add;
-  } else if (mode == "-=") {
-    out.mode = f::SetMode::Subtract;
-  } else {
-    throw py::value_error(in.at("mode") + ": '" + mode + "' is not =, += or -=");
-  }
+  const std::optional<f::SetMode> setMode = f::parseSetMode(mode);
+  if (!setMode) throw py::value_error(in.at("mode") + ": '" + mode + "' is not =, += or -=");
+  out.mode = *setMode;
   out.value = valueFromPy(in.get("value"), in.at("value"));
   out.arguments = listFromPy<f::Argument>(
       in.get("arguments"), in.at("arguments"), [](py::handle a, const std::string& w) {

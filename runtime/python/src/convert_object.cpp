@@ -105,9 +105,8 @@ f::Part partFromPy(py::handle value, const std::string& where) {
 }
 
 py::object actionToPy(const f::Action& a) {
-  return cls("Action")(
-      a.name, a.part, a.type == f::ActionType::Rotation ? "rotation" : "translation",
-      vec3ToPy(a.axis), vec3ToPy(a.pivot), a.min, a.max, a.initial, a.speed, jsonToPy(a.extra));
+  return cls("Action")(a.name, a.part, f::actionTypeName(a.type), vec3ToPy(a.axis),
+                       vec3ToPy(a.pivot), a.min, a.max, a.initial, a.speed, jsonToPy(a.extra));
 }
 
 f::Action actionFromPy(py::handle value, const std::string& where) {
@@ -115,10 +114,7 @@ f::Action actionFromPy(py::handle value, const std::string& where) {
   f::Action a;
   a.name = in.as<std::string>("name");
   a.part = in.as<std::string>("part");
-  const std::string type = in.as<std::string>("type");
-  if (type != "rotation" && type != "translation")
-    throw py::value_error(in.at("type") + ": '" + type + "' is not rotation or translation");
-  a.type = type == "rotation" ? f::ActionType::Rotation : f::ActionType::Translation;
+  a.type = enumFromPy<f::ActionType>(in, "type", f::parseActionType, "rotation or translation");
   a.axis = vec3FromPy(in.get("axis"), in.at("axis"));
   a.pivot = vec3FromPy(in.get("pivot"), in.at("pivot"));
   a.min = in.as<double>("min");

@@ -73,6 +73,11 @@ SOMOD_FORMATS_EXPORT bool isAgentOp(Op op);
 /// How Set changes its variable.
 enum class SetMode { Assign, Add, Subtract };
 
+/// "=", "+=" or "-=".
+SOMOD_FORMATS_EXPORT const char* setModeText(SetMode mode);
+/// Parses "=", "+=" or "-=".
+SOMOD_FORMATS_EXPORT std::optional<SetMode> parseSetMode(std::string_view text);
+
 /// One argument of a Play instruction: a command parameter and its value.
 struct Argument {
   std::string name;

@@ -74,6 +74,11 @@ struct Part {
 /// How an action moves its part.
 enum class ActionType { Translation, Rotation };
 
+/// "translation" or "rotation", as in the file.
+SOMOD_FORMATS_EXPORT const char* actionTypeName(ActionType type);
+/// Parses an action type name.
+SOMOD_FORMATS_EXPORT std::optional<ActionType> parseActionType(std::string_view text);
+
 /// Actions: one degree of freedom of one part.
 struct Action {
   std::string name;
