@@ -25,6 +25,9 @@ pybind11_add_module(somod_python MODULE
   src/state_to_py.cpp
 )
 target_link_libraries(somod_python PRIVATE somod::runtime)
+if(NOT SOMOD_SHARED)  # static libraries linked into the extension must be position independent
+  set_target_properties(somod_formats somod_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 target_compile_definitions(somod_python PRIVATE SOMOD_VERSION="${PROJECT_VERSION}")
 set_target_properties(somod_python PROPERTIES
   OUTPUT_NAME _somod
@@ -50,5 +53,7 @@ if(SOMOD_SHARED)
   set_target_properties(somod_python PROPERTIES INSTALL_RPATH "\$ORIGIN/${up}")
 endif()
 install(TARGETS somod_python LIBRARY DESTINATION ${SOMOD_PYTHON_INSTALL_DIR}/somod)
+message(STATUS "somod Python package: built into ${CMAKE_BINARY_DIR}/python, installs into "
+               "PREFIX/${SOMOD_PYTHON_INSTALL_DIR} (SOMOD_PYTHON_INSTALL_DIR)")
 list(TRANSFORM python_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 install(FILES ${python_files} DESTINATION ${SOMOD_PYTHON_INSTALL_DIR}/somod)

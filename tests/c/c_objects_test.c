@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "somod/somod_c.h"
+#include "somod/c/object.h" /* on its own: the part headers stand alone */
 
 static char path_buf[4096];
 

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "somod/somod_c.h"
+#include "somod/c/run.h" /* on its own: brings world.h and common.h */
 
 static char path_buf[4096];
 

@@ -10,6 +10,7 @@ The work folder is emptied first. Exits non-zero, saying what failed, on the fir
 """
 import argparse
 import glob
+import re
 import os
 import shutil
 import subprocess
@@ -24,6 +25,8 @@ args = ap.parse_args()
 work = os.path.abspath(args.work)
 prefix = os.path.join(work, "prefix")
 samples = os.path.join(args.source, "samples")
+cache = open(os.path.join(args.build, "CMakeCache.txt"), encoding="utf-8").read()
+shared = re.search(r"^SOMOD_SHARED:BOOL=(ON|TRUE|1)$", cache, re.M | re.I) is not None
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 # Nothing of the build or source tree may leak in through the environment.
@@ -49,6 +52,13 @@ def expect(condition, message):
         sys.exit("run_consumer: " + message)
 
 
+# A static library is part of the program that links it, so it cannot tell from where it
+# is which prefix it came from: programs built against a static install say where the
+# resources are (docs/using.md).
+consumer_env = env if shared else dict(env, SOMOD_RESOURCE_DIR=os.path.join(prefix, "share",
+                                                                            "somod"))
+
+
 def cmake_project(source, build, *options):
     configure = ["cmake", "-S", source, "-B", build, "-G", "Ninja",
                  "-DCMAKE_PREFIX_PATH=" + prefix, "-DPython3_EXECUTABLE=" + sys.executable]
@@ -57,7 +67,7 @@ def cmake_project(source, build, *options):
         configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
     run(configure)
     run(["cmake", "--build", build, "-j2"])
-    run(["ctest", "--test-dir", build, "--output-on-failure"])
+    run(["ctest", "--test-dir", build, "--output-on-failure"], env=consumer_env)
 
 
 # 1. Install.
@@ -78,6 +88,9 @@ for path in ["include/somod/formats/object.h", "include/somod/formats/export.h",
     expect(os.path.exists(os.path.join(prefix, path)), "not installed: " + path)
 for lib, soname in [("libsomod_formats", "libsomod_formats.so.0"),
                     ("libsomod_runtime", "libsomod_runtime.so.0"), ("libsomod_c", "libsomod_c.so.1")]:
+    if not shared:
+        expect(os.path.exists(os.path.join(prefix, libdir, lib + ".a")), "no %s.a" % lib)
+        continue
     real = os.path.realpath(os.path.join(prefix, libdir, lib + ".so"))
     dynamic = output(["objdump", "-p", real])
     expect("SONAME               %s" % soname in dynamic, "%s: SONAME is not %s" % (real, soname))
@@ -94,7 +107,8 @@ cmake_project(os.path.join(samples, "examples"), os.path.join(work, "examples"))
 
 # 5. pkg-config: a C program compiled and linked by hand.
 pc_env = dict(env, PKG_CONFIG_PATH=os.path.join(prefix, libdir, "pkgconfig"))
-flags = output(["pkg-config", "--cflags", "--libs", "somod-c"], env=pc_env).split()
+flags = output(["pkg-config", "--cflags", "--libs"] + ([] if shared else ["--static"]) +
+               ["somod-c"], env=pc_env).split()
 program = os.path.join(work, "t02_validate_pkgconfig")
 run(["cc", "-std=c11", "-Wall", "-Werror", "-o", program,
      os.path.join(samples, "examples", "t02_validate.c")] + flags)

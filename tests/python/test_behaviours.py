@@ -45,3 +45,11 @@ def test_trees_with_wrong_values_are_refused():
         somod.print_condition(Condition(variable="x", value=[1]))
     with pytest.raises(ValueError, match="'=>' is not a comparison"):
         somod.print_condition(Condition(variable="x", op="=>", value=1))
+
+
+def test_conditions_nested_too_deep_are_refused():
+    deep = Condition.compare("x", "==", 1)
+    for _ in range(100000):  # built without recursion; converting it must not recurse away
+        deep = Condition.negate(deep)
+    with pytest.raises(ValueError, match="nest at most 32 levels"):
+        somod.print_condition(deep)

@@ -29,7 +29,16 @@ py::object conditionToPy(const f::Condition& c) {
                                             listToPy(c.operands, conditionToPy));
 }
 
-f::Condition conditionFromPy(py::handle value, const std::string& where) {
+namespace {
+
+// Conditions nest at most this deep, as in the textual syntax's parser (and far below what
+// would exhaust the stack of the recursive printer and validator).
+constexpr int kMaxConditionDepth = 32;
+
+f::Condition conditionFromPy(py::handle value, const std::string& where, int depth) {
+  if (depth > kMaxConditionDepth)
+    throw py::value_error(where + ": conditions nest at most " +
+                          std::to_string(kMaxConditionDepth) + " levels deep");
   const Fields in(value, where);
   f::Condition c;
   const std::string kind = in.as<std::string>("kind");
@@ -50,8 +59,16 @@ f::Condition conditionFromPy(py::handle value, const std::string& where) {
   if (!parsed) throw py::value_error(in.at("op") + ": '" + op + "' is not a comparison");
   c.op = *parsed;
   c.value = valueFromPy(in.get("value"), in.at("value"));
-  c.operands = listFromPy<f::Condition>(in.get("operands"), in.at("operands"), conditionFromPy);
+  c.operands = listFromPy<f::Condition>(
+      in.get("operands"), in.at("operands"),
+      [depth](py::handle v, const std::string& w) { return conditionFromPy(v, w, depth + 1); });
   return c;
+}
+
+}  // namespace
+
+f::Condition conditionFromPy(py::handle value, const std::string& where) {
+  return conditionFromPy(value, where, 1);
 }
 
 py::object instructionToPy(const f::Instruction& in) {

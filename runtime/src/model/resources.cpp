@@ -12,13 +12,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// PREFIX/share/somod for a binary installed in PREFIX/bin, PREFIX/lib or a multiarch
-// PREFIX/lib/TRIPLET; empty when there is none.
+// PREFIX/share/somod for a binary installed below PREFIX/bin or PREFIX/lib (PREFIX/lib,
+// a multiarch PREFIX/lib/TRIPLET, or PREFIX/lib/python3/dist-packages/somod for the Python
+// module); empty when there is none.
 fs::path installedBeside(const fs::path& binary) {
   std::error_code ec;
-  const fs::path dir = binary.parent_path();
-  for (const fs::path& prefix : {dir.parent_path(), dir.parent_path().parent_path()}) {
-    const fs::path candidate = prefix / "share" / "somod";
+  fs::path dir = binary.parent_path();
+  for (int up = 0; up < 4 && dir.has_relative_path(); ++up, dir = dir.parent_path()) {
+    const fs::path name = dir.filename();
+    if (name != "bin" && name != "lib" && name != "lib64") continue;
+    const fs::path candidate = dir.parent_path() / "share" / "somod";
     if (fs::is_directory(candidate / "schema", ec)) return candidate;
   }
   return {};

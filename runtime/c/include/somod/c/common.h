@@ -112,6 +112,15 @@ typedef struct somod_value {
   const char* string; /**< SOMOD_VALUE_STRING; "" otherwise */
 } somod_value;
 
+/** A variable's declared type. */
+typedef enum somod_variable_type {
+  SOMOD_VARIABLE_BOOL = 0,
+  SOMOD_VARIABLE_INT = 1,
+  SOMOD_VARIABLE_FLOAT = 2,
+  SOMOD_VARIABLE_STRING = 3,
+  SOMOD_VARIABLE_ENUM = 4
+} somod_variable_type;
+
 #ifdef __cplusplus
 }
 #endif

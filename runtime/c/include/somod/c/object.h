@@ -157,15 +157,6 @@ typedef struct somod_gesture {
   double approach[3]; /**< part frame */
 } somod_gesture;
 
-/** A variable's declared type. */
-typedef enum somod_variable_type {
-  SOMOD_VARIABLE_BOOL = 0,
-  SOMOD_VARIABLE_INT = 1,
-  SOMOD_VARIABLE_FLOAT = 2,
-  SOMOD_VARIABLE_STRING = 3,
-  SOMOD_VARIABLE_ENUM = 4
-} somod_variable_type;
-
 /** Variables: typed state with an initial value. */
 typedef struct somod_variable {
   const char* name;
