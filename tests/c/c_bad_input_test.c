@@ -48,6 +48,28 @@ static void test_corrupt_text(void) {
   CHECK_STATUS(somod_object_load_text("", 0, NULL, &object, NULL), SOMOD_ERROR_INVALID_INPUT);
 }
 
+/* An object with a member of the wrong type: the member is skipped, the object still
+ * comes back (for tools that show broken files) with SOMOD_ERROR_INVALID_INPUT. */
+static void test_object_with_member_errors(void) {
+  const char* text =
+      "{\"format\": \"somod-object\", \"version\": 2,\n"
+      " \"description\": {\"name\": \"T\", \"class\": \"t\"},\n"
+      " \"parts\": [{\"name\": \"body\", \"mass\": \"heavy\",\n"
+      "   \"geometry\": {\"primitive\": \"sphere\", \"radius\": 0.1}}]}\n";
+  somod_object* object = NULL;
+  somod_diagnostics* diags = NULL;
+  CHECK_STATUS(somod_object_load_text(text, strlen(text), "t.smobj", &object, &diags),
+               SOMOD_ERROR_INVALID_INPUT);
+  CHECK(object != NULL);
+  CHECK_CONTAINS(somod_last_error(), "t.smobj:3:");
+  const somod_diagnostic* d = somod_diagnostics_get(diags, 0);
+  CHECK(d != NULL && strcmp(d->code, "wrong-type") == 0);
+  CHECK(d != NULL && strcmp(d->pointer, "/parts/0/mass") == 0);
+  CHECK(somod_object_count(object, SOMOD_FEATURE_PARTS) == 1);
+  somod_diagnostics_destroy(diags);
+  somod_object_destroy(object);
+}
+
 /* An object that reads but does not validate: a misspelt position in a behaviour. */
 static void test_invalid_object(const char* samples) {
   char path[4096];
@@ -145,6 +167,7 @@ int main(int argc, char** argv) {
   }
   test_missing_file(argv[2]);
   test_corrupt_text();
+  test_object_with_member_errors();
   test_invalid_object(argv[1]);
   test_null_handles();
   test_out_of_range(argv[1]);

@@ -87,6 +87,30 @@ def test_changes_are_kept(objects, tmp_path):
     assert again.extra == {"x-tool": {"made_by": "test"}}
 
 
+def test_every_feature_class_changes(objects, tmp_path):
+    door = somod.load_object(objects / "door.smobj")
+    door.description.purpose = "a test door"
+    door.action("swing").speed = 2.5
+    door.command("open").moves[0].to = 1.2
+    door.command("open").parameters.append(somod.CommandParameter(name="unused", max=1.0))
+    door.gesture("grasp_handle").hand = "left"
+    door.gesture("grasp_handle").posture = ""
+    door.gesture("grasp_handle").posture_joints = [0.1] * 16
+    door.variable("locked").initial = True
+    door.parts.append(somod.Part(name="sign", parent="leaf", geometry=somod.Geometry.box((0.2, 0.01, 0.1))))
+    path = tmp_path / "door.smobj"
+    somod.save_object(door, path)
+    again = somod.load_object(path)
+    assert again == door
+    assert again.action("swing").speed == 2.5
+    assert again.command("open").moves[0].to == 1.2
+    assert again.gesture("grasp_handle").posture_joints == [0.1] * 16
+    assert again.variable("locked").initial is True
+    assert again.part("sign").parent == "leaf"
+    warnings = {d.code for d in somod.validate_object(again) if not d.is_error}
+    assert "unused" in warnings  # the parameter no move uses
+
+
 def test_unknown_members_survive(objects):
     text = (objects / "box.smobj").read_text().replace(
         '"mass": 0.4,', '"mass": 0.4,\n      "x-vendor": [1, 2, {"a": null}],')
