@@ -6,7 +6,6 @@
 
 #include "guard.h"
 #include "handles.h"
-#include "somod/runtime/kinematics.h"
 
 namespace somod::c {
 
@@ -14,36 +13,28 @@ namespace {
 
 namespace rt = somod::runtime;
 
-const char* instanceName(const rt::Model& m, int instance) {
-  return instance >= 0 ? m.instances[static_cast<std::size_t>(instance)].name.c_str() : "";
-}
-
 const rt::ObjectModel& objectOf(const rt::Model& m, int instance) {
   return m
       .objects[static_cast<std::size_t>(m.instances[static_cast<std::size_t>(instance)].object)];
 }
 
 somod_agent_state agentInfo(const rt::Model& m, const rt::State& s, std::size_t i) {
+  const int agent = static_cast<int>(i);
   const rt::AgentModel& am = m.agents[i];
   const rt::AgentState& a = s.agents[i];
+  const rt::TaskModel* task = rt::currentTask(m, s, agent);
   somod_agent_state out{};
   out.name = am.name.c_str();
   out.x = a.x, out.y = a.y, out.z = a.z, out.yaw = a.yaw;
   out.pan = a.pan, out.tilt = a.tilt, out.vergence = a.vergence;
   out.mission_status = static_cast<somod_mission_status>(a.mission.status);
   out.mission = am.missionName.c_str();
-  const bool hasTask = a.mission.status != rt::MissionState::Status::Idle && a.mission.task >= 0 &&
-                       static_cast<std::size_t>(a.mission.task) < am.tasks.size();
-  out.task = hasTask ? a.mission.task : -1;
-  out.task_name = hasTask ? am.tasks[static_cast<std::size_t>(a.mission.task)].name.c_str() : "";
-  out.step = hasTask ? a.mission.step : -1;
+  out.task = task != nullptr ? a.mission.task : -1;
+  out.task_name = task != nullptr ? task->name.c_str() : "";
+  out.step = task != nullptr ? a.mission.step : -1;
   out.failure = a.mission.failure.c_str();
-  out.instance = a.run.active ? instanceName(m, a.run.instance) : "";
-  out.behaviour = a.run.active && a.run.behaviour >= 0
-                      ? objectOf(m, a.run.instance)
-                            .behaviours[static_cast<std::size_t>(a.run.behaviour)]
-                            .name.c_str()
-                      : "";
+  out.instance = a.run.active ? rt::instanceName(m, a.run.instance).c_str() : "";
+  out.behaviour = rt::runningBehaviour(m, s, agent).c_str();
   out.contact = a.contact ? 1 : 0;
   out.held_mass = a.heldMass;
   out.arm_count = a.arms.size();
@@ -52,23 +43,17 @@ somod_agent_state agentInfo(const rt::Model& m, const rt::State& s, std::size_t 
 }
 
 somod_arm_state armInfo(const rt::Model& m, const rt::State& s, std::size_t agent, std::size_t k) {
-  const rt::ArmModel& arm = m.agents[agent].body.arms[k];
-  const rt::AgentState& a = s.agents[agent];
-  const rt::ArmState& as = a.arms[k];
+  const rt::ArmState& as = s.agents[agent].arms[k];
   somod_arm_state out{};
-  out.side = toC(arm.side);
+  out.side = toC(m.agents[agent].body.arms[k].side);
   out.mode = static_cast<somod_arm_mode>(as.mode);
   out.joint_count = as.joints.size();
   out.joints = as.joints.data();
   out.finger_count = as.fingers.size();
   out.fingers = as.fingers.data();
-  copy3(rt::palmPose(arm, rt::bodyPose(a), as.joints).translation(), out.palm);
-  out.attached_instance = instanceName(m, as.attachedInstance);
-  out.attached_part = as.attachedInstance >= 0 && as.attachedPart >= 0
-                          ? objectOf(m, as.attachedInstance)
-                                .parts[static_cast<std::size_t>(as.attachedPart)]
-                                .name.c_str()
-                          : "";
+  copy3(rt::palmPosition(m, s, static_cast<int>(agent), static_cast<int>(k)), out.palm);
+  out.attached_instance = rt::instanceName(m, as.attachedInstance).c_str();
+  out.attached_part = rt::partName(m, as.attachedInstance, as.attachedPart).c_str();
   return out;
 }
 
@@ -76,10 +61,8 @@ somod_percept perceptInfo(const rt::Model& m, const rt::Percept& p) {
   somod_percept out{};
   out.class_name =
       p.classIndex >= 0 ? m.classes[static_cast<std::size_t>(p.classIndex)].c_str() : "";
-  out.instance = instanceName(m, p.instance);
-  out.part = p.instance >= 0 && p.part >= 0
-                 ? objectOf(m, p.instance).parts[static_cast<std::size_t>(p.part)].name.c_str()
-                 : "";
+  out.instance = rt::instanceName(m, p.instance).c_str();
+  out.part = rt::partName(m, p.instance, p.part).c_str();
   out.whole = p.whole ? 1 : 0;
   copy3(p.position, out.position);
   out.distance = p.distance;
@@ -98,6 +81,28 @@ void rpyOf(const Eigen::Matrix3d& r, double out[3]) {
     out[2] = std::atan2(-r(0, 1), r(1, 1));
   }
   out[1] = pitch;
+}
+
+somod_part_pose partPose(const std::string& name, const rt::Iso3& pose) {
+  somod_part_pose out{};
+  out.name = name.c_str();
+  copy3(pose.translation(), out.translation);
+  const Eigen::Matrix3d r = pose.linear();
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) out.rotation[3 * row + col] = r(row, col);
+  rpyOf(r, out.rpy);
+  return out;
+}
+
+// Rebuilds slot index of an info cache for n items and returns it; NULL, with the
+// out-of-range error, when index >= n.
+template <typename Info, typename Build>
+const Info* refresh(const char* fn, const char* what, std::vector<Info>& cache, std::size_t n,
+                    std::size_t index, Build&& build) {
+  if (index >= n) return failIndex(fn, what, index, n), nullptr;
+  cache.resize(n);
+  cache[index] = build();
+  return &cache[index];
 }
 
 // The agent and instance indices are checked; returns false with the last error set.
@@ -157,12 +162,8 @@ const somod_arm_state* somod_run_agent_arm(const somod_run* run, size_t agent, s
       __func__, nullptr, [&](const char* fn) -> const somod_arm_state* {
         if (!checkAgent(fn, run, agent)) return nullptr;
         const rt::State& s = run->run->state();
-        const std::size_t n = s.agents[agent].arms.size();
-        if (arm >= n) return failIndex(fn, "arm", arm, n), nullptr;
-        std::vector<somod_arm_state>& infos = run->arms[agent];
-        infos.resize(n);
-        infos[arm] = armInfo(run->run->model(), s, agent, arm);
-        return &infos[arm];
+        return refresh(fn, "arm", run->arms[agent], s.agents[agent].arms.size(), arm,
+                       [&] { return armInfo(run->run->model(), s, agent, arm); });
       });
 }
 
@@ -171,12 +172,8 @@ const somod_percept* somod_run_agent_percept(const somod_run* run, size_t agent,
       __func__, nullptr, [&](const char* fn) -> const somod_percept* {
         if (!checkAgent(fn, run, agent)) return nullptr;
         const std::vector<rt::Percept>& percepts = run->run->state().agents[agent].percepts;
-        if (index >= percepts.size())
-          return failIndex(fn, "percept", index, percepts.size()), nullptr;
-        std::vector<somod_percept>& infos = run->percepts[agent];
-        infos.resize(percepts.size());
-        infos[index] = perceptInfo(run->run->model(), percepts[index]);
-        return &infos[index];
+        return refresh(fn, "percept", run->percepts[agent], percepts.size(), index,
+                       [&] { return perceptInfo(run->run->model(), percepts[index]); });
       });
 }
 
@@ -207,14 +204,12 @@ const somod_variable_state* somod_run_instance_variable(const somod_run* run, si
       __func__, nullptr, [&](const char* fn) -> const somod_variable_state* {
         if (!checkInstance(fn, run, instance)) return nullptr;
         const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
-        if (index >= om.variables.size())
-          return failIndex(fn, "variable", index, om.variables.size()), nullptr;
-        std::vector<somod_variable_state>& infos = run->variables[instance];
-        infos.resize(om.variables.size());
-        const somod::formats::Variable& v = om.variables[index];
-        infos[index] = {v.name.c_str(), static_cast<somod_variable_type>(v.type),
-                        toC(run->run->state().instances[instance].variables[index])};
-        return &infos[index];
+        return refresh(fn, "variable", run->variables[instance], om.variables.size(), index,
+                       [&]() -> somod_variable_state {
+                         const somod::formats::Variable& v = om.variables[index];
+                         return {v.name.c_str(), static_cast<somod_variable_type>(v.type),
+                                 toC(run->run->state().instances[instance].variables[index])};
+                       });
       });
 }
 
@@ -224,14 +219,12 @@ const somod_action_state* somod_run_instance_action(const somod_run* run, size_t
       __func__, nullptr, [&](const char* fn) -> const somod_action_state* {
         if (!checkInstance(fn, run, instance)) return nullptr;
         const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
-        if (index >= om.actions.size())
-          return failIndex(fn, "action", index, om.actions.size()), nullptr;
         const rt::InstanceState& s = run->run->state().instances[instance];
-        std::vector<somod_action_state>& infos = run->actions[instance];
-        infos.resize(om.actions.size());
-        infos[index] = {om.actions[index].name.c_str(), s.actions[index],
-                        s.actionOwner[index] >= 0 ? 1 : 0};
-        return &infos[index];
+        return refresh(fn, "action", run->actions[instance], om.actions.size(), index,
+                       [&]() -> somod_action_state {
+                         return {om.actions[index].name.c_str(), s.actions[index],
+                                 s.actionOwner[index] >= 0 ? 1 : 0};
+                       });
       });
 }
 
@@ -241,18 +234,10 @@ const somod_part_pose* somod_run_instance_part(const somod_run* run, size_t inst
       __func__, nullptr, [&](const char* fn) -> const somod_part_pose* {
         if (!checkInstance(fn, run, instance)) return nullptr;
         const rt::ObjectModel& om = objectOf(run->run->model(), static_cast<int>(instance));
-        if (index >= om.parts.size()) return failIndex(fn, "part", index, om.parts.size()), nullptr;
-        const rt::Iso3& pose = run->run->state().instances[instance].partWorld[index];
-        std::vector<somod_part_pose>& infos = run->parts[instance];
-        infos.resize(om.parts.size());
-        somod_part_pose& out = infos[index];
-        out.name = om.parts[index].name.c_str();
-        copy3(pose.translation(), out.translation);
-        const Eigen::Matrix3d r = pose.linear();
-        for (int row = 0; row < 3; ++row)
-          for (int col = 0; col < 3; ++col) out.rotation[3 * row + col] = r(row, col);
-        rpyOf(r, out.rpy);
-        return &out;
+        return refresh(fn, "part", run->parts[instance], om.parts.size(), index, [&] {
+          return partPose(om.parts[index].name,
+                          run->run->state().instances[instance].partWorld[index]);
+        });
       });
 }
 

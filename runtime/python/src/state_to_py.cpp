@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "somod/runtime/kinematics.h"
+#include "somod/runtime/run.h"
 
 namespace somod::python {
 
@@ -28,21 +29,6 @@ py::array_t<double> pose(const rt::Iso3& iso) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) view(r, c) = m(r, c);
   return out;
-}
-
-const rt::ObjectModel& objectOf(const rt::Model& m, int instance) {
-  return m
-      .objects[static_cast<std::size_t>(m.instances[static_cast<std::size_t>(instance)].object)];
-}
-
-std::string instanceName(const rt::Model& m, int instance) {
-  return instance >= 0 ? m.instances[static_cast<std::size_t>(instance)].name : "";
-}
-
-std::string partName(const rt::Model& m, int instance, int part) {
-  return instance >= 0 && part >= 0
-             ? objectOf(m, instance).parts[static_cast<std::size_t>(part)].name
-             : "";
 }
 
 const char* armModeName(rt::ArmState::Mode mode) {
@@ -73,44 +59,42 @@ const char* missionStatusName(rt::MissionState::Status status) {
   return "idle";
 }
 
-py::object armToPy(const rt::Model& m, const rt::AgentState& a, const rt::ArmModel& arm,
-                   const rt::ArmState& s) {
-  const Eigen::Vector3d palm = rt::palmPose(arm, rt::bodyPose(a), s.joints).translation();
-  return cls("ArmState")(
-      formats::handName(arm.side), armModeName(s.mode), array(s.joints.data(), s.joints.size()),
-      array(s.fingers.data(), s.fingers.size()), array(palm.data(), 3),
-      instanceName(m, s.attachedInstance), partName(m, s.attachedInstance, s.attachedPart));
+py::object armToPy(const rt::Model& m, const rt::State& s, std::size_t agent, std::size_t k) {
+  const rt::ArmState& arm = s.agents[agent].arms[k];
+  const Eigen::Vector3d palm = rt::palmPosition(m, s, static_cast<int>(agent), static_cast<int>(k));
+  return cls("ArmState")(formats::handName(m.agents[agent].body.arms[k].side),
+                         armModeName(arm.mode), array(arm.joints.data(), arm.joints.size()),
+                         array(arm.fingers.data(), arm.fingers.size()), array(palm.data(), 3),
+                         rt::instanceName(m, arm.attachedInstance),
+                         rt::partName(m, arm.attachedInstance, arm.attachedPart));
 }
 
 py::object perceptToPy(const rt::Model& m, const rt::Percept& p) {
   const std::string className =
       p.classIndex >= 0 ? m.classes[static_cast<std::size_t>(p.classIndex)] : "";
-  return cls("Percept")(className, instanceName(m, p.instance), partName(m, p.instance, p.part),
-                        p.whole, array(p.position.data(), 3), p.distance, p.confidence);
+  return cls("Percept")(className, rt::instanceName(m, p.instance),
+                        rt::partName(m, p.instance, p.part), p.whole, array(p.position.data(), 3),
+                        p.distance, p.confidence);
 }
 
 }  // namespace
 
 py::object agentStateToPy(const rt::Model& m, const rt::State& s, std::size_t i) {
+  const int agent = static_cast<int>(i);
   const rt::AgentModel& am = m.agents[i];
   const rt::AgentState& a = s.agents[i];
-  const bool hasTask = a.mission.status != rt::MissionState::Status::Idle && a.mission.task >= 0 &&
-                       static_cast<std::size_t>(a.mission.task) < am.tasks.size();
+  const rt::TaskModel* task = rt::currentTask(m, s, agent);
   py::list arms, percepts;
-  for (std::size_t k = 0; k < a.arms.size() && k < am.body.arms.size(); ++k)
-    arms.append(armToPy(m, a, am.body.arms[k], a.arms[k]));
+  for (std::size_t k = 0; k < a.arms.size(); ++k) arms.append(armToPy(m, s, i, k));
   for (const rt::Percept& p : a.percepts) percepts.append(perceptToPy(m, p));
-  const std::string behaviour =
-      a.run.active && a.run.behaviour >= 0
-          ? objectOf(m, a.run.instance).behaviours[static_cast<std::size_t>(a.run.behaviour)].name
-          : "";
-  return cls("AgentState")(am.name, pose(rt::bodyPose(a)), a.x, a.y, a.z, a.yaw, a.pan, a.tilt,
-                           a.vergence, missionStatusName(a.mission.status), am.missionName,
-                           hasTask ? py::cast(a.mission.task) : py::none(),
-                           hasTask ? am.tasks[static_cast<std::size_t>(a.mission.task)].name : "",
-                           hasTask ? py::cast(a.mission.step) : py::none(), a.mission.failure,
-                           a.run.active ? instanceName(m, a.run.instance) : "", behaviour,
-                           a.contact, a.heldMass, arms, percepts);
+  return cls("AgentState")(
+      am.name, pose(rt::bodyPose(a)), a.x, a.y, a.z, a.yaw, a.pan, a.tilt, a.vergence,
+      missionStatusName(a.mission.status), am.missionName,
+      task != nullptr ? py::cast(a.mission.task) : py::none(),
+      task != nullptr ? task->name : std::string(),
+      task != nullptr ? py::cast(a.mission.step) : py::none(), a.mission.failure,
+      a.run.active ? rt::instanceName(m, a.run.instance) : std::string(),
+      rt::runningBehaviour(m, s, agent), a.contact, a.heldMass, arms, percepts);
 }
 
 py::object instanceStateToPy(const rt::Model& m, const rt::State& s, std::size_t i) {

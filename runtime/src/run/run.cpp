@@ -3,6 +3,7 @@
 
 #include <utility>
 
+#include "somod/runtime/kinematics.h"
 #include "somod/runtime/step.h"
 
 namespace somod::runtime {
@@ -26,6 +27,46 @@ std::string joinNames(const std::vector<std::string>& names) {
 }
 
 }  // namespace
+
+const std::string& instanceName(const Model& model, int instance) {
+  static const std::string none;
+  return instance >= 0 ? model.instances.at(static_cast<std::size_t>(instance)).name : none;
+}
+
+const std::string& partName(const Model& model, int instance, int part) {
+  static const std::string none;
+  if (instance < 0 || part < 0) return none;
+  const InstanceModel& im = model.instances.at(static_cast<std::size_t>(instance));
+  return model.objects.at(static_cast<std::size_t>(im.object))
+      .parts.at(static_cast<std::size_t>(part))
+      .name;
+}
+
+const TaskModel* currentTask(const Model& model, const State& state, int agent) {
+  const AgentModel& am = model.agents.at(static_cast<std::size_t>(agent));
+  const MissionState& m = state.agents.at(static_cast<std::size_t>(agent)).mission;
+  if (m.status == MissionState::Status::Idle || m.task < 0 ||
+      static_cast<std::size_t>(m.task) >= am.tasks.size())
+    return nullptr;
+  return &am.tasks[static_cast<std::size_t>(m.task)];
+}
+
+const std::string& runningBehaviour(const Model& model, const State& state, int agent) {
+  static const std::string none;
+  const RunState& run = state.agents.at(static_cast<std::size_t>(agent)).run;
+  if (!run.active || run.instance < 0 || run.behaviour < 0) return none;
+  const InstanceModel& im = model.instances.at(static_cast<std::size_t>(run.instance));
+  return model.objects.at(static_cast<std::size_t>(im.object))
+      .behaviours.at(static_cast<std::size_t>(run.behaviour))
+      .name;
+}
+
+Vec3 palmPosition(const Model& model, const State& state, int agent, int arm) {
+  const AgentState& a = state.agents.at(static_cast<std::size_t>(agent));
+  const ArmModel& am =
+      model.agents.at(static_cast<std::size_t>(agent)).body.arms.at(static_cast<std::size_t>(arm));
+  return palmPose(am, bodyPose(a), a.arms.at(static_cast<std::size_t>(arm)).joints).translation();
+}
 
 std::vector<std::string> perceiverNames() {
   return {"oracle"};

@@ -22,6 +22,19 @@ SOMOD_RUNTIME_EXPORT std::vector<std::string> perceiverNames();
 /// A perceiver by name; null when this build has none of that name.
 SOMOD_RUNTIME_EXPORT std::unique_ptr<Perceiver> makePerceiver(const std::string& name);
 
+/// The name of an instance; "" for -1.
+SOMOD_RUNTIME_EXPORT const std::string& instanceName(const Model& model, int instance);
+/// The name of a part of an instance; "" when either is -1.
+SOMOD_RUNTIME_EXPORT const std::string& partName(const Model& model, int instance, int part);
+/// The task an agent's mission is on; null when there is none (no mission, or it ended).
+SOMOD_RUNTIME_EXPORT const TaskModel* currentTask(const Model& model, const State& state,
+                                                  int agent);
+/// The behaviour an agent runs (the one it claimed); "" when none.
+SOMOD_RUNTIME_EXPORT const std::string& runningBehaviour(const Model& model, const State& state,
+                                                         int agent);
+/// Where the palm centre of an agent's arm is now, world, metres.
+SOMOD_RUNTIME_EXPORT Vec3 palmPosition(const Model& model, const State& state, int agent, int arm);
+
 /// A world being run. The model is shared (several runs may use one); the state and the
 /// perceiver belong to the run. Not safe for concurrent use from several threads.
 class SOMOD_RUNTIME_EXPORT Run {
