@@ -2,7 +2,8 @@
 # perception, reasoning, missions) — and the somod command line.
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc ml)
+find_package(embree 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
@@ -15,6 +16,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/geometry/import.cpp
   src/geometry/mesh.cpp
   src/geometry/primitives.cpp
+  src/io/look_picture.cpp
   src/io/png.cpp
   src/io/top_view.cpp
   src/io/trace.cpp
@@ -24,7 +26,19 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/model/compile_object.cpp
   src/model/compile_world.cpp
   src/model/resources.cpp
+  src/perception/attention.cpp
+  src/perception/classifiers/knn.cpp
+  src/perception/classifiers/mlp.cpp
+  src/perception/classifiers/model.cpp
+  src/perception/classifiers/som.cpp
+  src/perception/features.cpp
+  src/perception/foveal.cpp
   src/perception/oracle.cpp
+  src/perception/retina_render.cpp
+  src/perception/shading.cpp
+  src/perception/stereo.cpp
+  src/perception/training.cpp
+  src/perception/training_run.cpp
   src/reasoning/interpreter.cpp
   src/reasoning/queries.cpp
   src/run/run.cpp
@@ -43,7 +57,7 @@ target_include_directories(somod_runtime
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src)
 target_link_libraries(somod_runtime PUBLIC somod::formats
-  PRIVATE assimp::assimp opencv_core opencv_imgproc PNG::PNG OpenMP::OpenMP_CXX)
+  PRIVATE assimp::assimp opencv_core opencv_imgproc opencv_ml embree PNG::PNG OpenMP::OpenMP_CXX)
 target_compile_definitions(somod_runtime PRIVATE
   SOMOD_SOURCE_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
   SOMOD_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/somod")
@@ -63,6 +77,8 @@ add_executable(somod
   src/cli/print.cpp
   src/cli/fmt.cpp
   src/cli/run.cpp
+  src/cli/perceive.cpp
+  src/cli/train.cpp
 )
 target_link_libraries(somod PRIVATE somod::runtime CLI11::CLI11)
 target_compile_definitions(somod PRIVATE SOMOD_VERSION="${PROJECT_VERSION}")

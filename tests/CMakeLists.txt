@@ -12,6 +12,9 @@ if(SOMOD_BUILD_TESTS)
     add_subdirectory(runtime)
     add_subdirectory(cli)
   endif()
+  if(SOMOD_BUILD_MODELER)
+    add_subdirectory(modeler)
+  endif()
 endif()
 # Use from other programs: the docs check, the C API from C, the Python module, the
 # numbered examples, and a downstream project built against an installed prefix.
