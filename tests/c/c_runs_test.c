@@ -28,7 +28,7 @@ static void test_world(const char* samples) {
   const somod_world_agent* ana = somod_world_agent_at(world, 0);
   CHECK_STR(ana->name, "ana");
   CHECK_STR(ana->body, "\"humanoid\"");
-  CHECK_STR(ana->perceiver, "oracle");
+  CHECK_STR(ana->perceiver, "retina");
   CHECK(somod_world_agent_at(world, 1) == NULL);
   char* text = NULL;
   CHECK_STATUS(somod_world_write_text(world, &text, NULL), SOMOD_OK);

@@ -10,14 +10,14 @@ def test_world_reads_and_round_trips(samples):
     world = somod.load_world(path)
     assert world.name == "grasp" and world.time_step == 0.02
     assert [o.name for o in world.objects] == ["counter", "cone", "cylinder", "sphere"]
-    assert world.agents[0].perception.perceiver == "oracle"
+    assert world.agents[0].perception.perceiver == "retina"
     assert world.agents[0].mission == "../missions/grasp.mission"
     assert somod.write_world(world) == path.read_text(encoding="utf-8")
 
 
 def test_the_papers_grasp_experiment(samples):
     run = somod.Run(samples / "worlds" / "grasp.world.json")
-    assert run.perceiver == "oracle" and run.tick == 0
+    assert run.perceiver == "retina" and run.tick == 0
     assert run.model.classes == ["cone", "counter", "cylinder", "sphere"]
     held = set()
     events = []

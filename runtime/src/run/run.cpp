@@ -1,9 +1,11 @@
 // Runs of compiled worlds, and the perceivers a run can be given by name.
 #include "somod/runtime/run.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "somod/runtime/kinematics.h"
+#include "somod/runtime/perceivers.h"
 #include "somod/runtime/step.h"
 
 namespace somod::runtime {
@@ -69,7 +71,7 @@ Vec3 palmPosition(const Model& model, const State& state, int agent, int arm) {
 }
 
 std::vector<std::string> perceiverNames() {
-  return {"oracle"};
+  return {"oracle", "retina"};
 }
 
 std::unique_ptr<Perceiver> makePerceiver(const std::string& name) {
@@ -83,31 +85,18 @@ std::unique_ptr<Run> Run::start(std::shared_ptr<const Model> model, std::uint64_
     diagnostics.add(runError("", "no compiled world to run"));
     return nullptr;
   }
-  const std::string available = "this build has " + joinNames(perceiverNames());
-  std::string chosen = perceiver;
-  if (chosen.empty()) {
-    // step() drives every agent with one perceiver, so the agents must agree on it.
-    for (const AgentModel& a : model->agents) {
-      if (chosen.empty()) {
-        chosen = a.perception.perceiver;
-      } else if (a.perception.perceiver != chosen) {
-        diagnostics.add(runError(model->file,
-                                 "agents perceive with different perceivers ('" + chosen +
-                                     "' and '" + a.perception.perceiver + "' of agent '" + a.name +
-                                     "'); a run uses one",
-                                 "choose one perceiver for the run"));
-        return nullptr;
-      }
-    }
-    if (chosen.empty()) chosen = perceiverNames().front();  // no agents: nothing perceives
-  }
-  std::unique_ptr<Perceiver> p = makePerceiver(chosen);
-  if (p == nullptr) {
+  const std::vector<std::string> names = perceiverNames();
+  if (!perceiver.empty() && std::find(names.begin(), names.end(), perceiver) == names.end()) {
     diagnostics.add(runError(model->file,
-                             "perceiver '" + chosen + "' is not in this build (" + available + ")",
-                             "run with perceiver 'oracle'"));
+                             "perceiver '" + perceiver + "' is not in this build (this build has " +
+                                 joinNames(names) + ")",
+                             "run with perceiver 'retina' or 'oracle'"));
     return nullptr;
   }
+  // Each agent's own perceiver (its perception settings), or `perceiver` for all of them;
+  // retina agents' trained models are loaded and checked against the world.
+  std::unique_ptr<Perceiver> p = makePerceivers(*model, perceiver, diagnostics);
+  if (p == nullptr) return nullptr;
   State state = makeState(*model, seed);
   return std::unique_ptr<Run>(new Run(std::move(model), std::move(state), std::move(p)));
 }
