@@ -1,6 +1,8 @@
 add_executable(runtime_tests
   geometry_test.cpp
   kinematics_test.cpp
+  classifier_test.cpp
+  perceiver_test.cpp
   retina_test.cpp
   scenario_test.cpp
 )

@@ -9,6 +9,7 @@
 
 #include "somod/runtime/compile.h"
 #include "somod/runtime/output.h"
+#include "somod/runtime/perceivers.h"
 #include "somod/runtime/step.h"
 
 namespace somod::test {
@@ -34,10 +35,13 @@ struct WorldRun {
 };
 
 /// Runs a world (path relative to samples/ or absolute) until every mission ends or the
-/// tick limit; watch (if given) sees the state after every tick.
+/// tick limit; watch (if given) sees the state after every tick. Agents perceive with the
+/// oracle (the upper bound: these tests are about reasoning and acting), or with `perceiver`
+/// ("retina", or "" for each agent's own).
 inline WorldRun runWorld(const std::string& path, std::uint64_t seed = 0,
                          std::int64_t maxTicks = 20000,
-                         const std::function<void(const WorldRun&)>& watch = {}) {
+                         const std::function<void(const WorldRun&)>& watch = {},
+                         const std::string& perceiver = "oracle") {
   WorldRun run;
   const std::string file = path.front() == '/' ? path : std::string(SOMOD_SAMPLES_DIR) + "/" + path;
   runtime::CompileResult compiled = runtime::compileWorldFile(file);
@@ -48,12 +52,18 @@ inline WorldRun runWorld(const std::string& path, std::uint64_t seed = 0,
   if (!compiled.ok()) return run;
   run.model = compiled.model;
   run.state = runtime::makeState(*run.model, seed);
-  runtime::OraclePerceiver oracle;
+  formats::Diagnostics unusable;
+  const std::unique_ptr<runtime::Perceiver> perceivers =
+      runtime::makePerceivers(*run.model, perceiver, unusable);
+  for (const formats::Diagnostic& d : unusable.items())
+    problems += formats::formatDiagnostic(d) + "\n";
+  EXPECT_TRUE(perceivers != nullptr) << problems;
+  if (!perceivers) return run;
   std::ostringstream trace;
   runtime::TraceWriter writer(trace);
   writer.write(*run.model, run.state);
   while (run.state.tick < maxTicks && !runtime::missionsEnded(run.state)) {
-    runtime::step(*run.model, run.state, oracle);
+    runtime::step(*run.model, run.state, *perceivers);
     run.events.insert(run.events.end(), run.state.events.begin(), run.state.events.end());
     writer.write(*run.model, run.state);
     if (watch) watch(run);

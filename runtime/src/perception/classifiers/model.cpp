@@ -3,6 +3,7 @@
 // readers happily return half-filled objects.
 #include <opencv2/core.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -37,9 +38,12 @@ std::unique_ptr<Classifier> makeClassifier(const std::string& kind) {
 
 std::vector<ClassifierManifest> classifierManifests() {
   return {
-      {"mlp", "multi-layer perceptron trained by back-propagation (the paper's BPNN); RPROP as an option",
+      {"mlp",
+       "multi-layer perceptron trained by back-propagation (the paper's BPNN); RPROP as an option",
        {{"hidden", "40"}, {"iterations", "2000"}, {"rprop", "false"}}},
-      {"som", "self-organising (Kohonen) map with units labelled by the samples they win", {{"side", "14"}, {"epochs", "60"}}},
+      {"som",
+       "self-organising (Kohonen) map with units labelled by the samples they win",
+       {{"side", "14"}, {"epochs", "60"}}},
       {"knn", "k nearest neighbours (a baseline)", {{"k", "5"}}},
   };
 }
@@ -49,10 +53,10 @@ PerceptionModel::~PerceptionModel() = default;
 PerceptionModel::PerceptionModel(PerceptionModel&&) noexcept = default;
 PerceptionModel& PerceptionModel::operator=(PerceptionModel&&) noexcept = default;
 
-std::unique_ptr<PerceptionModel> PerceptionModel::train(const std::string& kind, std::vector<std::string> classes,
-                                                        const PipelineSettings& pipeline, const std::vector<float>& samples,
-                                                        int featureCount, const std::vector<int>& labels,
-                                                        const ClassifierOptions& options, std::string& error) {
+std::unique_ptr<PerceptionModel> PerceptionModel::train(
+    const std::string& kind, std::vector<std::string> classes, const PipelineSettings& pipeline,
+    const std::vector<float>& samples, int featureCount, const std::vector<int>& labels,
+    const ClassifierOptions& options, std::string& error) {
   auto model = std::make_unique<PerceptionModel>();
   model->classifier_ = makeClassifier(kind);
   model->kind_ = kind;
@@ -61,7 +65,8 @@ std::unique_ptr<PerceptionModel> PerceptionModel::train(const std::string& kind,
     return nullptr;
   }
   const int n = static_cast<int>(labels.size());
-  if (n == 0 || featureCount <= 0 || samples.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(featureCount)) {
+  if (n == 0 || featureCount <= 0 ||
+      samples.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(featureCount)) {
     error = "no training samples";
     return nullptr;
   }
@@ -78,7 +83,8 @@ std::unique_ptr<PerceptionModel> PerceptionModel::train(const std::string& kind,
   }
   model->classes_ = std::move(classes);
   model->pipeline_ = pipeline;
-  error = model->classifier_->train(data, labels, static_cast<int>(model->classes_.size()), options);
+  error =
+      model->classifier_->train(data, labels, static_cast<int>(model->classes_.size()), options);
   if (!error.empty()) return nullptr;
   return model;
 }
@@ -87,9 +93,11 @@ Prediction PerceptionModel::predict(const std::vector<float>& features, double m
   Prediction p;
   if (!classifier_ || features.size() != mean_.size()) return p;
   cv::Mat row(1, static_cast<int>(features.size()), CV_32F);
-  for (std::size_t f = 0; f < features.size(); ++f) row.at<float>(0, static_cast<int>(f)) = (features[f] - mean_[f]) * scale_[f];
+  for (std::size_t f = 0; f < features.size(); ++f)
+    row.at<float>(0, static_cast<int>(f)) = (features[f] - mean_[f]) * scale_[f];
   p = classifier_->predict(row);
-  if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || p.confidence < minimum) p.label = -1;
+  if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || p.confidence < minimum)
+    p.label = -1;
   return p;
 }
 
@@ -97,15 +105,19 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
   formats::Diagnostics out;
   try {
     cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
-    fs << "somod_model" << kModelFormat << "classifier" << classifier_->kind() << "classes" << classes_;
-    fs << "pipeline" << "{";
-    fs << "width" << pipeline_.retina.width << "height" << pipeline_.retina.height << "field_of_view" << pipeline_.retina.fieldOfView
-       << "extractor" << pipeline_.extractor << "threshold" << pipeline_.threshold << "edge" << pipeline_.edge << "depth_step"
-       << pipeline_.depthStep << "foveal_columns" << pipeline_.fovealColumns << "foveal_rows" << pipeline_.fovealRows
-       << "scan_half_height" << pipeline_.scanHalfHeight;
+    fs << "somod_model" << kModelFormat << "classifier" << classifier_->kind() << "classes"
+       << classes_;
+    fs << "pipeline"
+       << "{";
+    fs << "width" << pipeline_.retina.width << "height" << pipeline_.retina.height
+       << "field_of_view" << pipeline_.retina.fieldOfView << "extractor" << pipeline_.extractor
+       << "threshold" << pipeline_.threshold << "edge" << pipeline_.edge << "depth_step"
+       << pipeline_.depthStep << "foveal_columns" << pipeline_.fovealColumns << "foveal_rows"
+       << pipeline_.fovealRows << "scan_half_height" << pipeline_.scanHalfHeight;
     fs << "}";
     fs << "feature_mean" << mean_ << "feature_scale" << scale_ << "notes" << notes;
-    fs << "classifier_data" << "{";
+    fs << "classifier_data"
+       << "{";
     classifier_->write(fs);
     fs << "}";
     const std::string text = fs.releaseAndGetString();
@@ -116,10 +128,15 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
   return out;
 }
 
-std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path, formats::Diagnostics& out) {
+std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
+                                                       formats::Diagnostics& out) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     out.add(problem(path, "model file does not exist"));
+    return nullptr;
+  }
+  if (std::filesystem::file_size(path, ec) == 0) {
+    out.add(problem(path, "model file is empty (retrain it with somod train)"));
     return nullptr;
   }
   try {
@@ -129,7 +146,8 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path, 
       return nullptr;
     }
     if (fs["somod_model"].empty() || static_cast<int>(fs["somod_model"]) != kModelFormat) {
-      out.add(problem(path, "not a somod perception model (format " + std::to_string(kModelFormat) + ")"));
+      out.add(problem(
+          path, "not a somod perception model (format " + std::to_string(kModelFormat) + ")"));
       return nullptr;
     }
     auto model = std::make_unique<PerceptionModel>();
@@ -162,11 +180,13 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path, 
       error = "the model lists no classes";
     } else if (!extractor) {
       error = "unknown feature extractor '" + s.extractor + "'";
-    } else if (s.retina.width < 4 || s.retina.height < 1 || !(s.retina.fieldOfView > 0) || s.fovealColumns < 2 || s.fovealRows < 2) {
+    } else if (s.retina.width < 4 || s.retina.height < 1 || !(s.retina.fieldOfView > 0) ||
+               s.fovealColumns < 2 || s.fovealRows < 2) {
       error = "the pipeline settings are incomplete";
     } else if (model->mean_.size() != static_cast<std::size_t>(extractor->manifest().outputSize) ||
                model->scale_.size() != model->mean_.size()) {
-      error = "the feature normalisation has " + std::to_string(model->mean_.size()) + " values but '" + s.extractor + "' gives " +
+      error = "the feature normalisation has " + std::to_string(model->mean_.size()) +
+              " values but '" + s.extractor + "' gives " +
               std::to_string(extractor->manifest().outputSize) + " features (retrain the model)";
     } else {
       error = model->classifier_->read(fs["classifier_data"], static_cast<int>(model->mean_.size()),
@@ -178,7 +198,23 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path, 
     }
     return model;
   } catch (const cv::Exception& e) {
-    out.add(problem(path, std::string("cannot read the model: ") + e.what()));
+    // OpenCV's message names its own source file; keep what it says about ours.
+    std::string what = e.err.empty() ? e.what() : e.err;
+    if (e.code == cv::Error::StsBadArg || e.code == cv::Error::StsAssert) {
+      what = "not an OpenCV FileStorage file";
+    } else if (const std::size_t at = e.msg.find(path + "("); at != std::string::npos) {
+      // "...: processX in function 'PATH(LINE): REASON'" -> "line LINE: REASON"
+      const std::size_t line = at + path.size() + 1, close = e.msg.find("): ", line);
+      if (close != std::string::npos) {
+        std::string reason = e.msg.substr(close + 3);
+        while (!reason.empty() &&
+               (reason.back() == '\'' || std::isspace(static_cast<unsigned char>(reason.back()))))
+          reason.pop_back();
+        what = "line " + e.msg.substr(line, close - line) + ": " + reason;
+      }
+    }
+    out.add(problem(path, "cannot read the model: " + what +
+                              " (damaged or cut short? retrain it with somod train)"));
     return nullptr;
   }
 }

@@ -1,0 +1,187 @@
+// Trained perception: a small model trained here tells sample primitives apart, survives
+// saving and loading, is deterministic for a seed, is safe to share between threads, and
+// damaged or mismatched model files are refused with a reason.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "somod/formats/io.h"
+#include "somod/runtime/classifier.h"
+#include "somod/runtime/compile.h"
+#include "somod/runtime/training.h"
+
+namespace somod::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<ObjectModel> objects(const std::vector<std::string>& names) {
+  std::vector<ObjectModel> out;
+  MeshCache meshes;
+  for (const std::string& n : names) {
+    formats::ObjectRead read =
+        formats::readObjectFile(std::string(SOMOD_SAMPLES_DIR) + "/objects/" + n + ".smobj");
+    EXPECT_TRUE(read.ok()) << n;
+    formats::Diagnostics d;
+    auto compiled = compileObject(
+        std::make_shared<const formats::SmartObject>(std::move(*read.object)), {}, meshes, d);
+    EXPECT_TRUE(compiled.has_value()) << n;
+    out.push_back(std::move(*compiled));
+  }
+  return out;
+}
+
+// Three primitives of clearly different outline: a cone, a sphere, a box.
+struct Trained {
+  std::vector<ObjectModel> objects = runtime::objects({"cone", "sphere", "box"});
+  TrainingOptions options;
+  TrainingReport report;
+  std::unique_ptr<PerceptionModel> model;
+  explicit Trained(const std::string& kind, std::uint64_t seed = 5) {
+    options.classifier = kind;
+    options.views = 90;
+    options.seed = seed;
+    options.classifierOptions.seed = seed;
+    options.classifierOptions.iterations = 600;
+    std::string error;
+    model = trainPerception(objects, options, report, error);
+    EXPECT_TRUE(model != nullptr) << error;
+  }
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "somod-classifier-test";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+std::vector<TrainingView> unseen(const Trained& t, int views) {
+  return renderViews(t.objects, t.options, views, 991);  // a seed training never used
+}
+
+TEST(Classifier, MlpTellsThreePrimitivesApartFromUnseenViews) {
+  const Trained t("mlp");
+  ASSERT_TRUE(t.model);
+  EXPECT_EQ(t.model->classes(), (std::vector<std::string>{"box", "cone", "sphere"}));
+  const Evaluation e = evaluate(*t.model, t.model->classes(), unseen(t, 40));
+  EXPECT_GE(e.samples, 100u) << "nearly every view shows its object";
+  EXPECT_GE(e.accuracy, 0.9);
+  for (double perClass : e.perClass) EXPECT_GE(perClass, 0.8);
+}
+
+TEST(Classifier, SomAndKnnLearnTheSameSetWellAboveChance) {
+  for (const std::string kind : {"som", "knn"}) {
+    const Trained t(kind);
+    ASSERT_TRUE(t.model) << kind;
+    EXPECT_EQ(t.model->kind(), kind);
+    EXPECT_GE(evaluate(*t.model, t.model->classes(), unseen(t, 40)).accuracy, 0.75) << kind;
+  }
+}
+
+TEST(Classifier, SavedAndLoadedModelsPredictTheSame) {
+  for (const std::string kind : {"mlp", "som", "knn"}) {
+    const Trained t(kind);
+    ASSERT_TRUE(t.model);
+    const fs::path file = scratch(kind + ".yml");
+    ASSERT_FALSE(t.model->save(file.string()).hasErrors());
+    formats::Diagnostics d;
+    const auto loaded = PerceptionModel::load(file.string(), d);
+    ASSERT_TRUE(loaded) << (d.empty() ? "" : formats::formatDiagnostic(d.items()[0]));
+    EXPECT_EQ(loaded->classes(), t.model->classes());
+    EXPECT_EQ(loaded->kind(), kind);
+    EXPECT_TRUE(loaded->pipeline() == t.model->pipeline());
+    for (const TrainingView& v : unseen(t, 10)) {
+      const Prediction a = t.model->predict(v.features), b = loaded->predict(v.features);
+      EXPECT_EQ(a.label, b.label) << kind;
+      EXPECT_NEAR(a.confidence, b.confidence, 1e-5) << kind;
+    }
+  }
+}
+
+TEST(Classifier, TheSameSeedTrainsTheSameModel) {
+  const Trained a("mlp", 11), b("mlp", 11);
+  ASSERT_TRUE(a.model && b.model);
+  EXPECT_EQ(a.report.test.accuracy, b.report.test.accuracy);
+  for (const TrainingView& v : unseen(a, 8)) {
+    const Prediction pa = a.model->predict(v.features), pb = b.model->predict(v.features);
+    EXPECT_EQ(pa.label, pb.label);
+    EXPECT_EQ(pa.confidence, pb.confidence);
+  }
+}
+
+TEST(Classifier, BelowTheConfidenceThresholdTheAnswerIsUnknown) {
+  const Trained t("mlp");
+  ASSERT_TRUE(t.model);
+  const std::vector<TrainingView> views = unseen(t, 5);
+  const Prediction sure = t.model->predict(views[0].features);
+  ASSERT_GE(sure.label, 0);
+  EXPECT_EQ(t.model->predict(views[0].features, sure.confidence + 1e-3).label, -1);
+  EXPECT_EQ(t.model->predict(views[0].features, sure.confidence - 1e-3).label, sure.label);
+}
+
+TEST(Classifier, OneModelPredictsFromManyThreadsAsFromOne) {
+  const Trained t("mlp");
+  ASSERT_TRUE(t.model);
+  const std::vector<TrainingView> views = unseen(t, 20);
+  std::vector<Prediction> expected;
+  for (const TrainingView& v : views) expected.push_back(t.model->predict(v.features));
+  std::vector<int> mismatches(4, 0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int round = 0; round < 25; ++round)
+        for (std::size_t i = 0; i < views.size(); ++i) {
+          const Prediction p = t.model->predict(views[i].features);
+          if (p.label != expected[i].label || p.confidence != expected[i].confidence)
+            ++mismatches[static_cast<std::size_t>(k)];
+        }
+    });
+  for (std::thread& th : threads) th.join();
+  for (int m : mismatches) EXPECT_EQ(m, 0);
+}
+
+std::string loadError(const fs::path& file) {
+  formats::Diagnostics d;
+  const auto m = PerceptionModel::load(file.string(), d);
+  EXPECT_FALSE(m) << file;
+  EXPECT_TRUE(d.hasErrors()) << file;
+  return d.empty() ? "" : formats::formatDiagnostic(d.items()[0]);
+}
+
+void write(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::binary) << text;
+}
+
+TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
+  const Trained t("mlp");
+  ASSERT_TRUE(t.model);
+  const fs::path good = scratch("good.yml");
+  ASSERT_FALSE(t.model->save(good.string()).hasErrors());
+  std::ifstream in(good, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+
+  EXPECT_NE(loadError(scratch("missing.yml")).find("does not exist"), std::string::npos);
+  write(scratch("empty.yml"), "");
+  EXPECT_NE(loadError(scratch("empty.yml")).find("empty.yml"), std::string::npos);
+  write(scratch("garbage.yml"), "this is not a model \x01\x02\x03");
+  EXPECT_NE(loadError(scratch("garbage.yml")).find("garbage.yml"), std::string::npos);
+  // Cut in half: OpenCV may still parse a prefix; the model must not load.
+  write(scratch("half.yml"), text.substr(0, text.size() / 2));
+  EXPECT_NE(loadError(scratch("half.yml")).find("half.yml"), std::string::npos);
+  // A YAML file that is not a somod model.
+  write(scratch("other.yml"), "%YAML:1.0\n---\nanswer: 42\n");
+  EXPECT_NE(loadError(scratch("other.yml")).find("not a somod perception model"),
+            std::string::npos);
+}
+
+TEST(Classifier, FeaturesOfTheWrongLengthAreUnknown) {
+  const Trained t("mlp");
+  ASSERT_TRUE(t.model);
+  EXPECT_EQ(t.model->predict(std::vector<float>(3, 0.5f)).label, -1);
+  EXPECT_EQ(t.model->predict({}).label, -1);
+}
+
+}  // namespace
+}  // namespace somod::runtime
