@@ -17,4 +17,12 @@ if(TARGET somod::runtime)
   somod_warnings(runtime_bench)
   add_test(NAME bench.runtime_smoke COMMAND runtime_bench --benchmark_min_time=0.001 --benchmark_filter=BM_Tick/10$)
   set_tests_properties(bench.runtime_smoke PROPERTIES LABELS bench)
+
+  add_executable(perception_bench perception_bench.cpp)
+  target_link_libraries(perception_bench PRIVATE somod::runtime benchmark::benchmark)
+  target_compile_definitions(perception_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
+  somod_warnings(perception_bench)
+  add_test(NAME bench.perception_smoke COMMAND perception_bench --benchmark_min_time=0.001
+           --benchmark_filter=BM_PerceptionStep1D|BM_Predict)
+  set_tests_properties(bench.perception_smoke PROPERTIES LABELS bench)
 endif()

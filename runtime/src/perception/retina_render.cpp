@@ -176,12 +176,18 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
   const Eigen::Matrix3d R = eye.linear();
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
+  // A retina's rays leave one point in neighbouring directions: coherent.
+  if (mode != RayMode::Single) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   const int count = (x1 - x0) * (y1 - y0);
   std::vector<Vec3> dirs(static_cast<std::size_t>(count));
   std::vector<std::size_t> index(static_cast<std::size_t>(count));
+  // pixelDirection() with the focal lengths worked out once, not per pixel.
+  const double f = spec.focal(), fv = spec.verticalFocal();
   for (int y = y0, k = 0; y < y1; ++y)
     for (int x = x0; x < x1; ++x, ++k) {
-      dirs[static_cast<std::size_t>(k)] = R * pixelDirection(spec, x + 0.5, y + 0.5);
+      dirs[static_cast<std::size_t>(k)] =
+          R * Vec3(1.0, (0.5 * spec.width - (x + 0.5)) / f, (0.5 * spec.height - (y + 0.5)) / fv)
+                  .normalized();
       index[static_cast<std::size_t>(k)] = static_cast<std::size_t>(y * spec.width + x);
     }
   std::vector<Hit> hits(static_cast<std::size_t>(count));

@@ -1,0 +1,168 @@
+// Perception speed: rays per second by Embree query mode, one agent's perception step (two
+// retinas, disparity, regions, saccade and foveal scan, features, classification) with 1D
+// strips and 2D images, and classifier predictions.
+#include <benchmark/benchmark.h>
+
+#include <stdexcept>
+
+#include "somod/runtime/compile.h"
+#include "somod/runtime/perceivers.h"
+#include "somod/runtime/perception.h"
+#include "somod/runtime/retina.h"
+#include "somod/runtime/step.h"
+
+namespace somod::runtime {
+namespace {
+
+// The paper's grasp world, run with retinas until the agent first attends an object, so
+// that every measured look has an object in focus.
+struct GraspScene {
+  std::shared_ptr<const Model> model;
+  State state;
+  GraspScene() {
+    CompileResult r = compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/grasp.world.json");
+    if (!r.ok()) throw std::runtime_error("grasp world does not compile");
+    model = r.model;
+    state = makeState(*model);
+    formats::Diagnostics d;
+    auto perceivers = makePerceivers(*model, "retina", d);
+    if (!perceivers) throw std::runtime_error("no retina perceiver");
+    const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
+    for (int t = 0; t < 2000; ++t) {
+      step(*model, state, *perceivers);
+      Rng rng(7);  // the benchmarks' noise
+      const RetinaPerceiver::Glance g = retina.glance(*model, state, 0, rng, {});
+      if (g.percept && g.percept->classIndex >= 0 && g.percept->instance >= 0 &&
+          g.percept->instance == g.look.observation->truthInstance)
+        return;
+    }
+    throw std::runtime_error("the agent never looked at an object");
+  }
+};
+
+const GraspScene& grasp() {
+  static const GraspScene scene;
+  return scene;
+}
+
+std::vector<int> nearOf(const State& s) {
+  std::vector<int> out;
+  for (const auto& [instance, distance] : s.agents[0].near) out.push_back(instance);
+  return out;
+}
+
+// One retina of width x height rendered from the agent's left eye; arg 2 is the ray mode.
+void BM_Rays(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  const RetinaRenderer renderer(*g.model);
+  const auto scene = renderer.scene(g.state, nearOf(g.state));
+  RetinaSpec spec;
+  spec.width = static_cast<int>(bench.range(0));
+  spec.height = static_cast<int>(bench.range(1));
+  const auto mode = static_cast<RayMode>(bench.range(2));
+  const Iso3 eye = leftEyeFrame(eyePoses(*g.model, g.state, 0));
+  RetinaImage image;
+  Rng rng(3);
+  for (auto _ : bench) {
+    renderer.render(*scene, eye, spec, 6.0, 0.02, &rng, image, mode);
+    benchmark::DoNotOptimize(image.intensity.data());
+  }
+  const double rays = static_cast<double>(spec.width) * spec.height;
+  bench.counters["Mrays"] =
+      benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  bench.SetLabel(mode == RayMode::Single    ? "one by one"
+                 : mode == RayMode::Packet8 ? "packets of 8"
+                                            : "stream");
+}
+BENCHMARK(BM_Rays)
+    ->ArgsProduct({{128}, {1}, {0, 1, 2}})
+    ->ArgsProduct({{64}, {64}, {0, 1, 2}})
+    ->ArgsProduct({{256}, {256}, {0, 1, 2}});
+
+// The whole perception step of one agent with an object in view and nothing remembered
+// (so the saccade, foveal scan, features and classifier always run).
+void perceptionStep(benchmark::State& bench, const Model& model,
+                    const std::shared_ptr<const PerceptionModel>& classifier) {
+  const GraspScene& g = grasp();
+  const RetinaPerceiver perceiver(model, classifier);
+  int recognised = 0;
+  for (auto _ : bench) {
+    Rng rng(7);
+    const RetinaPerceiver::Glance glance = perceiver.glance(model, g.state, 0, rng, {});
+    recognised += glance.percept && glance.percept->classIndex >= 0 ? 1 : 0;
+    benchmark::DoNotOptimize(glance.prediction.confidence);
+  }
+  bench.counters["recognised"] = benchmark::Counter(recognised, benchmark::Counter::kAvgIterations);
+}
+
+void BM_PerceptionStep1D(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  formats::Diagnostics d;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      PerceptionModel::load(perceptionModelFile(*g.model, 0), d);
+  if (!classifier) return bench.SkipWithError("no 1d model");
+  perceptionStep(bench, *g.model, classifier);
+  bench.SetLabel("two 128 px strips, " + classifier->kind());
+}
+BENCHMARK(BM_PerceptionStep1D)->Unit(benchmark::kMicrosecond);
+
+// The look of a tick where nothing needs attending (every region in view was classified
+// recently): both strips, disparity and regions, no saccade.
+void BM_OverviewStep1D(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  formats::Diagnostics d;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      PerceptionModel::load(perceptionModelFile(*g.model, 0), d);
+  if (!classifier) return bench.SkipWithError("no 1d model");
+  const RetinaRenderer renderer(*g.model);
+  const EyePoses eyes = eyePoses(*g.model, g.state, 0);
+  std::size_t regions = 0;
+  for (auto _ : bench) {
+    Rng rng(7);
+    const auto scene = renderer.scene(g.state, nearOf(g.state));
+    const Look l = look(renderer, *scene, eyes, classifier->pipeline(), 6.0, 0.02, rng,
+                        [](const std::vector<Region>&) { return -1; });
+    regions += l.regions.size();
+  }
+  bench.counters["regions"] =
+      benchmark::Counter(static_cast<double>(regions), benchmark::Counter::kAvgIterations);
+  bench.SetLabel("two 128 px strips, no saccade");
+}
+BENCHMARK(BM_OverviewStep1D)->Unit(benchmark::kMicrosecond);
+
+void BM_PerceptionStep2D(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  Model model = *g.model;
+  formats::PerceptionSettings& s = model.agents[0].perception;
+  s.retina = "2d";
+  s.width = s.height = 64;
+  formats::Diagnostics d;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      PerceptionModel::load(perceptionModelFile(model, 0), d);
+  if (!classifier) return bench.SkipWithError("no 2d model");
+  perceptionStep(bench, model, classifier);
+  bench.SetLabel("two 64x64 images, " + classifier->kind());
+}
+BENCHMARK(BM_PerceptionStep2D)->Unit(benchmark::kMicrosecond);
+
+// One prediction of the shipped 1D model (features of the attended object).
+void BM_Predict(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  formats::Diagnostics d;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      PerceptionModel::load(perceptionModelFile(*g.model, 0), d);
+  if (!classifier) return bench.SkipWithError("no 1d model");
+  const RetinaPerceiver perceiver(*g.model, classifier);
+  Rng rng(7);
+  const RetinaPerceiver::Glance glance = perceiver.glance(*g.model, g.state, 0, rng, {});
+  if (!glance.look.observation) return bench.SkipWithError("nothing in focus");
+  const std::vector<float>& features = glance.look.observation->features;
+  for (auto _ : bench) benchmark::DoNotOptimize(classifier->predict(features).label);
+  bench.SetLabel(classifier->kind() + ", " + std::to_string(features.size()) + " features");
+}
+BENCHMARK(BM_Predict)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace somod::runtime
+
+BENCHMARK_MAIN();
