@@ -25,4 +25,13 @@ if(TARGET somod::runtime)
   add_test(NAME bench.perception_smoke COMMAND perception_bench --benchmark_min_time=0.001
            --benchmark_filter=BM_PerceptionStep1D|BM_Predict)
   set_tests_properties(bench.perception_smoke PROPERTIES LABELS bench)
+
+  # Perception quality (not speed): scripts/bench runs it in full, ctest a few looks.
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(perception_measures perception_measures.cpp)
+  target_link_libraries(perception_measures PRIVATE somod::runtime nlohmann_json::nlohmann_json)
+  target_compile_definitions(perception_measures PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
+  somod_warnings(perception_measures)
+  add_test(NAME bench.perception_measures_smoke COMMAND perception_measures --placements 2 --looks 4)
+  set_tests_properties(bench.perception_measures_smoke PROPERTIES LABELS bench)
 endif()
