@@ -101,3 +101,54 @@ TEST(RetinaModels, AnUnknownPerceiverIsNamed) {
 
 }  // namespace
 }  // namespace somod::runtime
+
+namespace somod::runtime {
+namespace {
+
+// Odometry integrates each stride with Gaussian drift of odometry_noise x stride (metres per
+// metre walked): over many seeds the squared drift matches the sum of the squared strides.
+TEST(Sensing, OdometryDriftsInProportionToTheDistanceWalked) {
+  const std::string world = std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/odometry.world.json";
+  double ratio = 0;
+  const int seeds = 24;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    double expected = 0, px = 0, py = 0;
+    bool first = true;
+    const test::WorldRun run = test::runWorld(
+        world, static_cast<std::uint64_t>(seed), 20000, [&](const test::WorldRun& r) {
+          const AgentState& a = r.state.agents[0];
+          if (!first) expected += (a.x - px) * (a.x - px) + (a.y - py) * (a.y - py);
+          first = false;
+          px = a.x;
+          py = a.y;
+        });
+    ASSERT_EQ(run.state.agents[0].mission.status, MissionState::Status::Completed)
+        << run.eventLog();
+    const double sigma = run.model->agents[0].perception.odometryNoise;
+    ASSERT_GT(expected, 0.01) << "the agent walks";
+    const AgentState& a = run.state.agents[0];
+    const double dx = a.odometry.x() - a.x, dy = a.odometry.y() - a.y;
+    ratio += (dx * dx + dy * dy) / (2.0 * sigma * sigma * expected);
+  }
+  ratio /= seeds;
+  EXPECT_GT(ratio, 0.5);  // chi-square with 48 degrees of freedom: 0.5-1.6 holds w.p. > 99.9%
+  EXPECT_LT(ratio, 1.6);
+}
+
+TEST(Sensing, WithoutNoiseOdometryIsThePoseAndTheHandFeelsTheMassItHolds) {
+  double heaviest = 0;
+  bool touched = false;
+  const test::WorldRun run =
+      test::runWorld("worlds/grasp.world.json", 0, 20000, [&](const test::WorldRun& r) {
+        const AgentState& a = r.state.agents[0];
+        EXPECT_NEAR(a.odometry.x(), a.x, 1e-9);
+        EXPECT_NEAR(a.odometry.y(), a.y, 1e-9);
+        heaviest = std::max(heaviest, a.heldMass);
+        touched |= a.contact;
+      });
+  EXPECT_TRUE(touched);
+  EXPECT_NEAR(heaviest, 0.35, 1e-9) << "the sphere, the heaviest primitive, kilograms";
+}
+
+}  // namespace
+}  // namespace somod::runtime
