@@ -21,19 +21,23 @@ cv::Mat grey(const RetinaImage& img, int scaleX, int scaleY) {
 }
 
 void label(cv::Mat& canvas, const std::string& text, cv::Point at, double scale = 0.45) {
-  cv::putText(canvas, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+  cv::putText(canvas, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(40, 40, 40), 1,
+              cv::LINE_AA);
 }
 
 void paste(cv::Mat& canvas, const cv::Mat& img, int x, int y) {
   img.copyTo(canvas(cv::Rect(x, y, img.cols, img.rows)));
-  cv::rectangle(canvas, cv::Rect(x - 1, y - 1, img.cols + 2, img.rows + 2), cv::Scalar(120, 120, 120), 1);
+  cv::rectangle(canvas, cv::Rect(x - 1, y - 1, img.cols + 2, img.rows + 2),
+                cv::Scalar(120, 120, 120), 1);
 }
 
 }  // namespace
 
-formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::string>& caption, const std::string& path) {
+formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::string>& caption,
+                                      const std::string& path) {
   const bool strips = look.left.height == 1;
-  const int sx = strips ? std::max(1, 640 / std::max(look.left.width, 1)) : std::max(1, 256 / std::max(look.left.width, 1));
+  const int sx = strips ? std::max(1, 640 / std::max(look.left.width, 1))
+                        : std::max(1, 256 / std::max(look.left.width, 1));
   const int sy = strips ? 36 : sx;
   const cv::Mat left = grey(look.left, sx, sy), right = grey(look.right, sx, sy);
   cv::Mat fovea;
@@ -52,9 +56,17 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
   const int retinas = strips ? left.rows * 2 + 3 * textHeight : left.rows + textHeight;
   const int height = margin + retinas + (fovea.empty() ? 0 : fovea.rows + 2 * textHeight) +
                      static_cast<int>(caption.size()) * textHeight + 2 * margin;
-  cv::Mat canvas(height, std::max(width, 520), CV_8UC3, cv::Scalar(250, 250, 250));
+  int textWidth = 0;  // the caption must fit
+  for (const std::string& line : caption) {
+    int baseline = 0;
+    textWidth = std::max(textWidth,
+                         cv::getTextSize(line, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline).width);
+  }
+  cv::Mat canvas(height, std::max({width, 520, textWidth + 2 * margin}), CV_8UC3,
+                 cv::Scalar(250, 250, 250));
   int y = margin + textHeight;
-  label(canvas, strips ? "left retina" : "left retina (before the saccade)", cv::Point(margin, y - 5));
+  label(canvas, strips ? "left retina" : "left retina (before the saccade)",
+        cv::Point(margin, y - 5));
   paste(canvas, left, margin, y);
   int rightX = margin, rightY = y + left.rows + textHeight + 4;
   if (!strips) {
@@ -66,15 +78,21 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
   // Candidate regions on the left retina; the attended one in orange.
   for (std::size_t i = 0; i < look.regions.size(); ++i) {
     const Region& r = look.regions[i];
-    const cv::Scalar colour = static_cast<int>(i) == look.focus ? cv::Scalar(0, 140, 255) : cv::Scalar(200, 120, 0);
-    cv::rectangle(canvas, cv::Rect(margin + r.x0 * sx, y + r.y0 * sy, (r.x1 - r.x0) * sx, (r.y1 - r.y0) * sy), colour, 2);
+    const cv::Scalar colour =
+        static_cast<int>(i) == look.focus ? cv::Scalar(0, 140, 255) : cv::Scalar(200, 120, 0);
+    cv::rectangle(
+        canvas, cv::Rect(margin + r.x0 * sx, y + r.y0 * sy, (r.x1 - r.x0) * sx, (r.y1 - r.y0) * sy),
+        colour, 2);
     char depth[32];
     std::snprintf(depth, sizeof depth, "%.2f m", r.depth);
-    label(canvas, depth, cv::Point(margin + r.x0 * sx, y + (strips ? left.rows : r.y1 * sy) + 13), 0.38);
+    label(canvas, depth, cv::Point(margin + r.x0 * sx, y + (strips ? left.rows : r.y1 * sy) + 13),
+          0.38);
   }
   y = std::max(rightY + right.rows, y + left.rows) + 2 * textHeight;
   if (!fovea.empty()) {
-    label(canvas, strips ? "region in focus after the saccade: a vertical scan of strips" : "region in focus after the saccade",
+    label(canvas,
+          strips ? "region in focus after the saccade: a vertical scan of strips"
+                 : "region in focus after the saccade",
           cv::Point(margin, y - 5));
     paste(canvas, fovea, margin, y);
     y += fovea.rows + textHeight;

@@ -15,6 +15,7 @@ namespace {
 
 constexpr int kWindow = 7;     // pixels of the block matcher
 constexpr int kMinRegion = 2;  // pixels: narrower runs are noise
+constexpr int kMinArea = 5;    // pixels of a region in a 2D image
 constexpr int kDepthSide = 4;  // pixels on each side of a depth step
 
 // Median of the valid depths in columns [from, to) of the row starting at rowStart; NaN
@@ -155,6 +156,7 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
       if (runs[b].y == runs[a].y + 1 && runs[b].x0 < runs[a].x1 && runs[a].x0 < runs[b].x1)
         parent[static_cast<std::size_t>(find(static_cast<int>(b)))] = find(static_cast<int>(a));
   std::vector<Region> regions;
+  std::vector<int> area;  // pixels of each region
   std::vector<int> regionOf(runs.size(), -1);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const int root = find(static_cast<int>(r));
@@ -166,7 +168,10 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
       reg.y0 = runs[r].y;
       reg.y1 = runs[r].y + 1;
       regions.push_back(reg);
+      area.push_back(0);
     }
+    area[static_cast<std::size_t>(regionOf[static_cast<std::size_t>(root)])] +=
+        runs[r].x1 - runs[r].x0;
     Region& reg = regions[static_cast<std::size_t>(regionOf[static_cast<std::size_t>(root)])];
     reg.x0 = std::min(reg.x0, runs[r].x0);
     reg.x1 = std::max(reg.x1, runs[r].x1);
@@ -176,7 +181,10 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
   // Depth and position of each region: match its whole extent, outline included (the
   // outline against the background is what flat, untextured faces give to match).
   std::vector<Region> out;
-  for (Region& reg : regions) {
+  for (std::size_t k = 0; k < regions.size(); ++k) {
+    Region& reg = regions[k];
+    // In images, specks of noise on a dark surface: a region needs a few pixels.
+    if (img.height > 1 && area[k] < kMinArea) continue;
     const int cy = (reg.y0 + reg.y1) / 2;
     const double d = regionDisparity(img, right, reg, std::max(4, img.width / 4));
     if (std::isnan(d)) continue;
