@@ -17,7 +17,10 @@ namespace {
 
 constexpr std::uint64_t kOdometryStream = 1ULL
                                           << 40;  // keeps odometry draws apart from perception's
-constexpr int kParallelAgents = 16;  // fewer agents than this: threads cost more than they give
+// Agents' perception is spread over threads when it is costly (rendering retinas) and there
+// are at least this many agents. The other per-agent phases cost a few microseconds per
+// agent: measured, threads cost them more than they give (BM_Tick, docs/running.md).
+constexpr int kParallelAgents = 4;
 
 void advanceObjects(const Model& model, State& state, double dt) {
   for (std::size_t i = 0; i < state.instances.size(); ++i) {
@@ -111,11 +114,11 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
 
   detail::SpatialGrid grid;
   grid.build(state);
-#pragma omp parallel for schedule(static) if (n >= kParallelAgents)
   for (int i = 0; i < n; ++i) detail::updateNear(model, state, grid, i);
 
   std::vector<std::vector<Percept>> percepts(static_cast<std::size_t>(n));
-#pragma omp parallel for schedule(dynamic, 4) if (n >= kParallelAgents)
+  const bool threads = perceiver.costly() && n >= kParallelAgents;
+#pragma omp parallel for schedule(dynamic, 1) if (threads)
   for (int i = 0; i < n; ++i) {
     Rng rng = Rng::stream(state.seed, state.tick, static_cast<std::uint64_t>(i));
     perceiver.perceive(model, state, i, rng, percepts[static_cast<std::size_t>(i)]);
@@ -142,7 +145,6 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
     detail::advanceRun(model, state, i);
   }
 
-#pragma omp parallel for schedule(dynamic, 4) if (n >= kParallelAgents)
   for (int i = 0; i < n; ++i) {
     Rng rng = Rng::stream(state.seed, state.tick, kOdometryStream + static_cast<std::uint64_t>(i));
     detail::walkStep(model, state, i, dt, rng);

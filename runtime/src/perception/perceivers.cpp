@@ -1,6 +1,7 @@
 // Choosing each agent's perceiver, and checking that a trained model fits the agent.
 #include "somod/runtime/perceivers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -77,6 +78,10 @@ std::string AgentPerceivers::name() const {
     result += p->name();
   }
   return result.empty() ? "none" : result;
+}
+
+bool AgentPerceivers::costly() const {
+  return std::any_of(owned_.begin(), owned_.end(), [](const auto& p) { return p->costly(); });
 }
 
 void AgentPerceivers::perceive(const Model& model, const State& state, int agent, Rng& rng,

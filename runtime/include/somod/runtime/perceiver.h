@@ -22,6 +22,9 @@ class SOMOD_RUNTIME_EXPORT Perceiver {
   /// What agent `agent` perceives now; rng is that agent's stream for this tick.
   virtual void perceive(const Model& model, const State& state, int agent, Rng& rng,
                         std::vector<Percept>& out) = 0;
+  /// Whether one perception costs enough (rendering, tens of microseconds and more) for
+  /// agents to be spread over threads; cheap perceivers run on the calling thread.
+  virtual bool costly() const { return false; }
 };
 
 /// The oracle: reads the true world, as Renault et al.'s id-buffer vision does. Every

@@ -27,6 +27,7 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   RetinaPerceiver(const Model& model, std::shared_ptr<const PerceptionModel> classifier);
   ~RetinaPerceiver() override;
   std::string name() const override { return "retina"; }
+  bool costly() const override { return true; }
   void perceive(const Model& model, const State& state, int agent, Rng& rng,
                 std::vector<Percept>& out) override;
   /// One look of an agent given what it remembers: the retinas, the regions, the region
@@ -69,6 +70,7 @@ class SOMOD_RUNTIME_EXPORT AgentPerceivers : public Perceiver {
                 std::vector<Percept>& out) override;
   /// The perceiver of one agent.
   Perceiver& of(int agent) const { return *perAgent_[static_cast<std::size_t>(agent)]; }
+  bool costly() const override;
 
  private:
   friend SOMOD_RUNTIME_EXPORT std::unique_ptr<AgentPerceivers> makePerceivers(
