@@ -6,6 +6,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc ml)
 find_package(embree 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)  # standalone Asio, header-only (libasio-dev)
 
 add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/agent/arm.cpp
@@ -44,6 +46,14 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/reasoning/interpreter.cpp
   src/reasoning/queries.cpp
   src/run/run.cpp
+  src/service/client.cpp
+  src/service/connection.cpp
+  src/service/protocol.cpp
+  src/service/remote_perceiver.cpp
+  src/service/server.cpp
+  src/service/session.cpp
+  src/service/session_query.cpp
+  src/service/worlds.cpp
   src/state/near.cpp
   src/state/state.cpp
   src/step.cpp
@@ -71,6 +81,11 @@ if(NOT SOMOD_SHARED)
 endif()
 somod_warnings(somod_runtime)
 target_link_libraries(somod_runtime PRIVATE ${CMAKE_DL_LIBS})  # dladdr, for resourceDir()
+# The perception service (src/service): Asio stays private, out of the public headers.
+target_include_directories(somod_runtime SYSTEM PRIVATE ${ASIO_INCLUDE_DIR})
+target_compile_definitions(somod_runtime PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED
+  SOMOD_RUNTIME_VERSION="${PROJECT_VERSION}")
+target_link_libraries(somod_runtime PRIVATE Threads::Threads)
 
 add_executable(somod
   src/cli/main.cpp
@@ -81,6 +96,7 @@ add_executable(somod
   src/cli/run.cpp
   src/cli/perceive.cpp
   src/cli/train.cpp
+  src/cli/serve.cpp
 )
 target_link_libraries(somod PRIVATE somod::runtime CLI11::CLI11)
 target_compile_definitions(somod PRIVATE SOMOD_VERSION="${PROJECT_VERSION}")

@@ -35,5 +35,6 @@ void addFmt(CLI::App& app, int* exitCode);
 void addRun(CLI::App& app, int* exitCode);
 void addTrain(CLI::App& app, int* exitCode);
 void addPerceive(CLI::App& app, int* exitCode);
+void addServe(CLI::App& app, int* exitCode);
 
 }  // namespace somod::cli

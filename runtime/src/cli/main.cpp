@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   somod::cli::addRun(app, &exitCode);
   somod::cli::addTrain(app, &exitCode);
   somod::cli::addPerceive(app, &exitCode);
+  somod::cli::addServe(app, &exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -10,6 +10,7 @@
 #include "somod/runtime/compile.h"
 #include "somod/runtime/output.h"
 #include "somod/runtime/perceivers.h"
+#include "somod/runtime/service/client.h"
 #include "somod/runtime/step.h"
 
 namespace somod::cli {
@@ -25,6 +26,8 @@ struct Options {
   std::string frames;
   double frameEvery = 0.5;
   std::string perceiver;
+  std::string perception;  ///< tcp://HOST:PORT of a perception service, or empty
+  std::string tokenFile;
   bool quiet = false;
 };
 
@@ -36,6 +39,25 @@ std::string line(const runtime::Model& model, const runtime::Event& e) {
   return std::string(time) + "  " + who + "  " + e.message;
 }
 
+/// Perception by the service at o.perception, with the world declared by file; null (and
+/// the reason printed) when it cannot be reached or refuses the world.
+std::unique_ptr<runtime::Perceiver> remotePerceiver(const Options& o, const runtime::Model& model) {
+  namespace svc = runtime::service;
+  try {
+    svc::ClientOptions options;
+    if (!o.tokenFile.empty()) {
+      std::ifstream in(o.tokenFile);
+      std::getline(in, options.token);
+    }
+    auto client = std::make_unique<svc::Client>();
+    client->connect(svc::Endpoint::parse(o.perception), options);
+    return std::make_unique<svc::RemotePerceiver>(std::move(client), model, o.world, o.perceiver);
+  } catch (const svc::ServiceError& e) {
+    std::cerr << "somod run: " << o.perception << ": " << e.what() << "\n";
+    return nullptr;
+  }
+}
+
 int run(const Options& o) {
   runtime::CompileResult compiled = runtime::compileWorldFile(o.world);
   printDiagnostics(compiled.diagnostics);
@@ -44,14 +66,21 @@ int run(const Options& o) {
     return kUsage;
   }
   const runtime::Model& model = *compiled.model;
-  formats::Diagnostics loading;
-  std::unique_ptr<runtime::AgentPerceivers> perceivers =
-      runtime::makePerceivers(model, o.perceiver, loading);
-  printDiagnostics(loading);
-  if (!perceivers) {
-    std::cerr << o.world
-              << ": cannot perceive: fix the errors above, or run with --perceiver oracle\n";
-    return kUsage;
+  std::unique_ptr<runtime::Perceiver> perceivers;
+  runtime::service::RemotePerceiver* remote = nullptr;
+  if (!o.perception.empty()) {
+    perceivers = remotePerceiver(o, model);
+    if (!perceivers) return kFailed;
+    remote = static_cast<runtime::service::RemotePerceiver*>(perceivers.get());
+  } else {
+    formats::Diagnostics loading;
+    perceivers = runtime::makePerceivers(model, o.perceiver, loading);
+    printDiagnostics(loading);
+    if (!perceivers) {
+      std::cerr << o.world
+                << ": cannot perceive: fix the errors above, or run with --perceiver oracle\n";
+      return kUsage;
+    }
   }
   runtime::State state = runtime::makeState(model, o.seed);
   std::ofstream traceFile;
@@ -88,6 +117,11 @@ int run(const Options& o) {
   const auto started = std::chrono::steady_clock::now();
   while (state.tick < limit && !runtime::missionsEnded(state)) {
     runtime::step(model, state, *perceivers);
+    if (remote != nullptr && !remote->failure().empty()) {
+      std::cerr << "somod run: perception service failed at tick " << state.tick - 1 << ": "
+                << remote->failure() << "\n";
+      return kFailed;
+    }
     if (!o.quiet)
       for (const runtime::Event& e : state.events) std::cout << line(model, e) << "\n";
     if (trace) trace->write(model, state);
@@ -147,6 +181,10 @@ void addRun(CLI::App& app, int* exitCode) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--perceiver", o->perceiver, "Perceiver for every agent, overriding the world")
       ->check(CLI::IsMember({"oracle", "retina"}));
+  cmd->add_option("--perception", o->perception,
+                  "Perceive through a perception service (tcp://HOST:PORT, docs/protocol.md)");
+  cmd->add_option("--token-file", o->tokenFile, "Token for the perception service")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("-q,--quiet", o->quiet, "Only the summary");
   cmd->footer(
       "Exit status: 0 every mission completed, 1 one failed or did not finish, 2 bad input.");
