@@ -44,8 +44,12 @@ struct Server::Impl {
   bool handleSignals = false;
   std::mutex logMutex;
 
-  void log(ServerOptions::Log level, const std::string& line) {
+  void log(ServerOptions::Log level, const std::string& text) {
     if (options.log < level) return;
+    // Messages may quote what a client sent: printable ASCII only, one line, bounded.
+    std::string line = text.substr(0, 400);
+    for (char& c : line)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
     std::lock_guard<std::mutex> lock(logMutex);
     if (options.logSink)
       options.logSink(line);
@@ -85,8 +89,8 @@ struct Server::Impl {
       log(ServerOptions::Log::Quiet, std::string("signal ") +
                                          (signal == SIGINT ? "SIGINT" : "SIGTERM") +
                                          ": finishing the requests in flight");
+      waitSignal();  // a second one closes every connection; stop() cancels the wait when done
       stop();
-      waitSignal();
     });
   }
 
