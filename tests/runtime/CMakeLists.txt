@@ -3,6 +3,7 @@ add_executable(runtime_tests
   kinematics_test.cpp
   retina_test.cpp
   scenario_test.cpp
+  service_test.cpp
 )
 target_link_libraries(runtime_tests PRIVATE somod::runtime GTest::gtest_main)
 target_compile_definitions(runtime_tests PRIVATE
