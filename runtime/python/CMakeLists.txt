@@ -17,6 +17,7 @@ set(package_dir ${CMAKE_BINARY_DIR}/python/somod)
 pybind11_add_module(somod_python MODULE
   src/bind_formats.cpp
   src/bind_runtime.cpp
+  src/bind_service.cpp
   src/convert_behaviour.cpp
   src/convert_object.cpp
   src/convert_values.cpp
@@ -36,7 +37,7 @@ somod_warnings(somod_python)
 
 set(python_files
   somod/__init__.py somod/behaviours.py somod/diagnostics.py somod/io.py somod/objects.py
-  somod/runtime.py somod/state.py somod/worlds.py somod/_somod.pyi somod/py.typed)
+  somod/runtime.py somod/service.py somod/state.py somod/worlds.py somod/_somod.pyi somod/py.typed)
 set(copies)
 foreach(file ${python_files})
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/${file}

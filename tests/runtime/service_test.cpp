@@ -157,3 +157,23 @@ TEST(ServiceClient, ErrorsAndALostServer) {
   svc::Client d;
   EXPECT_THROW(d.connect({"127.0.0.1", 1}), svc::ServiceError);
 }
+
+TEST(ServiceClient, DeclaresByDefinitionForAnotherMachine) {
+  LocalServer local;
+  const rt::CompileResult compiled = rt::compileWorldFile(kGrasp);
+  ASSERT_TRUE(compiled.ok());
+  const rt::Model& model = *compiled.model;
+  somod::formats::Diagnostics d;
+  auto inProcess = rt::makePerceivers(model, "oracle", d);
+  auto client = std::make_unique<svc::Client>();
+  client->connect(local.where());
+  svc::RemotePerceiver remote(std::move(client), model, kGrasp, "oracle", true);
+  EXPECT_EQ(remote.declared()["objects"].size(), model.instances.size());
+  rt::State a = rt::makeState(model), b = rt::makeState(model);
+  for (int tick = 0; tick < 300; ++tick) {
+    rt::step(model, a, *inProcess);
+    rt::step(model, b, remote);
+    ASSERT_EQ(a.agents[0].percepts.size(), b.agents[0].percepts.size()) << "tick " << tick;
+  }
+  EXPECT_TRUE(remote.failure().empty()) << remote.failure();
+}

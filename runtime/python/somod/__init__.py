@@ -33,6 +33,7 @@ from .io import (ReadResult, load_object, load_world, parse_behaviours, parse_co
 from .objects import (Action, Command, CommandMove, CommandParameter, Description, Gesture,
                       Geometry, Material, Part, Position, SmartObject, Transform, Variable)
 from .runtime import Model, Run, compile_world, perceiver_names
+from .service import PerceptionClient, ServiceError
 from .state import AgentState, ArmState, Event, InstanceState, Percept
 from .worlds import Agent, Light, ObjectInstance, Perception, Place, World
 
@@ -43,8 +44,9 @@ __all__ = [
     "AGENT_OPS", "OBJECT_OPS", "Action", "Agent", "AgentState", "Argument", "ArmState",
     "Behaviour", "Command", "CommandMove", "CommandParameter", "Condition", "Description",
     "Diagnostic", "Error", "Event", "Gesture", "Geometry", "InstanceState", "Instruction",
-    "Light", "Material", "Model", "ObjectInstance", "Part", "Percept", "Perception", "Place",
-    "Position", "ReadResult", "Run", "SmartObject", "Transform", "Variable", "World",
+    "Light", "Material", "Model", "ObjectInstance", "Part", "Percept", "Perception",
+    "PerceptionClient", "Place",
+    "Position", "ReadResult", "Run", "ServiceError", "SmartObject", "Transform", "Variable", "World",
     "compile_world", "load_object", "load_world", "parse_behaviours", "parse_condition",
     "parse_instructions", "perceiver_names", "posture_names", "print_behaviour",
     "print_condition", "print_instruction", "print_instructions", "read_object",

@@ -1,5 +1,5 @@
 """Type stubs of the _somod extension (the C++ side of the somod package)."""
-from typing import List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 from .behaviours import Behaviour, Condition, Instruction
 from .diagnostics import Diagnostic
@@ -96,3 +96,18 @@ class Run:
 
 def start_run(model: Model, seed: int = 0, perceiver: str = "") -> Tuple[Optional[Run], List[Diagnostic]]:
     """Starts a run of a model: (Run or None, diagnostics)."""
+
+class PerceptionClient:
+    """One connection to a perception service; frames as dicts."""
+    def __init__(self) -> None: ...
+    def connect(self, url: str, token: str = "", connect_timeout: float = 5.0,
+                reply_timeout: float = 60.0) -> Dict[str, Any]:
+        """Connects and says hello: the server's hello, or an error frame."""
+    def request(self, frame: Dict[str, Any]) -> Dict[str, Any]:
+        """Sends one frame: its answer, or an error frame when the connection failed."""
+    def goodbye(self) -> None:
+        """Says goodbye and closes."""
+    def close(self) -> None:
+        """Closes without goodbye."""
+    @property
+    def connected(self) -> bool: ...

@@ -9,5 +9,7 @@ namespace somod::python {
 void bindFormats(pybind11::module_& m);
 /// Compiled worlds and runs: bind_runtime.cpp.
 void bindRuntime(pybind11::module_& m);
+/// The perception service client: bind_service.cpp.
+void bindService(pybind11::module_& m);
 
 }  // namespace somod::python

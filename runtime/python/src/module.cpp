@@ -7,4 +7,5 @@ PYBIND11_MODULE(_somod, m) {
   m.attr("version") = SOMOD_VERSION;
   somod::python::bindFormats(m);
   somod::python::bindRuntime(m);
+  somod::python::bindService(m);
 }

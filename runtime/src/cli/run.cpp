@@ -11,6 +11,7 @@
 #include "somod/runtime/output.h"
 #include "somod/runtime/perceivers.h"
 #include "somod/runtime/service/client.h"
+#include "somod/runtime/service/server.h"
 #include "somod/runtime/step.h"
 
 namespace somod::cli {
@@ -48,10 +49,16 @@ std::unique_ptr<runtime::Perceiver> remotePerceiver(const Options& o, const runt
     if (!o.tokenFile.empty()) {
       std::ifstream in(o.tokenFile);
       std::getline(in, options.token);
+      while (!options.token.empty() &&
+             std::isspace(static_cast<unsigned char>(options.token.back())))
+        options.token.pop_back();
     }
+    const svc::Endpoint where = svc::Endpoint::parse(o.perception);
     auto client = std::make_unique<svc::Client>();
-    client->connect(svc::Endpoint::parse(o.perception), options);
-    return std::make_unique<svc::RemotePerceiver>(std::move(client), model, o.world, o.perceiver);
+    client->connect(where, options);
+    // A server on another machine cannot read our files: send it their contents.
+    return std::make_unique<svc::RemotePerceiver>(std::move(client), model, o.world, o.perceiver,
+                                                  !svc::isLoopback(where.host));
   } catch (const svc::ServiceError& e) {
     std::cerr << "somod run: " << o.perception << ": " << e.what() << "\n";
     return nullptr;

@@ -3,6 +3,7 @@
 // agent's percepts.
 #include <filesystem>
 
+#include "somod/formats/io.h"
 #include "somod/runtime/service/client.h"
 
 namespace somod::runtime::service {
@@ -35,11 +36,39 @@ bool samePlaced(const std::vector<std::optional<Iso3>>& a,
 
 }  // namespace
 
+Json worldDefinition(const std::string& worldFile) {
+  const formats::WorldRead read = formats::readWorldFile(worldFile);
+  if (!read.world) throw ServiceError("declare-failed", worldFile + ": cannot read the world");
+  const std::filesystem::path dir = std::filesystem::path(worldFile).parent_path();
+  Json files = Json::object();
+  auto add = [&](const std::string& name, bool json) {
+    if (name.empty() || files.contains(name)) return;
+    formats::Diagnostics d;
+    const std::optional<std::string> text =
+        formats::readTextFile((dir / name).string(), kDefaultMaxFrame, d);
+    if (!text) throw ServiceError("declare-failed", (dir / name).string() + ": cannot read it");
+    files[name] = json ? Json::parse(*text, nullptr, false) : Json(*text);
+    if (files[name].is_discarded())
+      throw ServiceError("declare-failed", (dir / name).string() + ": not JSON");
+  };
+  for (const formats::ObjectInstance& o : read.world->objects) add(o.file, true);
+  for (const formats::AgentSpec& a : read.world->agents) add(a.mission, false);
+  formats::Diagnostics d;
+  const std::optional<std::string> text = formats::readTextFile(worldFile, kDefaultMaxFrame, d);
+  return {{"definition", Json::parse(text.value_or("{}"), nullptr, false)}, {"files", files}};
+}
+
 RemotePerceiver::RemotePerceiver(std::unique_ptr<Client> client, const Model& model,
-                                 const std::string& worldFile, const std::string& perceiver)
+                                 const std::string& worldFile, const std::string& perceiver,
+                                 bool byDefinition)
     : client_(std::move(client)) {
   const std::string path = std::filesystem::absolute(worldFile).lexically_normal().string();
-  declared_ = client_->declareFile(path, perceiver);
+  if (byDefinition) {
+    const Json world = worldDefinition(path);
+    declared_ = client_->declareDefinition(world["definition"], world["files"], perceiver);
+  } else {
+    declared_ = client_->declareFile(path, perceiver);
+  }
   const Json& objects = declared_["objects"];
   const Json& agents = declared_["agents"];
   bool same = objects.is_array() && agents.is_array() && objects.size() == model.instances.size() &&

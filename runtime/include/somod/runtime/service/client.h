@@ -72,6 +72,11 @@ class SOMOD_RUNTIME_EXPORT Client {
   std::int64_t seq_ = 0;
 };
 
+/// A world file as a `declare` by definition: {"definition": world JSON, "files": the object
+/// and mission files it names, by the path it names them with}. Meshes are not included.
+/// Throws ServiceError("declare-failed") when a file cannot be read.
+SOMOD_RUNTIME_EXPORT Json worldDefinition(const std::string& worldFile);
+
 /// Perception by a remote service: each agent's look is a query with the agent's pose, its
 /// near objects, the objects that moved since the last query and its memory when it differs
 /// from the last answer. The answer is what the in-process perceiver gives, as long as the
@@ -80,10 +85,11 @@ class SOMOD_RUNTIME_EXPORT Client {
 /// failed() tells why.
 class SOMOD_RUNTIME_EXPORT RemotePerceiver : public Perceiver {
  public:
-  /// Takes a connected client, declares the world file (its absolute path) and checks that
-  /// the server sees the same objects and agents as `model`. Throws ServiceError.
+  /// Takes a connected client, declares the world file (by its absolute path, or by
+  /// definition for a server on another machine) and checks that the server sees the same
+  /// objects and agents as `model`. Throws ServiceError.
   RemotePerceiver(std::unique_ptr<Client> client, const Model& model, const std::string& worldFile,
-                  const std::string& perceiver = {});
+                  const std::string& perceiver = {}, bool byDefinition = false);
   ~RemotePerceiver() override;
   std::string name() const override { return "remote"; }
   void perceive(const Model& model, const State& state, int agent, Rng& rng,
