@@ -30,6 +30,9 @@ Vec3 vec3(const Json& j, const std::string& field) {
 
 std::int64_t integer(const Json& j, const std::string& field, std::int64_t lo, std::int64_t hi) {
   if (!j.is_number_integer()) bad(field, "must be an integer");
+  if (j.is_number_unsigned() &&
+      j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+    bad(field, "is out of range");
   const std::int64_t v = j.get<std::int64_t>();
   if (v < lo || v > hi) bad(field, "is out of range");
   return v;
