@@ -3,6 +3,7 @@
 #include "connection.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace somod::runtime::service::detail {
 
@@ -32,6 +33,7 @@ Connection::Connection(asio::ip::tcp::socket socket, ServerShared& shared, int i
       work_(asio::make_strand(shared.pool.get_executor())),
       timer_(shared.io),
       lastActivity_(Clock::now()),
+      opened_(lastActivity_),
       session_(shared.context) {
   asio::error_code ec;
   const auto remote = socket_.remote_endpoint(ec);
@@ -46,7 +48,7 @@ std::string Connection::who() const {
 void Connection::start() {
   asio::error_code ec;
   socket_.set_option(asio::ip::tcp::no_delay(true), ec);  // one small answer per query
-  shared_.log(ServerOptions::Log::Normal, who() + " opened");
+  shared_.log(ServerOptions::Log::Verbose, who() + " opened");
   read();
   arm();
 }
@@ -245,8 +247,10 @@ void Connection::close(const std::string& why) {
   asio::error_code ec;
   socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ec);
   socket_.close(ec);
-  shared_.log(ServerOptions::Log::Normal,
-              who() + " closed: " + why + " (" + std::to_string(requests_) + " requests)");
+  char summary[96];
+  std::snprintf(summary, sizeof summary, ": %ld request(s) in %.2f s, closed: ", requests_,
+                std::chrono::duration<double>(Clock::now() - opened_).count());
+  shared_.log(ServerOptions::Log::Normal, who() + summary + why);
   shared_.closed(id_);
 }
 

@@ -66,6 +66,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   std::string partial_;                     ///< the frame being received
   std::optional<Clock::time_point> since_;  ///< when its first byte came
   Clock::time_point lastActivity_;
+  Clock::time_point opened_;
   std::deque<std::string> out_;  ///< answers not yet sent
   bool writing_ = false;
   bool reading_ = true;  ///< false once the peer ended or we stopped listening to it
