@@ -31,6 +31,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/perception/classifiers/mlp.cpp
   src/perception/classifiers/model.cpp
   src/perception/classifiers/som.cpp
+  src/perception/face_cues.cpp
   src/perception/features.cpp
   src/perception/foveal.cpp
   src/perception/oracle.cpp

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 
+#include "face_cues.h"
 #include "somod/runtime/features.h"
 
 namespace somod::runtime {
@@ -86,7 +87,7 @@ class ShapeProfile : public FeatureExtractor {
                             {"pyramid_levels", "3"}};
     manifest_.outputSize = 5 + 2 * kWidthSamples + 4 * kShadeSamples + 9 + 2 +
                            kCoarseColumns * kCoarseRows + kGrid * kGrid + kSideSamples + 2 + 1 +
-                           2 * kContourSamples + 1;
+                           2 * kContourSamples + 1 + detail::faceCueCount();
   }
   const ExtractorManifest& manifest() const override { return manifest_; }
 
@@ -284,6 +285,7 @@ class ShapeProfile : public FeatureExtractor {
       out.push_back(
           static_cast<float>((nu ? upper / nu : 0.0) / ((nm ? middle / nm : 0.0) + 0.05)));
     }
+    detail::faceCues(f, x0, x1, e.top, e.bottom, out);
   }
 
  private:

@@ -9,6 +9,7 @@ namespace {
 
 constexpr int kCoarseRows = 12;
 constexpr double kWidthMargin = 1.8;  // the fovea spans this many times the region's width
+constexpr double kFineMargin = 0.75;  // coarse rows or columns of the fine scan beyond the region
 
 Iso3 lookingAt(const Vec3& origin, const Vec3& direction) {
   Iso3 f = Iso3::Identity();
@@ -25,14 +26,35 @@ Iso3 lookingAt(const Vec3& origin, const Vec3& direction) {
 
 // The component of object pixels holding the patch's centre column (flood fill, 4-connected):
 // the region's silhouette, faces of different shading included.
+// An object pixel: above the threshold, and so is the mean of its 3 x 3 neighbourhood (a lone
+// noise pixel above the threshold is not the object).
+std::vector<unsigned char> objectPixels(const RetinaImage& p, double threshold) {
+  std::vector<unsigned char> out(p.intensity.size(), 0);
+  for (int y = 0; y < p.height; ++y)
+    for (int x = 0; x < p.width; ++x) {
+      if (p.at(x, y) <= threshold) continue;
+      double sum = 0;
+      int n = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if (x + dx >= 0 && y + dy >= 0 && x + dx < p.width && y + dy < p.height) {
+            sum += p.at(x + dx, y + dy);
+            ++n;
+          }
+      out[static_cast<std::size_t>(y * p.width + x)] = sum > threshold * n ? 1 : 0;
+    }
+  return out;
+}
+
 std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineSettings& s) {
   std::vector<unsigned char> mask(p.intensity.size(), 0);
+  const std::vector<unsigned char> object = objectPixels(p, s.threshold);
   const int cx = p.width / 2;
   int seed = -1;
   // Start from the object pixel of the centre column nearest the middle row.
   for (int d = 0; d <= p.height && seed < 0; ++d)
     for (int y : {p.height / 2 - d, p.height / 2 + d})
-      if (y >= 0 && y < p.height && p.at(cx, y) > s.threshold) {
+      if (y >= 0 && y < p.height && object[static_cast<std::size_t>(y * p.width + cx)]) {
         seed = y * p.width + cx;
         break;
       }
@@ -47,8 +69,7 @@ std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineS
     for (int k = 0; k < 4; ++k) {
       if (nx[k] < 0 || ny[k] < 0 || nx[k] >= p.width || ny[k] >= p.height) continue;
       const int j = ny[k] * p.width + nx[k];
-      const float u = p.intensity[static_cast<std::size_t>(j)];
-      if (mask[static_cast<std::size_t>(j)] || u <= s.threshold) continue;
+      if (mask[static_cast<std::size_t>(j)] || !object[static_cast<std::size_t>(j)]) continue;
       mask[static_cast<std::size_t>(j)] = 1;
       stack.push_back(j);
     }
@@ -127,14 +148,31 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     f.mask = std::move(mask);
     f.eye = eye;
   } else {
-    // Fine scan between one coarse row above the top and one below the bottom.
+    // Fine scan from the middle of the coarse row above the top to that of the row below the
+    // bottom (the outline lies in between), and across the columns the region spans with a
+    // margin of kFineMargin columns: the region fills most of the fine view.
+    int left = first.width, right = -1;
+    for (int y = top; y <= bottom; ++y)
+      for (int x = 0; x < first.width; ++x)
+        if (mask[static_cast<std::size_t>(y * first.width + x)]) {
+          left = std::min(left, x);
+          right = std::max(right, x);
+        }
     const double rowAngle = coarse.verticalFieldOfView / coarse.height;
-    const double upper = 0.5 * coarse.verticalFieldOfView - (std::max(top - 1, 0)) * rowAngle;
+    const double upper =
+        0.5 * coarse.verticalFieldOfView - std::max(top - kFineMargin, 0.0) * rowAngle;
     const double lower =
-        0.5 * coarse.verticalFieldOfView - (std::min(bottom + 2, first.height)) * rowAngle;
-    const Vec3 mid = eye.linear() * Vec3(1.0, 0.0, std::tan(0.5 * (upper + lower)));
+        0.5 * coarse.verticalFieldOfView -
+        std::min(bottom + 1 + kFineMargin, static_cast<double>(first.height)) * rowAngle;
+    const double f0 = coarse.focal();
+    const double leftTan = (0.5 * coarse.width - std::max(left - kFineMargin, 0.0)) / f0;
+    const double rightTan =
+        (0.5 * coarse.width - std::min(right + 1 + kFineMargin, 1.0 * coarse.width)) / f0;
+    const Vec3 mid =
+        eye.linear() * Vec3(1.0, 0.5 * (leftTan + rightTan), std::tan(0.5 * (upper + lower)));
     eye = lookingAt(leftEye.translation(), mid);
     RetinaSpec fine = coarse;
+    fine.fieldOfView = std::max(2.0 * std::atan(0.5 * (leftTan - rightTan)), 0.005);
     fine.height = settings.fovealRows;
     fine.verticalFieldOfView = std::max(upper - lower, 0.005);
     renderer.render(scene, eye, fine, range, noise, &rng, f.patch);

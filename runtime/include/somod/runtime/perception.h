@@ -22,7 +22,7 @@ struct SOMOD_RUNTIME_EXPORT PipelineSettings {
   double edge = 0.35;            ///< grey-level step between neighbours that splits regions
   double depthStep = 0.10;       ///< metres: a larger jump in depth splits regions
   int fovealColumns = 32;        ///< columns of the foveal view
-  int fovealRows = 24;           ///< rows of the foveal view
+  int fovealRows = 48;           ///< rows of the foveal view
   double scanHalfHeight = 0.35;  ///< metres above and below the fixation point first scanned
   bool operator==(const PipelineSettings& o) const;
   bool operator!=(const PipelineSettings& o) const { return !(*this == o); }
