@@ -13,6 +13,8 @@
 #include <cstdio>
 
 #include "commands/change_value.h"
+#include "preview/behaviour_preview_panel.h"
+#include "preview/perception_panel.h"
 #include "somod/formats/io.h"
 #include "views/behaviour_editor.h"
 #include "views/main_window.h"
@@ -77,6 +79,46 @@ int measureOrbit(MainWindow& window, const QString& path, int frames) {
   return 0;
 }
 
+/// Plays the behaviour preview of "NAME[@SECONDS]" (to its end without seconds).
+bool runPreview(MainWindow& window, const QString& spec) {
+  const QStringList parts = spec.split('@');
+  BehaviourPreviewPanel* panel = window.behaviourPreview();
+  if (!panel->choose(parts.front())) {
+    fail(QStringLiteral("--preview: cannot run behaviour '%1'").arg(parts.front()));
+    return false;
+  }
+  if (parts.size() > 1) {
+    const double seconds = parts[1].toDouble();
+    const runtime::Run* run = panel->preview()->run();
+    panel->preview()->step(int(std::lround(seconds / run->model().timeStep)));
+  } else {
+    panel->preview()->runToEnd();
+  }
+  window.dock("preview")->raise();
+  return true;
+}
+
+/// Points the perception preview at "DISTANCE,AZIMUTH,ELEVATION" (metres, degrees) or
+/// through the stand-in's eyes.
+bool lookFrom(MainWindow& window, const QString& spec, bool eyes) {
+  window.dock("perception")->raise();
+  if (eyes) {
+    window.perceptionPanel()->setUseAgentEyes(true);
+    return true;
+  }
+  const QStringList v = spec.split(',');
+  if (v.size() != 3) {
+    fail(QStringLiteral("--viewpoint wants DISTANCE,AZIMUTH,ELEVATION, not '%1'").arg(spec));
+    return false;
+  }
+  Viewpoint p;
+  p.distance = v[0].toDouble();
+  p.azimuth = v[1].toDouble() * M_PI / 180.0;
+  p.elevation = v[2].toDouble() * M_PI / 180.0;
+  window.perceptionPanel()->setViewpoint(p);
+  return true;
+}
+
 }  // namespace
 
 int runModeler(QApplication& app) {
@@ -94,13 +136,21 @@ int runModeler(QApplication& app) {
                                 "1400x900");
   const QCommandLineOption panel("panel",
                                  "With --screenshot: capture only this panel (tree, properties, "
-                                 "behaviours, diagnostics, history, gestures, motion, viewport).",
+                                 "behaviours, diagnostics, history, gestures, motion, preview, "
+                                 "perception, viewport).",
                                  "NAME");
   const QCommandLineOption select("select", "Select the item at a JSON pointer, e.g. /parts/1.",
                                   "POINTER");
   const QCommandLineOption frame("frame", "With --screenshot: aim the viewport at the selection.");
   const QCommandLineOption motion("motion", "Show an action or command part way: NAME[@FRACTION].",
                                   "NAME");
+  const QCommandLineOption preview(
+      "preview", "Run the behaviour preview of BEHAVIOUR for SECONDS (default: to its end).",
+      "BEHAVIOUR[@SECONDS]");
+  const QCommandLineOption viewpoint(
+      "viewpoint", "Perception preview from DISTANCE m, AZIMUTH and ELEVATION degrees.",
+      "DISTANCE,AZIMUTH,ELEVATION");
+  const QCommandLineOption eyes("eyes", "Perception preview through the stand-in's eyes.");
   const QCommandLineOption recoveryDir("recovery-dir", "Directory of autosaved recovery files.",
                                        "DIR");
   const QCommandLineOption autosave("autosave-interval", "Seconds between autosaves (0: never).",
@@ -114,8 +164,8 @@ int runModeler(QApplication& app) {
                                    "Print the time to open FILE and the orbit frame rate over "
                                    "FRAMES frames, then exit.",
                                    "FRAMES");
-  parser.addOptions({screenshot, size, panel, select, frame, motion, recoveryDir, autosave, recover,
-                     testName, dump, measure});
+  parser.addOptions({screenshot, size, panel, select, frame, motion, preview, viewpoint, eyes,
+                     recoveryDir, autosave, recover, testName, dump, measure});
   parser.process(app);
 
   const bool batch = parser.isSet(screenshot) || parser.isSet(dump) || parser.isSet(measure);
@@ -192,6 +242,10 @@ int runModeler(QApplication& app) {
       return 2;
     }
     window.motionPanel()->setFraction(spec.size() > 1 ? spec[1].toDouble() : 1.0);
+  }
+  if (parser.isSet(preview) && !runPreview(window, parser.value(preview))) return 2;
+  if (parser.isSet(viewpoint) || parser.isSet(eyes)) {
+    if (!lookFrom(window, parser.value(viewpoint), parser.isSet(eyes))) return 2;
   }
   settle(window);
   if (parser.isSet(frame)) {

@@ -10,7 +10,8 @@ function(somod_modeler_test name)
   target_compile_definitions(${name} PRIVATE
     SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}"
     SOMOD_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
-    SOMOD_MODELER_EXE="$<TARGET_FILE:somod-modeler>")
+    SOMOD_MODELER_EXE="$<TARGET_FILE:somod-modeler>"
+    SOMOD_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   somod_warnings(${name})
   add_test(NAME modeler.${name} COMMAND ${name})
@@ -25,3 +26,4 @@ somod_modeler_test(app_process_test)
 add_dependencies(app_process_test somod-modeler)
 somod_modeler_test(window_test)
 somod_modeler_test(kinematics_test)
+somod_modeler_test(preview_test)

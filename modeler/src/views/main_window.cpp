@@ -76,7 +76,8 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
 
 MainWindow::~MainWindow() {
   // Panels refer to the document: they go first.
-  for (const char* name : {"tree", "properties", "behaviours", "diagnostics", "gestures", "motion"})
+  for (const char* name : {"tree", "properties", "behaviours", "diagnostics", "gestures", "motion",
+                           "perception", "preview"})
     if (QDockWidget* d = dock(name)) replaceWidget(d, nullptr);
   delete takeCentralWidget();
   undoGroup_->removeStack(document_->undoStack());
@@ -99,6 +100,7 @@ void MainWindow::createDocks() {
   splitDockWidget(behaviours, diagnostics, Qt::Horizontal);
   QDockWidget* motion = makeDock(this, tr("Motion"), "motion", Qt::BottomDockWidgetArea);
   splitDockWidget(behaviours, motion, Qt::Vertical);
+  createPreviewDocks();
   history_ = new QUndoView(undoGroup_);
   history_->setEmptyLabel(tr("<opened>"));
   history->setWidget(history_);
@@ -174,8 +176,8 @@ void MainWindow::createMenus() {
   }
   view->addSeparator();
   int n = 1;
-  for (const char* name :
-       {"tree", "properties", "behaviours", "diagnostics", "history", "gestures", "motion"}) {
+  for (const char* name : {"tree", "properties", "behaviours", "diagnostics", "history", "gestures",
+                           "motion", "preview", "perception"}) {
     QAction* toggle = dock(name)->toggleViewAction();
     toggle->setShortcut(QKeySequence(tr("Alt+%1").arg(n++)));
     view->addAction(toggle);
@@ -186,6 +188,8 @@ void MainWindow::createMenus() {
       tr("&Play / pause"), this, [this] { motion_->togglePlay(); }, QKeySequence(Qt::Key_F5));
   motion->addAction(
       tr("&Reset pose"), this, [this] { motion_->reset(); }, QKeySequence(tr("Shift+F5")));
+
+  createPreviewMenu();
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts,
@@ -204,7 +208,8 @@ void MainWindow::createMenus() {
 
 void MainWindow::setDocument(std::unique_ptr<ObjectDocument> document,
                              const formats::Diagnostics& read) {
-  for (const char* name : {"tree", "properties", "behaviours", "diagnostics", "gestures", "motion"})
+  for (const char* name : {"tree", "properties", "behaviours", "diagnostics", "gestures", "motion",
+                           "perception", "preview"})
     replaceWidget(dock(name), nullptr);
   delete takeCentralWidget();
   delete scene_;
@@ -233,6 +238,7 @@ void MainWindow::setDocument(std::unique_ptr<ObjectDocument> document,
   motion_ = new MotionPanel(scene_);
   dock("motion")->setWidget(motion_);
   dock("gestures")->setWidget(new GestureLibraryPanel(gestures_, doc));
+  setPreviewPanels();
   connect(gestures_, &GestureLibrary::changed, properties_, &PropertyPanel::rebuild);
   connect(gestures_, &GestureLibrary::changed, diagnostics_, &DiagnosticsPanel::validateNow);
 

@@ -20,6 +20,8 @@ class QUndoView;
 namespace somod::modeler {
 
 class BehaviourEditor;
+class BehaviourPreviewPanel;
+class PerceptionPanel;
 class DiagnosticsPanel;
 class GestureLibrary;
 class MotionPanel;
@@ -61,7 +63,7 @@ class MainWindow : public QMainWindow {
   /// The autosave of the open document.
   Autosave* autosave() const { return autosave_; }
   /// A dock by object name ("tree", "properties", "behaviours", "diagnostics", "history",
-  /// "gestures", "motion"), or null.
+  /// "gestures", "motion", "preview", "perception"), or null.
   QDockWidget* dock(const QString& name) const;
   /// The panels of the open document (replaced when another is opened).
   Viewport* viewport() const { return viewport_; }
@@ -69,6 +71,8 @@ class MainWindow : public QMainWindow {
   BehaviourEditor* behaviourEditor() const { return behaviours_; }
   DiagnosticsPanel* diagnosticsPanel() const { return diagnostics_; }
   ObjectTreeView* treeView() const { return tree_; }
+  BehaviourPreviewPanel* behaviourPreview() const { return preview_; }
+  PerceptionPanel* perceptionPanel() const { return perception_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -78,6 +82,9 @@ class MainWindow : public QMainWindow {
  private:
   void createDocks();
   void createMenus();
+  void createPreviewDocks();
+  void createPreviewMenu();
+  void setPreviewPanels();
   void setDocument(std::unique_ptr<ObjectDocument> document, const formats::Diagnostics& read);
   bool maybeSave();
   void newDocument();
@@ -105,6 +112,8 @@ class MainWindow : public QMainWindow {
   BehaviourEditor* behaviours_ = nullptr;
   DiagnosticsPanel* diagnostics_ = nullptr;
   MotionPanel* motion_ = nullptr;
+  BehaviourPreviewPanel* preview_ = nullptr;
+  PerceptionPanel* perception_ = nullptr;
   QUndoGroup* undoGroup_;
   QUndoView* history_ = nullptr;
   QMenu* recentMenu_ = nullptr;

@@ -38,12 +38,31 @@ void ViewScene::invalidate() {
   placementsValid_ = false;
   if (actionValues_ && actionValues_->size() != document_->object().actions.size())
     actionValues_.reset();
+  if (partPlacements_ && partPlacements_->size() != document_->object().parts.size())
+    partPlacements_.reset();
   emit changed();
 }
 
 void ViewScene::setActionValues(std::optional<std::vector<double>> values) {
   actionValues_ = std::move(values);
+  partPlacements_.reset();
   placementsValid_ = false;
+  emit changed();
+}
+
+void ViewScene::setPartPlacements(std::optional<std::vector<Isometry3d>> placements) {
+  if (placements && placements->size() != document_->object().parts.size()) placements.reset();
+  partPlacements_ = std::move(placements);
+  placementsValid_ = false;
+  emit changed();
+}
+
+void ViewScene::setOverlay(const QString& source, PreviewOverlay overlay) {
+  if (overlay.empty()) {
+    if (overlays_.erase(source) == 0) return;
+  } else {
+    overlays_[source] = std::move(overlay);
+  }
   emit changed();
 }
 
@@ -54,7 +73,7 @@ std::vector<double> ViewScene::actionValues() const {
 const std::vector<Isometry3d>& ViewScene::placements() {
   if (!placementsValid_) {
     const formats::SmartObject& o = document_->object();
-    placements_ = partPlacements(o, actionValues());
+    placements_ = partPlacements_ ? *partPlacements_ : partPlacements(o, actionValues());
     restPlacements_ = partPlacements(o, initialActionValues(o));
     placementsValid_ = true;
   }
@@ -156,6 +175,13 @@ runtime::Aabb ViewScene::bounds(ItemRef item) {
     if (!all && !(item.kind == ItemKind::Gesture && item.index == i)) continue;
     box.add(gestureSite(i) - Vector3d::Constant(0.12));
     box.add(gestureSite(i) + Vector3d::Constant(0.12));
+  }
+  for (auto it = overlays_.begin(); all && it != overlays_.end(); ++it) {
+    for (const AgentFigure& a : it->second.agents) {
+      box.add(a.base * Vector3d(-a.radius, -a.radius, 0.0));
+      box.add(a.base * Vector3d(a.radius, a.radius, 0.0));
+      box.add(a.head);
+    }
   }
   if (box.empty() && !all) return bounds();
   return box;

@@ -6,6 +6,7 @@
 #include <QObject>
 
 #include <array>
+#include <map>
 #include <optional>
 
 #include "document/object_document.h"
@@ -13,6 +14,7 @@
 #include "somod/runtime/geometry.h"
 #include "views/gizmo.h"
 #include "views/orbit_camera.h"
+#include "views/preview_overlay.h"
 
 namespace somod::modeler {
 
@@ -31,6 +33,15 @@ class ViewScene : public QObject {
   void setActionValues(std::optional<std::vector<double>> values);
   /// The action values being shown.
   std::vector<double> actionValues() const;
+  /// Shows the parts where a run put them (by part index; the runtime carries held parts
+  /// out of the kinematics), or nullopt for the placements of the action values. Cleared by
+  /// setActionValues() and by edits that change the number of parts.
+  void setPartPlacements(std::optional<std::vector<Eigen::Isometry3d>> placements);
+  /// What a preview draws besides the object, by preview ("behaviour", "perception");
+  /// an empty overlay removes it.
+  void setOverlay(const QString& source, PreviewOverlay overlay);
+  /// Every preview's overlay.
+  const std::map<QString, PreviewOverlay>& overlays() const { return overlays_; }
   /// Object-frame placements of the parts in the shown pose.
   const std::vector<Eigen::Isometry3d>& placements();
   /// The geometry of a part (null when it cannot be built; meshDiagnostics says why).
@@ -90,6 +101,8 @@ class ViewScene : public QObject {
   ObjectDocument* document_;
   const formats::PostureLibrary* postures_;
   std::optional<std::vector<double>> actionValues_;
+  std::optional<std::vector<Eigen::Isometry3d>> partPlacements_;
+  std::map<QString, PreviewOverlay> overlays_;
   std::vector<Eigen::Isometry3d> placements_;
   std::vector<Eigen::Isometry3d> restPlacements_;
   bool placementsValid_ = false;

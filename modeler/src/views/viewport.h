@@ -65,6 +65,7 @@ class Viewport : public QOpenGLWidget {
   void drawPositions(Lines& lines);
   void drawGestures(Lines& lines);
   void drawActions(Lines& lines);
+  void drawOverlays(Lines& lines);
   void updateCursor();
   void cleanupGl();
 

@@ -55,6 +55,7 @@ void Viewport::paintGL() {
   if (scene_->isShown(ItemKind::Position)) drawPositions(lines);
   if (scene_->isShown(ItemKind::Gesture)) drawGestures(lines);
   if (scene_->isShown(ItemKind::Action)) drawActions(lines);
+  drawOverlays(lines);
   renderer_->drawLines(lines);
   if (std::optional<GizmoSpec> spec = scene_->gizmoFor(scene_->document()->currentItem()))
     renderer_->drawLines(gizmoLines(*spec, camera_, drag_ ? dragHandle_ : hover_), true);
@@ -83,6 +84,25 @@ void Viewport::drawParts() {
     } else {
       ++it;
     }
+  }
+}
+
+void Viewport::drawOverlays(Lines& lines) {
+  // Stand-in agents of the previews, and their lines (gaze, path, eyes).
+  for (const auto& entry : scene_->overlays()) {
+    const PreviewOverlay& overlay = entry.second;
+    for (const AgentFigure& figure : overlay.agents) {
+      const FigureMeshes m = figureMeshes(figure);
+      renderer_->drawTransient(m.body, QMatrix4x4(), glyphMaterial(0.55, 0.62, 0.78));
+      renderer_->drawTransient(m.palms, QMatrix4x4(), glyphMaterial(0.95, 0.8, 0.65));
+      renderer_->drawTransient(m.heldPalms, QMatrix4x4(), glyphMaterial(1.0, 0.55, 0.15));
+      const Vector3d eye = figure.head;
+      lines.add(eye, eye + 1.0 * figure.gaze, Eigen::Vector3f(1.0f, 0.9f, 0.2f));
+    }
+    lines.points.insert(lines.points.end(), overlay.lines.points.begin(),
+                        overlay.lines.points.end());
+    lines.colors.insert(lines.colors.end(), overlay.lines.colors.begin(),
+                        overlay.lines.colors.end());
   }
 }
 

@@ -1,0 +1,46 @@
+// What a preview adds to the viewport besides the object: stand-in agents drawn as simple
+// bodies (base, head, arm chains with palms) and lines (gaze, walking path, a viewpoint).
+// Plain data: the previews fill it from the runtime's state, the viewport draws it.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "views/glyphs.h"
+
+namespace somod::modeler {
+
+/// One agent as the viewport draws it, in the object frame (the preview's world), metres.
+struct AgentFigure {
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< on the floor, x forward, z up
+  double radius = 0.25;                                    ///< footprint
+  double shoulderHeight = 1.4;                             ///< top of the trunk above the base
+  Eigen::Vector3d head = Eigen::Vector3d::Zero();          ///< centre between the eyes
+  Eigen::Vector3d gaze = Eigen::Vector3d::UnitX();         ///< unit
+  std::vector<std::vector<Eigen::Vector3d>> arms;          ///< shoulder, joints, palm
+  std::vector<bool> holding;                               ///< per arm: a hand holds something
+};
+
+/// Everything one preview draws.
+struct PreviewOverlay {
+  std::vector<AgentFigure> agents;
+  Lines lines;
+  bool empty() const { return agents.empty() && lines.points.empty(); }
+};
+
+}  // namespace somod::modeler
+
+namespace somod::modeler {
+
+/// The solid parts of a figure, object frame: trunk, head and arm segments; and the palms.
+struct FigureMeshes {
+  runtime::Mesh body;
+  runtime::Mesh palms;      ///< palms of free hands
+  runtime::Mesh heldPalms;  ///< palms of hands that hold something
+};
+
+/// Tessellates a figure (a capsule-like trunk, a sphere head, rods and joint balls).
+FigureMeshes figureMeshes(const AgentFigure& figure);
+
+}  // namespace somod::modeler
