@@ -87,6 +87,7 @@ BehaviourPreviewPanel::BehaviourPreviewPanel(ViewScene* scene,
   status_->setWordWrap(true);
   variables_->setHorizontalHeaderLabels({tr("Variable"), tr("Initial"), tr("Now")});
   variables_->verticalHeader()->hide();
+  variables_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   variables_->horizontalHeader()->setStretchLastSection(true);
   variables_->setToolTip(
       tr("Double-click an initial value to try the behaviour from it "
@@ -107,7 +108,8 @@ BehaviourPreviewPanel::BehaviourPreviewPanel(ViewScene* scene,
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(variables_);
   split->addWidget(log_);
-  split->setStretchFactor(1, 2);
+  split->setStretchFactor(0, 2);
+  split->setStretchFactor(1, 3);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
   layout->addLayout(choices);
