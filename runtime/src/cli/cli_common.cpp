@@ -39,4 +39,14 @@ bool unreadable(const formats::Diagnostics& diagnostics) {
   return false;
 }
 
+std::shared_ptr<const runtime::Model> compileToRun(const std::string& world) {
+  runtime::CompileResult compiled = runtime::compileWorldFile(world);
+  printDiagnostics(compiled.diagnostics);
+  if (!compiled.ok()) {
+    std::cerr << world << ": cannot run the world: fix the errors above\n";
+    return nullptr;
+  }
+  return compiled.model;
+}
+
 }  // namespace somod::cli

@@ -1,6 +1,7 @@
 // Shared pieces of the somod subcommands: exit codes, resources, file kinds, printing.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,10 @@
 
 #include "somod/formats/diagnostics.h"
 #include "somod/formats/postures.h"
+
+namespace somod::runtime {
+struct Model;
+}
 
 namespace somod::cli {
 
@@ -24,6 +29,10 @@ FileKind kindOf(const std::string& path);
 
 /// Writes each diagnostic to stderr in compiler form.
 void printDiagnostics(const formats::Diagnostics& diagnostics);
+
+/// Compiles a world to run it, printing its diagnostics; null (and a line saying the world
+/// cannot run) when it has errors.
+std::shared_ptr<const runtime::Model> compileToRun(const std::string& world);
 
 /// Whether any diagnostic says the file could not be read at all (exit 2 territory).
 bool unreadable(const formats::Diagnostics& diagnostics);

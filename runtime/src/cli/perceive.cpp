@@ -75,13 +75,9 @@ int trainingView(const Options& o) {
 }
 
 int worldView(const Options& o) {
-  runtime::CompileResult compiled = runtime::compileWorldFile(o.world);
-  printDiagnostics(compiled.diagnostics);
-  if (!compiled.ok()) {
-    std::cerr << o.world << ": cannot run the world: fix the errors above\n";
-    return kUsage;
-  }
-  const runtime::Model& model = *compiled.model;
+  const std::shared_ptr<const runtime::Model> compiled = compileToRun(o.world);
+  if (!compiled) return kUsage;
+  const runtime::Model& model = *compiled;
   int agent = o.agent.empty() && model.agents.size() == 1 ? 0 : model.findAgent(o.agent);
   if (agent < 0) {
     std::cerr << o.world << ": "

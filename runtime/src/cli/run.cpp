@@ -66,13 +66,9 @@ std::unique_ptr<runtime::Perceiver> remotePerceiver(const Options& o, const runt
 }
 
 int run(const Options& o) {
-  runtime::CompileResult compiled = runtime::compileWorldFile(o.world);
-  printDiagnostics(compiled.diagnostics);
-  if (!compiled.ok()) {
-    std::cerr << o.world << ": cannot run the world: fix the errors above\n";
-    return kUsage;
-  }
-  const runtime::Model& model = *compiled.model;
+  const std::shared_ptr<const runtime::Model> compiled = compileToRun(o.world);
+  if (!compiled) return kUsage;
+  const runtime::Model& model = *compiled;
   std::unique_ptr<runtime::Perceiver> perceivers;
   runtime::service::RemotePerceiver* remote = nullptr;
   if (!o.perception.empty()) {

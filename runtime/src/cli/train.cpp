@@ -43,8 +43,10 @@ class Bar {
     last_ = percent;
     stage_ = what;
     const int filled = percent * 30 / 100;
-    std::fprintf(stderr, "%s[%s%s] %3d%% %s%s", tty ? "\r" : "", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(30 - filled), '.').c_str(), percent, what.c_str(), tty ? "   " : "\n");
+    std::fprintf(stderr, "%s[%s%s] %3d%% %s%s", tty ? "\r" : "",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(30 - filled), '.').c_str(), percent,
+                 what.c_str(), tty ? "   " : "\n");
   }
   ~Bar() {
     if (::isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\n");
@@ -67,7 +69,8 @@ int run(const Options& o) {
       continue;
     }
     formats::Diagnostics d;
-    auto compiled = runtime::compileObject(std::make_shared<const formats::SmartObject>(std::move(*read.object)), {}, meshes, d);
+    auto compiled = runtime::compileObject(
+        std::make_shared<const formats::SmartObject>(std::move(*read.object)), {}, meshes, d);
     printDiagnostics(d);
     if (!compiled) {
       bad = true;
@@ -109,18 +112,24 @@ int run(const Options& o) {
     return kFailed;
   }
   char notes[256];
-  std::snprintf(notes, sizeof notes, "%d views per class, noise %.3f, seed %llu, held-out accuracy %.4f", o.views, o.noise,
-                static_cast<unsigned long long>(o.seed), report.test.accuracy);
+  std::snprintf(notes, sizeof notes,
+                "%d views per class, noise %.3f, seed %llu, held-out accuracy %.4f", o.views,
+                o.noise, static_cast<unsigned long long>(o.seed), report.test.accuracy);
   model->notes = notes;
   const formats::Diagnostics saved = model->save(o.out);
   printDiagnostics(saved);
   if (saved.hasErrors()) return kUsage;
   const runtime::Evaluation& e = report.test;
-  std::printf("%s classifier, %s; %zu training views, %zu held-out views; rendering %.1f s, training %.1f s\n", o.classifier.c_str(),
-              t.pipeline.describe().c_str(), report.trainViews, report.testViews, report.renderSeconds, report.trainSeconds);
+  std::printf(
+      "%s classifier, %s; %zu training views, %zu held-out views; rendering %.1f s, training %.1f "
+      "s\n",
+      o.classifier.c_str(), t.pipeline.describe().c_str(), report.trainViews, report.testViews,
+      report.renderSeconds, report.trainSeconds);
   std::printf("\n%-12s %8s\n", "class", "accuracy");
-  for (std::size_t c = 0; c < e.classes.size(); ++c) std::printf("%-12s %7.2f%%\n", e.classes[c].c_str(), 100 * e.perClass[c]);
-  std::printf("%-12s %7.2f%%\n\nconfusion (rows: true class, columns: predicted)\n%-12s", "all", 100 * e.accuracy, "");
+  for (std::size_t c = 0; c < e.classes.size(); ++c)
+    std::printf("%-12s %7.2f%%\n", e.classes[c].c_str(), 100 * e.perClass[c]);
+  std::printf("%-12s %7.2f%%\n\nconfusion (rows: true class, columns: predicted)\n%-12s", "all",
+              100 * e.accuracy, "");
   for (std::size_t c = 0; c < e.classes.size(); ++c) std::printf(" %8.8s", e.classes[c].c_str());
   std::printf(" %8s\n", "unknown");
   for (std::size_t r = 0; r < e.classes.size(); ++r) {
@@ -153,22 +162,31 @@ int run(const Options& o) {
 
 void addTrain(CLI::App& app, int* exitCode) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("train", "Train perception on the perceptible classes of some objects");
+  CLI::App* cmd =
+      app.add_subcommand("train", "Train perception on the perceptible classes of some objects");
   cmd->add_option("objects", o->objects, "Object files (.smobj)")->required();
   cmd->add_option("--out", o->out, "Model file to write (OpenCV FileStorage, .yml)")->required();
-  cmd->add_option("--classifier", o->classifier, "mlp (back-propagation), som or knn")->check(CLI::IsMember({"mlp", "som", "knn"}));
-  cmd->add_option("--retina", o->retina, "1d strips or 2d images")->check(CLI::IsMember({"1d", "2d"}));
-  cmd->add_option("--width", o->width, "Retina width in pixels (128 for 1d, 64 for 2d)")->check(CLI::Range(8, 1024));
-  cmd->add_option("--fov", o->fov, "Horizontal field of view, radians")->check(CLI::Range(0.1, 3.0));
+  cmd->add_option("--classifier", o->classifier, "mlp (back-propagation), som or knn")
+      ->check(CLI::IsMember({"mlp", "som", "knn"}));
+  cmd->add_option("--retina", o->retina, "1d strips or 2d images")
+      ->check(CLI::IsMember({"1d", "2d"}));
+  cmd->add_option("--width", o->width, "Retina width in pixels (128 for 1d, 64 for 2d)")
+      ->check(CLI::Range(8, 1024));
+  cmd->add_option("--fov", o->fov, "Horizontal field of view, radians")
+      ->check(CLI::Range(0.1, 3.0));
   cmd->add_option("--views", o->views, "Views rendered per class")->check(CLI::Range(10, 100000));
-  cmd->add_option("--noise", o->noise, "Retina noise standard deviation")->check(CLI::Range(0.0, 0.5));
+  cmd->add_option("--noise", o->noise, "Retina noise standard deviation")
+      ->check(CLI::Range(0.0, 0.5));
   cmd->add_option("--seed", o->seed, "Seed of the views and the training");
   cmd->add_option("--hidden", o->hidden, "Hidden units of the MLP")->check(CLI::Range(2, 1000));
   cmd->add_flag("--rprop", o->rprop, "Train the MLP with resilient propagation");
   std::vector<std::string> extractors;
-  for (const runtime::ExtractorManifest& m : runtime::extractorManifests()) extractors.push_back(m.name);
-  cmd->add_option("--extractor", o->extractor, "Feature extractor")->check(CLI::IsMember(extractors));
-  cmd->add_option("--stretch", o->stretch, "Primitives are trained stretched by 1/S to S per axis (1: not at all)")
+  for (const runtime::ExtractorManifest& m : runtime::extractorManifests())
+    extractors.push_back(m.name);
+  cmd->add_option("--extractor", o->extractor, "Feature extractor")
+      ->check(CLI::IsMember(extractors));
+  cmd->add_option("--stretch", o->stretch,
+                  "Primitives are trained stretched by 1/S to S per axis (1: not at all)")
       ->check(CLI::Range(1.0, 4.0));
   cmd->add_flag("--json", o->json, "End with a JSON summary");
   cmd->footer("Exit status: 0 trained, 1 training failed, 2 bad input.");

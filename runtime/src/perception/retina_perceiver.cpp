@@ -118,36 +118,45 @@ void RetinaPerceiver::perceive(const Model& model, const State& state, int agent
 void RetinaPerceiver::associate(const Model& model, const State& state, const AgentState& a,
                                 Percept& p) const {
   // The class index fetches the smart object: the instance of that class where the eyes put
-  // the object (a whole object), or the instance whose bounds hold it (a part of one).
+  // the object (a whole object) — even when it looked attached, the class is the better
+  // evidence (a primitive standing on a counter) — or else, for a part, the instance whose
+  // bounds hold it and the part of it nearest.
   double best = 1e18;
+  for (const auto& [instance, distance] : a.near) {
+    (void)distance;
+    const InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
+    if (model
+            .objects[static_cast<std::size_t>(
+                model.instances[static_cast<std::size_t>(instance)].object)]
+            .classIndex != p.classIndex)
+      continue;
+    const double d = (is.bounds.center() - p.position).norm();
+    const double limit = std::max(0.3, 3.0 * p.error) + 0.5 * is.bounds.size().head<2>().norm();
+    if (d < limit && d < best) {
+      best = d;
+      p.instance = instance;
+      p.whole = true;
+    }
+  }
+  if (p.instance >= 0 || p.whole) return;
   for (const auto& [instance, distance] : a.near) {
     (void)distance;
     const InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
     const ObjectModel& om = model.objects[static_cast<std::size_t>(
         model.instances[static_cast<std::size_t>(instance)].object)];
-    if (p.whole) {
-      if (om.classIndex != p.classIndex) continue;
-      const double d = (is.bounds.center() - p.position).norm();
-      const double limit = std::max(0.3, 3.0 * p.error) + 0.5 * is.bounds.size().head<2>().norm();
-      if (d < limit && d < best) {
+    Aabb inflated = is.bounds;
+    inflated.add(is.bounds.min - Vec3::Constant(kPartMargin));
+    inflated.add(is.bounds.max + Vec3::Constant(kPartMargin));
+    if ((p.position.array() < inflated.min.array()).any() ||
+        (p.position.array() > inflated.max.array()).any())
+      continue;
+    for (std::size_t part = 0; part < om.parts.size(); ++part) {
+      const double d =
+          (om.parts[part].bounds.transformed(is.partWorld[part]).center() - p.position).norm();
+      if (d < best) {
         best = d;
         p.instance = instance;
-      }
-    } else {
-      Aabb inflated = is.bounds;
-      inflated.add(is.bounds.min - Vec3::Constant(kPartMargin));
-      inflated.add(is.bounds.max + Vec3::Constant(kPartMargin));
-      if ((p.position.array() < inflated.min.array()).any() ||
-          (p.position.array() > inflated.max.array()).any())
-        continue;
-      for (std::size_t part = 0; part < om.parts.size(); ++part) {
-        const double d =
-            (om.parts[part].bounds.transformed(is.partWorld[part]).center() - p.position).norm();
-        if (d < best) {
-          best = d;
-          p.instance = instance;
-          p.part = static_cast<int>(part);
-        }
+        p.part = static_cast<int>(part);
       }
     }
   }

@@ -45,6 +45,11 @@ std::unique_ptr<PerceptionModel> trainPerception(const std::vector<ObjectModel>&
     error = "no perceptible object to learn";
     return nullptr;
   }
+  if (report.classes.size() < 2) {
+    error = "only one perceptible class ('" + report.classes[0] +
+            "'): a classifier needs at least two to tell apart";
+    return nullptr;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<TrainingView> views =
       renderViews(objects, options, options.views, options.seed, progress);

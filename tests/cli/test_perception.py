@@ -1,0 +1,80 @@
+"""somod train, somod perceive and somod run with retinas: what a user sees, and what bad
+input gets."""
+import json
+import os
+
+
+def objects(samples, *names):
+    return [os.path.join(samples, "objects", n + ".smobj") for n in names]
+
+
+def world(samples, name):
+    return os.path.join(samples, "worlds", name + ".world.json")
+
+
+def test_train_reports_accuracy_and_writes_a_model_that_perceive_uses(somod, samples, tmp_path):
+    model = tmp_path / "m.yml"
+    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--seed", 2, "--json")
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout.strip().splitlines()[-1])
+    assert summary["classes"] == ["box", "cone", "sphere"]
+    assert 0.0 <= summary["accuracy"] <= 1.0 and summary["test_views"] > 0
+    assert len(summary["confusion"]) == 3 and all(len(row) == 4 for row in summary["confusion"])
+    assert "confusion (rows: true class" in r.stdout
+    assert "100%" in r.stderr  # the progress bar finished
+    assert model.stat().st_size > 1000
+    png = tmp_path / "view.png"
+    r = somod("perceive", "--training", *objects(samples, "cone", "sphere", "box"), "--view", 1, "--model", model, "--png", png)
+    assert r.returncode == 0, r.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_train_refuses_one_class_and_bad_objects(somod, samples, invalid, tmp_path):
+    r = somod("train", *objects(samples, "cone"), "--out", tmp_path / "m.yml", "--views", 10)
+    assert r.returncode == 1
+    assert "needs at least two" in r.stderr
+    r = somod("train", os.path.join(invalid, "misspelt_position.smobj"), "--out", tmp_path / "m.yml")
+    assert r.returncode == 2
+    assert "misspelt_position.smobj:112:23: error: unknown position 'frontt'" in r.stderr
+    assert not (tmp_path / "m.yml").exists()
+
+
+def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_path):
+    png = tmp_path / "eyes.png"
+    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--png", png)
+    assert r.returncode == 0, r.stderr
+    assert "ana at tick 590" in r.stdout and "1d 128 px" in r.stdout
+    assert any(s in r.stdout for s in ("attended:", "no region attended", "nothing in view"))
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_damaged_model_is_refused_naming_the_file(somod, samples, tmp_path):
+    bad = tmp_path / "bad.yml"
+    bad.write_text("not a model at all\n")
+    r = somod("perceive", world(samples, "grasp"), "--model", bad, "--png", tmp_path / "x.png")
+    assert r.returncode == 2
+    assert str(bad) + ": error: cannot read the model" in r.stderr
+
+
+def test_a_model_for_another_retina_stops_the_run_before_it_starts(somod, samples, tmp_path):
+    w = json.loads(open(world(samples, "grasp")).read())
+    w["agents"][0]["perception"]["width"] = 64
+    for o in w["objects"]:
+        o["file"] = os.path.join(samples, "worlds", o["file"])
+    w["agents"][0]["mission"] = os.path.join(samples, "worlds", w["agents"][0]["mission"])
+    path = tmp_path / "narrow.world.json"
+    path.write_text(json.dumps(w))
+    r = somod("run", path)
+    assert r.returncode == 2, r.stdout + r.stderr
+    assert "[/agents/0/perception/retina]" in r.stderr
+    assert "trained for 1d 128 px" in r.stderr
+    r = somod("run", path, "--perceiver", "oracle")
+    assert r.returncode == 0, r.stderr
+
+
+def test_retina_and_oracle_runs_both_complete_the_grasp_world(somod, samples):
+    for perceiver in ("retina", "oracle"):
+        r = somod("run", world(samples, "grasp"), "--perceiver", perceiver)
+        assert r.returncode == 0, r.stdout + r.stderr
+        for name in ("cone", "cylinder", "sphere"):
+            assert "found %s (%s)" % (name, name) in r.stdout
