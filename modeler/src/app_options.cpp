@@ -179,9 +179,6 @@ int runModeler(QApplication& app) {
   if (parser.isSet(measure))
     return measureOrbit(window, parser.positionalArguments().value(0),
                         parser.value(measure).toInt());
-  if (parser.isSet(measure))
-    return measureOrbit(window, parser.positionalArguments().value(0),
-                        parser.value(measure).toInt());
   bool recovered = false;
   if (parser.positionalArguments().isEmpty() || parser.isSet(recover))
     recovered = window.offerRecovery();
