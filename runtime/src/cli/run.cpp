@@ -1,7 +1,9 @@
 // somod run WORLD — runs perception-guided agents headlessly, tick by tick.
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -91,7 +93,7 @@ int run(const Options& o) {
   if (!o.trace.empty()) {
     traceFile.open(o.trace, std::ios::binary | std::ios::trunc);
     if (!traceFile) {
-      std::cerr << o.trace << ": cannot write the trace\n";
+      std::cerr << o.trace << ": cannot write the trace: " << std::strerror(errno) << "\n";
       return kUsage;
     }
     trace = std::make_unique<runtime::TraceWriter>(traceFile);
