@@ -6,11 +6,16 @@ namespace somod::formats {
 
 const char* primitiveName(PrimitiveKind kind) {
   switch (kind) {
-    case PrimitiveKind::Box: return "box";
-    case PrimitiveKind::Sphere: return "sphere";
-    case PrimitiveKind::Cylinder: return "cylinder";
-    case PrimitiveKind::Cone: return "cone";
-    case PrimitiveKind::Prism: return "prism";
+    case PrimitiveKind::Box:
+      return "box";
+    case PrimitiveKind::Sphere:
+      return "sphere";
+    case PrimitiveKind::Cylinder:
+      return "cylinder";
+    case PrimitiveKind::Cone:
+      return "cone";
+    case PrimitiveKind::Prism:
+      return "prism";
   }
   return "box";
 }
@@ -43,10 +48,14 @@ bool Geometry::operator==(const Geometry& o) const {
   if (kind == Kind::Mesh) return mesh == o.mesh && node == o.node;
   if (primitive != o.primitive) return false;
   switch (primitive) {
-    case PrimitiveKind::Box: return size == o.size;
-    case PrimitiveKind::Sphere: return radius == o.radius;
-    case PrimitiveKind::Prism: return sides == o.sides && radius == o.radius && height == o.height;
-    default: return radius == o.radius && height == o.height;
+    case PrimitiveKind::Box:
+      return size == o.size;
+    case PrimitiveKind::Sphere:
+      return radius == o.radius;
+    case PrimitiveKind::Prism:
+      return sides == o.sides && radius == o.radius && height == o.height;
+    default:
+      return radius == o.radius && height == o.height;
   }
 }
 
@@ -57,9 +66,9 @@ bool Part::operator==(const Part& o) const {
 }
 
 bool Action::operator==(const Action& o) const {
-  return name == o.name && part == o.part && type == o.type && axis == o.axis &&
-         pivot == o.pivot && min == o.min && max == o.max && initial == o.initial &&
-         speed == o.speed && extra == o.extra;
+  return name == o.name && part == o.part && type == o.type && axis == o.axis && pivot == o.pivot &&
+         min == o.min && max == o.max && initial == o.initial && speed == o.speed &&
+         extra == o.extra;
 }
 
 bool CommandParameter::operator==(const CommandParameter& o) const {
@@ -88,8 +97,8 @@ bool Gesture::operator==(const Gesture& o) const {
 }
 
 bool Variable::operator==(const Variable& o) const {
-  return name == o.name && type == o.type && initial == o.initial && min == o.min &&
-         max == o.max && values == o.values && description == o.description && extra == o.extra;
+  return name == o.name && type == o.type && initial == o.initial && min == o.min && max == o.max &&
+         values == o.values && description == o.description && extra == o.extra;
 }
 
 bool SmartObject::operator==(const SmartObject& o) const {
@@ -108,8 +117,12 @@ const T* findByName(const std::vector<T>& items, std::string_view name) {
 }
 }  // namespace
 
-const Part* SmartObject::findPart(std::string_view n) const { return findByName(parts, n); }
-const Action* SmartObject::findAction(std::string_view n) const { return findByName(actions, n); }
+const Part* SmartObject::findPart(std::string_view n) const {
+  return findByName(parts, n);
+}
+const Action* SmartObject::findAction(std::string_view n) const {
+  return findByName(actions, n);
+}
 const Command* SmartObject::findCommand(std::string_view n) const {
   return findByName(commands, n);
 }

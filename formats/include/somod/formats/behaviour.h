@@ -30,10 +30,10 @@ SOMOD_FORMATS_EXPORT std::optional<CompareOp> parseCompareOp(std::string_view te
 struct Condition {
   enum class Kind { Compare, All, Any, Not };
   Kind kind = Kind::Compare;
-  std::string variable;            ///< Compare: the variable on the left
-  CompareOp op = CompareOp::Eq;    ///< Compare: the operator
-  Value value = false;             ///< Compare: the literal on the right
-  std::vector<Condition> operands; ///< All / Any: two or more; Not: exactly one
+  std::string variable;             ///< Compare: the variable on the left
+  CompareOp op = CompareOp::Eq;     ///< Compare: the operator
+  Value value = false;              ///< Compare: the literal on the right
+  std::vector<Condition> operands;  ///< All / Any: two or more; Not: exactly one
   Span span;
 
   /// Structural equality (spans ignored).
@@ -53,14 +53,14 @@ enum class Op {
   Wait,       ///< wait a number of seconds
   Call,       ///< run another behaviour of the same object, then continue
   // agent side
-  Goto,       ///< walk to a position, arriving along its approach direction
-  Look,       ///< turn head and eyes toward a part or a position
-  Gesture,    ///< reach the gesture's grasp site along its approach and take its posture
-  Attach,     ///< attach a part to a hand: it follows the hand until released
-  Release,    ///< release what a hand holds, where it is
-  Rest,       ///< bring an arm back to its rest pose
+  Goto,     ///< walk to a position, arriving along its approach direction
+  Look,     ///< turn head and eyes toward a part or a position
+  Gesture,  ///< reach the gesture's grasp site along its approach and take its posture
+  Attach,   ///< attach a part to a hand: it follows the hand until released
+  Release,  ///< release what a hand holds, where it is
+  Rest,     ///< bring an arm back to its rest pose
   // neither
-  Comment,    ///< a comment line kept for exact text round trips; does nothing
+  Comment,  ///< a comment line kept for exact text round trips; does nothing
 };
 
 /// The keyword of an instruction kind ("check", "wait_until", ...), as in the JSON "op".
@@ -88,9 +88,9 @@ struct Argument {
 /// One instruction. Which fields matter depends on op (listed per field).
 struct Instruction {
   Op op = Op::Comment;
-  std::string target;            ///< Set: variable; Play: command; Call: behaviour;
-                                 ///< Goto: position; Look: part or position;
-                                 ///< Gesture: gesture; Attach/Release: part (optional)
+  std::string target;                  ///< Set: variable; Play: command; Call: behaviour;
+                                       ///< Goto: position; Look: part or position;
+                                       ///< Gesture: gesture; Attach/Release: part (optional)
   std::optional<Condition> condition;  ///< Check, WaitUntil
   std::optional<double> timeout;       ///< WaitUntil: seconds
   SetMode mode = SetMode::Assign;      ///< Set
@@ -116,7 +116,7 @@ struct Behaviour {
   int capacity = 1;                       ///< agents that may run it at once, >= 1
   std::optional<Condition> precondition;  ///< when it is available at all
   std::vector<Instruction> instructions;
-  std::string comment;                    ///< trailing comment of the header line
+  std::string comment;  ///< trailing comment of the header line
   Json extra = Json::object();
   Span span;
 

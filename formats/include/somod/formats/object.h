@@ -27,7 +27,7 @@ struct Description {
   std::string designIntent;  ///< why it is modelled the way it is
   std::string text;          ///< free text
   std::vector<std::string> tags;
-  bool perceptible = true;   ///< whether perception is trained to recognise the class
+  bool perceptible = true;  ///< whether perception is trained to recognise the class
   Json extra = Json::object();
 
   SOMOD_FORMATS_EXPORT bool operator==(const Description& o) const;
@@ -61,9 +61,9 @@ struct Geometry {
 struct Part {
   std::string name;
   Geometry geometry;
-  Transform transform;             ///< placement in the parent part (or the object) frame
-  std::string parent;              ///< parent part; empty for the object root
-  double mass = 0.0;               ///< kilograms, >= 0
+  Transform transform;               ///< placement in the parent part (or the object) frame
+  std::string parent;                ///< parent part; empty for the object root
+  double mass = 0.0;                 ///< kilograms, >= 0
   std::optional<Vec3> centerOfMass;  ///< metres, in the part frame; default: its origin
   Material material;
   Json extra = Json::object();
@@ -84,12 +84,12 @@ struct Action {
   std::string name;
   std::string part;
   ActionType type = ActionType::Rotation;
-  Vec3 axis = Vec3::UnitZ();   ///< unit direction in the part's parent frame
-  Vec3 pivot = Vec3::Zero();   ///< rotation: a point on the axis, parent frame (metres)
-  double min = 0.0;            ///< lower limit: metres or radians
-  double max = 0.0;            ///< upper limit: metres or radians
-  double initial = 0.0;        ///< starting value, in [min, max]
-  double speed = 1.0;          ///< default speed: m/s or rad/s, > 0
+  Vec3 axis = Vec3::UnitZ();  ///< unit direction in the part's parent frame
+  Vec3 pivot = Vec3::Zero();  ///< rotation: a point on the axis, parent frame (metres)
+  double min = 0.0;           ///< lower limit: metres or radians
+  double max = 0.0;           ///< upper limit: metres or radians
+  double initial = 0.0;       ///< starting value, in [min, max]
+  double speed = 1.0;         ///< default speed: m/s or rad/s, > 0
   Json extra = Json::object();
 
   SOMOD_FORMATS_EXPORT bool operator==(const Action& o) const;
@@ -109,8 +109,8 @@ struct CommandParameter {
 /// One action moved by a command to a fixed target or to a parameter's value.
 struct CommandMove {
   std::string action;
-  std::optional<double> to;   ///< target value (metres or radians), or
-  std::string toParameter;    ///< the parameter giving the target
+  std::optional<double> to;     ///< target value (metres or radians), or
+  std::string toParameter;      ///< the parameter giving the target
   std::optional<double> speed;  ///< overrides the action's speed
   Json extra = Json::object();
 
@@ -131,10 +131,10 @@ struct Command {
 /// Positions: where an agent stands to interact.
 struct Position {
   std::string name;
-  Transform transform;           ///< agent base pose; the agent faces its local +x
-  Vec3 approach = Vec3::UnitX(); ///< direction of the last stretch of walking, object frame
-  int capacity = 1;              ///< agents that may stand here at once, >= 1
-  std::string part;              ///< moves with this part (e.g. a lift cabin); may be empty
+  Transform transform;            ///< agent base pose; the agent faces its local +x
+  Vec3 approach = Vec3::UnitX();  ///< direction of the last stretch of walking, object frame
+  int capacity = 1;               ///< agents that may stand here at once, >= 1
+  std::string part;               ///< moves with this part (e.g. a lift cabin); may be empty
   Json extra = Json::object();
 
   SOMOD_FORMATS_EXPORT bool operator==(const Position& o) const;
@@ -153,8 +153,8 @@ struct Gesture {
   std::string name;
   Hand hand = Hand::Any;
   Posture posture;
-  std::string part;             ///< the part holding the grasp site
-  Vec3 site = Vec3::Zero();     ///< grasp site in the part frame (metres)
+  std::string part;                ///< the part holding the grasp site
+  Vec3 site = Vec3::Zero();        ///< grasp site in the part frame (metres)
   Vec3 approach = -Vec3::UnitZ();  ///< direction the hand moves in to reach the site, part frame
   Json extra = Json::object();
 
@@ -166,9 +166,9 @@ struct Variable {
   std::string name;
   VarType type = VarType::Bool;
   Value initial = false;
-  std::optional<double> min;         ///< int, float: smallest allowed value
-  std::optional<double> max;         ///< int, float: largest allowed value
-  std::vector<std::string> values;   ///< enum: the domain
+  std::optional<double> min;        ///< int, float: smallest allowed value
+  std::optional<double> max;        ///< int, float: largest allowed value
+  std::vector<std::string> values;  ///< enum: the domain
   std::string description;
   Json extra = Json::object();
 
@@ -177,7 +177,7 @@ struct Variable {
 
 /// Where an object was read from, for diagnostics.
 struct SourceInfo {
-  std::string path;                                ///< as given to the reader
+  std::string path;                        ///< as given to the reader
   std::shared_ptr<const SourceText> text;  ///< the text it was read from; null when built in memory
 };
 
@@ -193,7 +193,7 @@ struct SmartObject {
   std::vector<Variable> variables;
   std::vector<Behaviour> behaviours;
   Json extra = Json::object();
-  SourceInfo source;                   ///< not part of equality
+  SourceInfo source;  ///< not part of equality
 
   /// Equality of content (source ignored).
   SOMOD_FORMATS_EXPORT bool operator==(const SmartObject& o) const;

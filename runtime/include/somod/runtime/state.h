@@ -93,11 +93,11 @@ struct MissionState {
   int task = 0;
   int step = 0;
   bool stepBegun = false;
-  double stepStart = 0.0;     ///< seconds
-  int target = -1;            ///< instance found by the task's last Find
-  std::vector<int> taskDone;  ///< per task: 0 pending, 1 completed, 2 abandoned
-  int suspended = -1;         ///< task to resume after a preemption
-  double searchClock = 0.0;   ///< seconds spent searching
+  double stepStart = 0.0;      ///< seconds
+  int target = -1;             ///< instance found by the task's last Find
+  std::vector<int> taskDone;   ///< per task: 0 pending, 1 completed, 2 abandoned
+  int suspended = -1;          ///< task to resume after a preemption
+  double searchClock = 0.0;    ///< seconds spent searching
   double searchHeading = 0.0;  ///< radians: where the search sweep began
   std::string lastRefusal;
   std::string failure;
