@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../runtime/look_util.h"
 #include "somod/formats/io.h"
 #include "somod/runtime/compile.h"
 #include "somod/runtime/perceivers.h"
@@ -25,28 +26,6 @@ const std::string kSamples = SOMOD_SAMPLES_DIR;
 
 double uniform(Rng& rng, double lo, double hi) {
   return lo + (hi - lo) * rng.uniform();
-}
-
-// Puts agent 0 with its eyes over `from` (floor position), looking at `target` with both
-// eyes verged on it, and every instance in its near list.
-void aim(const Model& model, State& state, const Vec3& from, const Vec3& target) {
-  AgentState& a = state.agents[0];
-  const formats::HeadSpec& h = model.agents[0].body.spec.head;
-  a.yaw = std::atan2(target.y() - from.y(), target.x() - from.x());
-  a.x = from.x() - h.forward * std::cos(a.yaw);
-  a.y = from.y() - h.forward * std::sin(a.yaw);
-  a.pan = 0;
-  a.tilt = 0;
-  const Vec3 d = target - eyePoses(model, state, 0).center;
-  a.tilt = std::atan2(d.z(), d.head<2>().norm());
-  a.vergence = 2.0 * std::atan(0.5 * h.baseline / d.norm());
-  const Vec3 eye = eyePoses(model, state, 0).center;
-  a.near.clear();
-  for (std::size_t i = 0; i < state.instances.size(); ++i)
-    a.near.emplace_back(static_cast<int>(i), (state.instances[i].bounds.center() - eye).norm());
-  std::sort(a.near.begin(), a.near.end(),
-            [](const auto& x, const auto& y) { return x.second < y.second; });
-  a.percepts.clear();
 }
 
 struct Glances {
@@ -98,7 +77,8 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
     const Vec3 target = g.partCentre(instance, part);
     const double range = uniform(rng, minRange, maxRange),
                  angle = std::atan2(facing.y(), facing.x()) + uniform(rng, -0.8, 0.8);
-    aim(*g.model, g.state, target + range * Vec3(std::cos(angle), std::sin(angle), 0), target);
+    test::aim(*g.model, g.state, target + range * Vec3(std::cos(angle), std::sin(angle), 0),
+              target);
     const RetinaPerceiver::Glance glance = g.retina().glance(*g.model, g.state, 0, rng, {});
     if (!glance.percept) continue;
     ++seen;
@@ -133,7 +113,8 @@ nlohmann::json positionError(int looks) {
     const int instance = 1 + static_cast<int>(rng.next() % 3);  // cone, cylinder, sphere
     const Vec3 target = g.state.instances[static_cast<std::size_t>(instance)].bounds.center();
     const double range = uniform(rng, 0.6, 3.0), angle = M_PI + uniform(rng, -0.9, 0.9);
-    aim(*g.model, g.state, target + range * Vec3(std::cos(angle), std::sin(angle), 0), target);
+    test::aim(*g.model, g.state, target + range * Vec3(std::cos(angle), std::sin(angle), 0),
+              target);
     const RetinaPerceiver::Glance glance = g.retina().glance(*g.model, g.state, 0, rng, {});
     if (std::getenv("SOMOD_MEASURES_DEBUG"))
       std::fprintf(

@@ -152,3 +152,48 @@ TEST(Sensing, WithoutNoiseOdometryIsThePoseAndTheHandFeelsTheMassItHolds) {
 
 }  // namespace
 }  // namespace somod::runtime
+
+#include "look_util.h"
+
+namespace somod::runtime {
+namespace {
+
+// Looks at a chair's legs from places around it: the strip crosses a leg under the much
+// wider seat, so what is seen is a part of the chair (a leg), not the chair whole; a cone
+// looked at the same way is whole.
+TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
+  const CompileResult r =
+      compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/chair.world.json");
+  ASSERT_TRUE(r.ok());
+  formats::Diagnostics d;
+  const auto perceivers = makePerceivers(*r.model, "retina", d);
+  ASSERT_TRUE(perceivers);
+  const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
+  State state = makeState(*r.model);
+  const int chair = r.model->findInstance("chair");
+  const ObjectModel& om = r.model->objects[static_cast<std::size_t>(
+      r.model->instances[static_cast<std::size_t>(chair)].object)];
+  int legs = 0, looks = 0;
+  for (std::size_t p = 0; p < om.parts.size(); ++p) {
+    if (om.parts[p].name.rfind("leg", 0) != 0) continue;
+    const Vec3 leg =
+        om.parts[p]
+            .bounds.transformed(state.instances[static_cast<std::size_t>(chair)].partWorld[p])
+            .center();
+    for (int k = 0; k < 5; ++k, ++looks) {
+      const double angle = -2.6 + 0.25 * k;  // the robot's side of the chair, radians
+      test::aim(*r.model, state, leg + (1.2 + 0.3 * k) * Vec3(std::cos(angle), std::sin(angle), 0),
+                leg);
+      Rng rng = Rng::stream(3, looks, 1);
+      const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
+      if (g.percept && !g.percept->whole && g.percept->instance == chair && g.percept->part >= 0 &&
+          om.parts[static_cast<std::size_t>(g.percept->part)].name.rfind("leg", 0) == 0)
+        ++legs;
+    }
+  }
+  EXPECT_EQ(looks, 20);
+  EXPECT_GE(legs, 8) << "of " << looks << " looks at the legs";
+}
+
+}  // namespace
+}  // namespace somod::runtime

@@ -1,5 +1,6 @@
 #include "foveal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -77,6 +78,34 @@ std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineS
   return mask;
 }
 
+// Whether the strip's row of the mask (the row nearest the middle that holds the centre
+// column) is a narrow piece of a shape at least kPieceRatio times wider above it.
+constexpr double kPieceRatio = 2.0;
+bool narrowPieceOfLarger(const std::vector<unsigned char>& mask, int w, int h) {
+  int row = -1;
+  for (int d = 0; d <= h && row < 0; ++d)
+    for (int y : {h / 2 - d, h / 2 + d})
+      if (y >= 0 && y < h && mask[static_cast<std::size_t>(y * w + w / 2)]) {
+        row = y;
+        break;
+      }
+  if (row <= 0) return false;
+  const auto width = [&](int y) {
+    int n = 0;
+    for (int x = 0; x < w; ++x) n += mask[static_cast<std::size_t>(y * w + x)];
+    return n;
+  };
+  // The piece itself: the run of the strip's row through the centre column (other legs of
+  // the same chair may lie on that row too).
+  int x0 = w / 2, x1 = w / 2;
+  while (x0 > 0 && mask[static_cast<std::size_t>(row * w + x0 - 1)]) --x0;
+  while (x1 + 1 < w && mask[static_cast<std::size_t>(row * w + x1 + 1)]) ++x1;
+  const int strip = x1 - x0 + 1;
+  int above = 0;
+  for (int y = 0; y < row; ++y) above = std::max(above, width(y));
+  return above >= kPieceRatio * strip + 2;
+}
+
 }  // namespace
 
 Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
@@ -122,6 +151,7 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     if (wider) coarse.fieldOfView = std::min(2.0 * coarse.fieldOfView, kWidest);
     if (taller) coarse.verticalFieldOfView = std::min(2.0 * coarse.verticalFieldOfView, kWidest);
   }
+  f.pieceOfLarger = overview.height == 1 && narrowPieceOfLarger(mask, first.width, first.height);
   int top = first.height, bottom = -1;
   for (int y = 0; y < first.height; ++y)
     for (int x = 0; x < first.width; ++x)

@@ -77,9 +77,9 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
     p.position = obs.region.position;
     p.error = obs.region.error;
     p.distance = obs.region.depth;
-    p.whole = !(obs.region.besideObject || obs.fovea.attachedAbove);
+    p.whole = !(obs.region.besideObject || obs.fovea.attachedAbove || obs.fovea.pieceOfLarger);
     p.seenAt = p.classifiedAt = state.time;
-    associate(model, state, a, p);
+    associate(model, state, a, p, obs.fovea.pieceOfLarger);
     g.percept = p;
   }
   return g;
@@ -116,7 +116,7 @@ void RetinaPerceiver::perceive(const Model& model, const State& state, int agent
 }
 
 void RetinaPerceiver::associate(const Model& model, const State& state, const AgentState& a,
-                                Percept& p) const {
+                                Percept& p, bool piece) const {
   // The class index fetches the smart object: the instance of that class where the eyes put
   // the object (a whole object) — even when it looked attached, the class is the better
   // evidence (a primitive standing on a counter) — or else, for a part, the instance whose
@@ -135,10 +135,26 @@ void RetinaPerceiver::associate(const Model& model, const State& state, const Ag
     if (d < limit && d < best) {
       best = d;
       p.instance = instance;
-      p.whole = true;
+      p.whole = !piece;
     }
   }
-  if (p.instance >= 0 || p.whole) return;
+  if (p.instance >= 0 && !piece) return;
+  if (p.instance >= 0) {
+    // A piece of the instance the class fetched: the part of it nearest the piece.
+    const InstanceState& is = state.instances[static_cast<std::size_t>(p.instance)];
+    const ObjectModel& om = model.objects[static_cast<std::size_t>(
+        model.instances[static_cast<std::size_t>(p.instance)].object)];
+    best = 1e18;
+    for (std::size_t part = 0; part < om.parts.size(); ++part) {
+      const double d =
+          (om.parts[part].bounds.transformed(is.partWorld[part]).center() - p.position).norm();
+      if (d < best) {
+        best = d;
+        p.part = static_cast<int>(part);
+      }
+    }
+    return;
+  }
   for (const auto& [instance, distance] : a.near) {
     (void)distance;
     const InstanceState& is = state.instances[static_cast<std::size_t>(instance)];

@@ -43,7 +43,8 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   const RetinaRenderer& renderer() const { return renderer_; }
 
  private:
-  void associate(const Model& model, const State& state, const AgentState& a, Percept& p) const;
+  void associate(const Model& model, const State& state, const AgentState& a, Percept& p,
+                 bool piece) const;
   const Model& model_;
   RetinaRenderer renderer_;
   std::shared_ptr<const PerceptionModel> classifier_;

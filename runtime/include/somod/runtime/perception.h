@@ -50,7 +50,10 @@ struct Foveal {
   double metresPerColumn = 0.0;     ///< at the region's depth
   double metresPerRow = 0.0;
   bool clippedTop = false, clippedBottom = false;  ///< the region runs past the view
-  bool attachedAbove = false;   ///< object pixels continue right above the region
+  bool attachedAbove = false;  ///< object pixels continue right above the region
+  /// The strip crossed a narrow piece of a shape much wider above it (a chair's leg under
+  /// its seat): what is classified is the whole shape, what was looked at is a part of it.
+  bool pieceOfLarger = false;
   Iso3 eye = Iso3::Identity();  ///< the left eye after the saccade
 };
 
