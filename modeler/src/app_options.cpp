@@ -29,6 +29,23 @@ void fail(const QString& message) {
   std::fprintf(stderr, "somod-modeler: %s\n", qPrintable(message));
 }
 
+/// The number in `text` for option `option` when it lies in [lo, hi]; otherwise says what the
+/// option wants and returns false.
+bool number(const QString& option, const QString& text, double lo, double hi, double* out) {
+  bool ok = false;
+  const double v = text.trimmed().toDouble(&ok);
+  if (!ok || !std::isfinite(v) || v < lo || v > hi) {
+    fail(QStringLiteral("%1 wants a number from %2 to %3, not '%4'")
+             .arg(option)
+             .arg(lo)
+             .arg(hi)
+             .arg(text));
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
 /// Lets the window lay out and the viewport draw at least once (at most a few seconds).
 void settle(MainWindow& window) {
   QElapsedTimer clock;
@@ -88,7 +105,8 @@ bool runPreview(MainWindow& window, const QString& spec) {
     return false;
   }
   if (parts.size() > 1) {
-    const double seconds = parts[1].toDouble();
+    double seconds = 0;
+    if (!number("--preview", parts[1], 0.0, 3600.0, &seconds)) return false;
     const runtime::Run* run = panel->preview()->run();
     panel->preview()->step(int(std::lround(seconds / run->model().timeStep)));
   } else {
@@ -111,10 +129,14 @@ bool lookFrom(MainWindow& window, const QString& spec, bool eyes) {
     fail(QStringLiteral("--viewpoint wants DISTANCE,AZIMUTH,ELEVATION, not '%1'").arg(spec));
     return false;
   }
-  Viewpoint p;
-  p.distance = v[0].toDouble();
-  p.azimuth = v[1].toDouble() * M_PI / 180.0;
-  p.elevation = v[2].toDouble() * M_PI / 180.0;
+  Viewpoint p;  // metres; degrees on the command line, radians inside
+  double azimuth = 0, elevation = 0;
+  if (!number("--viewpoint distance (metres)", v[0], 0.05, 100.0, &p.distance) ||
+      !number("--viewpoint azimuth (degrees)", v[1], -360.0, 360.0, &azimuth) ||
+      !number("--viewpoint elevation (degrees)", v[2], -90.0, 90.0, &elevation))
+    return false;
+  p.azimuth = azimuth * M_PI / 180.0;
+  p.elevation = elevation * M_PI / 180.0;
   window.perceptionPanel()->setViewpoint(p);
   return true;
 }
@@ -171,14 +193,20 @@ int runModeler(QApplication& app) {
   const bool batch = parser.isSet(screenshot) || parser.isSet(dump) || parser.isSet(measure);
   WindowOptions options;
   options.recoveryDirectory = parser.value(recoveryDir);
-  options.autosaveSeconds = parser.isSet(autosave) ? parser.value(autosave).toInt() : -1;
+  double autosaveSeconds = -1;
+  if (parser.isSet(autosave) &&
+      !number("--autosave-interval", parser.value(autosave), 0, 86400, &autosaveSeconds))
+    return 2;
+  options.autosaveSeconds = static_cast<int>(autosaveSeconds);
   options.interactive = !batch;
   options.acceptRecovery = parser.isSet(recover);
   MainWindow window(options);
 
-  if (parser.isSet(measure))
-    return measureOrbit(window, parser.positionalArguments().value(0),
-                        parser.value(measure).toInt());
+  if (parser.isSet(measure)) {
+    double frames = 0;
+    if (!number("--measure", parser.value(measure), 1, 100000, &frames)) return 2;
+    return measureOrbit(window, parser.positionalArguments().value(0), static_cast<int>(frames));
+  }
   bool recovered = false;
   if (parser.positionalArguments().isEmpty() || parser.isSet(recover))
     recovered = window.offerRecovery();
@@ -238,7 +266,9 @@ int runModeler(QApplication& app) {
       fail(QStringLiteral("--motion: no action or command '%1'").arg(spec.front()));
       return 2;
     }
-    window.motionPanel()->setFraction(spec.size() > 1 ? spec[1].toDouble() : 1.0);
+    double fraction = 1.0;
+    if (spec.size() > 1 && !number("--motion fraction", spec[1], 0.0, 1.0, &fraction)) return 2;
+    window.motionPanel()->setFraction(fraction);
   }
   if (parser.isSet(preview) && !runPreview(window, parser.value(preview))) return 2;
   if (parser.isSet(viewpoint) || parser.isSet(eyes)) {

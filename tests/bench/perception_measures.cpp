@@ -116,15 +116,6 @@ nlohmann::json positionError(int looks) {
     test::aim(*g.model, g.state, target + range * Vec3(std::cos(angle), std::sin(angle), 0),
               target);
     const RetinaPerceiver::Glance glance = g.retina().glance(*g.model, g.state, 0, rng, {});
-    if (std::getenv("SOMOD_MEASURES_DEBUG"))
-      std::fprintf(
-          stderr,
-          "look %d: target %d range %.2f: %s class %d instance %d whole %d conf %.2f regions %zu\n",
-          k, instance, range, glance.percept ? "percept" : "none",
-          glance.percept ? glance.percept->classIndex : -9,
-          glance.percept ? glance.percept->instance : -9,
-          glance.percept ? glance.percept->whole : -1, glance.prediction.confidence,
-          glance.look.regions.size());
     if (!glance.percept || glance.percept->instance != instance) continue;
     const double eyeRange = (target - eyePoses(*g.model, g.state, 0).center).norm();
     relative.push_back((glance.percept->position - target).norm() / eyeRange);
@@ -194,15 +185,27 @@ nlohmann::json graspPlacements(int placements, const std::string& perceiver) {
 }  // namespace
 }  // namespace somod::runtime
 
+// A count from the command line: a whole number from 0 to 100000.
+bool count(const char* text, int& out) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || v < 0 || v > 100000) {
+    std::fprintf(stderr, "perception_measures: '%s' is not a count from 0 to 100000\n", text);
+    return false;
+  }
+  out = static_cast<int>(v);
+  return true;
+}
+
 int main(int argc, char** argv) {
   using namespace somod::runtime;
   int placements = 100, looks = 200;
   bool json = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--placements") && i + 1 < argc) {
-      placements = std::atoi(argv[++i]);
+      if (!count(argv[++i], placements)) return 2;
     } else if (!std::strcmp(argv[i], "--looks") && i + 1 < argc) {
-      looks = std::atoi(argv[++i]);
+      if (!count(argv[++i], looks)) return 2;
     } else if (!std::strcmp(argv[i], "--json")) {
       json = true;
     } else {

@@ -106,15 +106,18 @@ bool Autosave::saveNow() {
   if (document_ == nullptr || !document_->isModified()) return false;
   if (generation_ == writtenGeneration_ && QFileInfo::exists(path_)) return false;
   QDir().mkpath(directory_);
-  const formats::Diagnostics d =
-      formats::writeFileAtomic(path_.toStdString(), formats::writeObject(document_->object()));
-  if (d.hasErrors()) return false;
+  // The note first: a recovery file is only listed with its note, so a crash between the
+  // two writes must leave the note without the file (nothing to recover yet), never the
+  // file without its note (edits on disk that the next start would not offer).
   QJsonObject note;
   note.insert("original", document_->filePath());
   note.insert("pid", double(QCoreApplication::applicationPid()));
   const QByteArray noteText = QJsonDocument(note).toJson();
   if (formats::writeFileAtomic(notePath(path_).toStdString(), noteText.toStdString()).hasErrors())
     return false;
+  const formats::Diagnostics d =
+      formats::writeFileAtomic(path_.toStdString(), formats::writeObject(document_->object()));
+  if (d.hasErrors()) return false;
   writtenGeneration_ = generation_;
   emit saved(path_);
   return true;

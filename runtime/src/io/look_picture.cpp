@@ -101,16 +101,7 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
     y += textHeight;
     label(canvas, line, cv::Point(margin, y), 0.5);
   }
-  formats::Diagnostics out;
-  const std::string error = detail::writePng(path, canvas);
-  if (!error.empty()) {
-    formats::Diagnostic d;
-    d.code = "unwritable";
-    d.file = path;
-    d.message = "cannot write the picture: " + error;
-    out.add(std::move(d));
-  }
-  return out;
+  return detail::writePicture(path, canvas);
 }
 
 }  // namespace somod::runtime

@@ -25,4 +25,17 @@ std::string writePng(const std::string& path, const cv::Mat& image) {
   return "";
 }
 
+formats::Diagnostics writePicture(const std::string& path, const cv::Mat& image) {
+  formats::Diagnostics out;
+  const std::string error = writePng(path, image);
+  if (!error.empty()) {
+    formats::Diagnostic d;
+    d.code = "unwritable";
+    d.file = path;
+    d.message = "cannot write the picture: " + error;
+    out.add(std::move(d));
+  }
+  return out;
+}
+
 }  // namespace somod::runtime::detail

@@ -93,7 +93,6 @@ void drawAgent(Canvas& c, const Model& model, const State& state, int i) {
 
 formats::Diagnostics writeTopView(const Model& model, const State& state, const std::string& path,
                                   const TopViewOptions& options) {
-  formats::Diagnostics out;
   Aabb world = model.bounds;
   for (const InstanceState& is : state.instances) world.add(is.bounds);
   for (const AgentState& a : state.agents) world.add(Vec3(a.x, a.y, 0));
@@ -152,15 +151,7 @@ formats::Diagnostics writeTopView(const Model& model, const State& state, const 
         << "   t = " << state.time << " s   tick " << state.tick;
   cv::putText(c.image, label.str(), cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5,
               cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
-  const std::string error = detail::writePng(path, c.image);
-  if (!error.empty()) {
-    formats::Diagnostic d;
-    d.code = "unwritable";
-    d.file = path;
-    d.message = "cannot write the picture: " + error;
-    out.add(std::move(d));
-  }
-  return out;
+  return detail::writePicture(path, c.image);
 }
 
 }  // namespace somod::runtime

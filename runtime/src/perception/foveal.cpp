@@ -6,13 +6,7 @@
 
 namespace somod::runtime::detail {
 
-namespace {
-
-constexpr int kCoarseRows = 12;
-constexpr double kWidthMargin = 1.8;  // the fovea spans this many times the region's width
-constexpr double kFineMargin = 0.75;  // coarse rows or columns of the fine scan beyond the region
-
-Iso3 lookingAt(const Vec3& origin, const Vec3& direction) {
+Iso3 lookingAlong(const Vec3& origin, const Vec3& direction) {
   Iso3 f = Iso3::Identity();
   const Vec3 x = direction.normalized();
   Vec3 y = Vec3::UnitZ().cross(x);
@@ -24,6 +18,12 @@ Iso3 lookingAt(const Vec3& origin, const Vec3& direction) {
   f.translation() = origin;
   return f;
 }
+
+namespace {
+
+constexpr int kCoarseRows = 12;
+constexpr double kWidthMargin = 1.8;  // the fovea spans this many times the region's width
+constexpr double kFineMargin = 0.75;  // coarse rows or columns of the fine scan beyond the region
 
 // The component of object pixels holding the patch's centre column (flood fill, 4-connected):
 // the region's silhouette, faces of different shading included.
@@ -129,7 +129,7 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     coarse.height = kCoarseRows;
     coarse.verticalFieldOfView = 2.0 * std::atan(settings.scanHalfHeight / depth);
   }
-  Iso3 eye = lookingAt(leftEye.translation(), toCentre);
+  Iso3 eye = lookingAlong(leftEye.translation(), toCentre);
   RetinaImage first;
   std::vector<unsigned char> mask;
   // Widen the view while the region runs off its sides, and heighten it while it runs off
@@ -200,7 +200,7 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
         (0.5 * coarse.width - std::min(right + 1 + kFineMargin, 1.0 * coarse.width)) / f0;
     const Vec3 mid =
         eye.linear() * Vec3(1.0, 0.5 * (leftTan + rightTan), std::tan(0.5 * (upper + lower)));
-    eye = lookingAt(leftEye.translation(), mid);
+    eye = lookingAlong(leftEye.translation(), mid);
     RetinaSpec fine = coarse;
     fine.fieldOfView = std::max(2.0 * std::atan(0.5 * (leftTan - rightTan)), 0.005);
     fine.height = settings.fovealRows;

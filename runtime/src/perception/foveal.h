@@ -5,6 +5,10 @@
 
 namespace somod::runtime::detail {
 
+/// A frame at `origin` whose x axis points along `direction`, y to the left (horizontal)
+/// and z up: an eye looking that way without roll.
+Iso3 lookingAlong(const Vec3& origin, const Vec3& direction);
+
 /// Verges on the region and scans it: for 1D retinas a fast vertical scan of strips, first
 /// coarse over ±scanHalfHeight at the region's depth to find its extent, then fine across
 /// it; for 2D retinas one view around the region's outline.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "foveal.h"
 #include "somod/runtime/compile.h"
 #include "somod/runtime/perception.h"
 #include "somod/runtime/training.h"
@@ -33,19 +34,6 @@ Vec3 stretchFor(const ObjectModel& om, double f, Rng& rng) {
     return Vec3(factor(rng, f), factor(rng, f), factor(rng, f));
   const double radial = factor(rng, f);
   return Vec3(radial, radial, factor(rng, f));
-}
-
-Iso3 lookAtFrame(const Vec3& from, const Vec3& to) {
-  Iso3 f = Iso3::Identity();
-  const Vec3 x = (to - from).normalized();
-  Vec3 y = Vec3::UnitZ().cross(x);
-  if (y.norm() < 1e-9) y = Vec3::UnitY();
-  y.normalize();
-  f.linear().col(0) = x;
-  f.linear().col(1) = y;
-  f.linear().col(2) = x.cross(y);
-  f.translation() = from;
-  return f;
 }
 
 }  // namespace
@@ -131,7 +119,7 @@ Look TrainingScenes::look(int view, const TrainingOptions& options, std::uint64_
                                                uniform(rng, -0.02, 0.02));
   const double baseline = uniform(rng, 0.06, 0.13);
   EyePoses eyes;
-  eyes.head = lookAtFrame(eye, target);
+  eyes.head = detail::lookingAlong(eye, target - eye);
   eyes.center = eye;
   eyes.gaze = eyes.head.linear().col(0);
   eyes.left = eye + 0.5 * baseline * eyes.head.linear().col(1);

@@ -74,11 +74,6 @@ std::vector<std::string> perceiverNames() {
   return {"oracle", "retina"};
 }
 
-std::unique_ptr<Perceiver> makePerceiver(const std::string& name) {
-  if (name == "oracle") return std::make_unique<OraclePerceiver>();
-  return nullptr;
-}
-
 std::unique_ptr<Run> Run::start(std::shared_ptr<const Model> model, std::uint64_t seed,
                                 const std::string& perceiver, formats::Diagnostics& diagnostics) {
   if (model == nullptr) {

@@ -19,9 +19,6 @@ namespace somod::runtime {
 /// The names of the perceivers this build can make, in a stable order.
 SOMOD_RUNTIME_EXPORT std::vector<std::string> perceiverNames();
 
-/// A perceiver by name; null when this build has none of that name.
-SOMOD_RUNTIME_EXPORT std::unique_ptr<Perceiver> makePerceiver(const std::string& name);
-
 /// The name of an instance; "" for -1.
 SOMOD_RUNTIME_EXPORT const std::string& instanceName(const Model& model, int instance);
 /// The name of a part of an instance; "" when either is -1.
