@@ -23,34 +23,40 @@ void range(Fields& f, const char* key, double& lo, double& hi) {
     lo = r[0];
     hi = r[1];
   } else {
-    f.context().error(f.pointerOf(key), "bad-range", std::string("'") + key + "' must be [min, max] with min <= max");
+    f.context().error(f.pointerOf(key), "bad-range",
+                      std::string("'") + key + "' must be [min, max] with min <= max");
   }
 }
 
 void positive(Fields& f, const char* key, double& value) {
   value = f.number(key, value);
-  if (!(value > 0.0)) f.context().error(f.pointerOf(key), "out-of-range", std::string("'") + key + "' must be > 0");
+  if (!(value > 0.0))
+    f.context().error(f.pointerOf(key), "out-of-range", std::string("'") + key + "' must be > 0");
 }
 
 ArmSpec readArm(const Json& json, const std::string& pointer, ReadContext& ctx) {
   ArmSpec arm;
-  Fields f(json, pointer, ctx, {"side", "shoulder", "joints", "tool", "rest", "hand_speed", "finger_speed"});
+  Fields f(json, pointer, ctx,
+           {"side", "shoulder", "joints", "tool", "rest", "hand_speed", "finger_speed"});
   const std::string side = f.string("side", "", true);
   if (side == "left") {
     arm.side = Hand::Left;
   } else if (side == "right") {
     arm.side = Hand::Right;
   } else if (!side.empty()) {
-    ctx.error(f.pointerOf("side"), "bad-enum", "an arm's side is \"left\" or \"right\", not \"" + side + "\"");
+    ctx.error(f.pointerOf("side"), "bad-enum",
+              "an arm's side is \"left\" or \"right\", not \"" + side + "\"");
   }
   arm.shoulder = f.vec3("shoulder", arm.shoulder, true);
   if (const Json* joints = f.array("joints")) {
     for (std::size_t i = 0; i < joints->size(); ++i) {
-      Fields j((*joints)[i], pointerJoin(f.pointerOf("joints"), i), ctx, {"name", "axis", "offset", "range", "speed"});
+      Fields j((*joints)[i], pointerJoin(f.pointerOf("joints"), i), ctx,
+               {"name", "axis", "offset", "range", "speed"});
       JointSpec joint;
       joint.name = j.string("name", "", true);
       joint.axis = j.vec3("axis", joint.axis, true);
-      if (joint.axis.norm() < 1e-9) ctx.error(j.pointerOf("axis"), "zero-vector", "a joint axis must not be zero");
+      if (joint.axis.norm() < 1e-9)
+        ctx.error(j.pointerOf("axis"), "zero-vector", "a joint axis must not be zero");
       joint.offset = j.vec3("offset", joint.offset);
       range(j, "range", joint.min, joint.max);
       positive(j, "speed", joint.speed);
@@ -63,8 +69,8 @@ ArmSpec readArm(const Json& json, const std::string& pointer, ReadContext& ctx) 
   arm.rest = f.numbers("rest");
   if (arm.rest.empty()) arm.rest.assign(arm.joints.size(), 0.0);
   if (arm.rest.size() != arm.joints.size()) {
-    ctx.error(f.pointerOf("rest"), "wrong-size", "'rest' needs one angle per joint (" +
-                                                     std::to_string(arm.joints.size()) + ")");
+    ctx.error(f.pointerOf("rest"), "wrong-size",
+              "'rest' needs one angle per joint (" + std::to_string(arm.joints.size()) + ")");
     arm.rest.resize(arm.joints.size(), 0.0);
   }
   for (std::size_t i = 0; i < arm.joints.size(); ++i)
@@ -84,11 +90,13 @@ BodySpec readBody(const Json& json, const std::string& file, const std::string& 
   ReadContext ctx(file, nullptr, diagnostics);
   BodySpec b;
   Fields f(json, pointer, ctx,
-           {"format", "version", "preset", "description", "kind", "radius", "height", "speed", "turn_speed", "mass", "head", "arms"});
+           {"format", "version", "preset", "description", "kind", "radius", "height", "speed",
+            "turn_speed", "mass", "head", "arms"});
   b.preset = f.string("preset");
   b.kind = f.string("kind", b.kind);
   if (b.kind != "humanoid" && b.kind != "stereo_head_robot")
-    ctx.error(f.pointerOf("kind"), "bad-enum", "'kind' is \"humanoid\" or \"stereo_head_robot\", not \"" + b.kind + "\"",
+    ctx.error(f.pointerOf("kind"), "bad-enum",
+              "'kind' is \"humanoid\" or \"stereo_head_robot\", not \"" + b.kind + "\"",
               didYouMean(b.kind, {"humanoid", "stereo_head_robot"}));
   positive(f, "radius", b.radius);
   positive(f, "height", b.height);
@@ -96,8 +104,9 @@ BodySpec readBody(const Json& json, const std::string& file, const std::string& 
   positive(f, "turn_speed", b.turnSpeed);
   positive(f, "mass", b.mass);
   if (const Json* head = f.object("head")) {
-    Fields h(*head, f.pointerOf("head"), ctx,
-             {"height", "forward", "baseline", "pan", "tilt", "vergence", "speed", "vergence_speed"});
+    Fields h(
+        *head, f.pointerOf("head"), ctx,
+        {"height", "forward", "baseline", "pan", "tilt", "vergence", "speed", "vergence_speed"});
     HeadSpec& s = b.head;
     positive(h, "height", s.height);
     s.forward = h.number("forward", s.forward);
@@ -117,7 +126,8 @@ BodySpec readBody(const Json& json, const std::string& file, const std::string& 
   for (std::size_t i = 1; i < b.arms.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
       if (b.arms[i].side == b.arms[k].side)
-        ctx.error(pointerJoin(f.pointerOf("arms"), i), "duplicate-name", "two arms on the same side");
+        ctx.error(pointerJoin(f.pointerOf("arms"), i), "duplicate-name",
+                  "two arms on the same side");
   f.extra();
   return b;
 }
@@ -158,7 +168,8 @@ BodySpec resolveBody(const Json& body, const std::string& presetDir, const std::
     return {};
   }
   const ReadOptions options;
-  const std::optional<std::string> text = readTextFile(presetFile, options.maxFileBytes, diagnostics);
+  const std::optional<std::string> text =
+      readTextFile(presetFile, options.maxFileBytes, diagnostics);
   if (!text) return {};
   detail::ParsedJson parsed = detail::parseJsonText(*text, presetFile, options, diagnostics);
   if (!parsed.root) return {};

@@ -95,7 +95,8 @@ class ReferencesTest : public QObject {
     QCOMPARE(int(doc->object().gestures.size()), 1);
     for (const formats::Behaviour& b : doc->object().behaviours)
       for (const formats::Instruction& in : b.instructions)
-        if (in.op == formats::Op::Gesture) QCOMPARE(QString::fromStdString(in.target), QStringLiteral("push_leaf"));
+        if (in.op == formats::Op::Gesture)
+          QCOMPARE(QString::fromStdString(in.target), QStringLiteral("push_leaf"));
     QVERIFY2(danglingAfterSave(*doc).isEmpty(), qPrintable(danglingAfterSave(*doc)));
     doc->undoStack()->undo();
     QVERIFY(doc->object() == before);

@@ -33,11 +33,11 @@ SOMOD_RUNTIME_EXPORT std::vector<ClassifierManifest> classifierManifests();
 
 /// Training choices; each kind reads the ones it knows.
 struct ClassifierOptions {
-  int hidden = 40;            ///< mlp: units of the hidden layer
-  int iterations = 2000;      ///< mlp: epochs at most; som: epochs
-  bool rprop = false;         ///< mlp: resilient propagation instead of plain back-propagation
-  int somSide = 14;           ///< som: the map is side x side units
-  int k = 5;                  ///< knn: neighbours
+  int hidden = 40;        ///< mlp: units of the hidden layer
+  int iterations = 2000;  ///< mlp: epochs at most; som: epochs
+  bool rprop = false;     ///< mlp: resilient propagation instead of plain back-propagation
+  int somSide = 14;       ///< som: the map is side x side units
+  int k = 5;              ///< knn: neighbours
   std::uint64_t seed = 1;
 };
 
@@ -53,10 +53,10 @@ class SOMOD_RUNTIME_EXPORT PerceptionModel {
   PerceptionModel& operator=(PerceptionModel&&) noexcept;
 
   /// Trains a classifier of `kind` on samples (row-major, featureCount per sample).
-  static std::unique_ptr<PerceptionModel> train(const std::string& kind, std::vector<std::string> classes,
-                                                const PipelineSettings& pipeline, const std::vector<float>& samples,
-                                                int featureCount, const std::vector<int>& labels,
-                                                const ClassifierOptions& options, std::string& error);
+  static std::unique_ptr<PerceptionModel> train(
+      const std::string& kind, std::vector<std::string> classes, const PipelineSettings& pipeline,
+      const std::vector<float>& samples, int featureCount, const std::vector<int>& labels,
+      const ClassifierOptions& options, std::string& error);
   /// Reads a model file; null with a diagnostic (file and reason) when it cannot be used.
   static std::unique_ptr<PerceptionModel> load(const std::string& path, formats::Diagnostics& out);
   /// Writes the model (OpenCV FileStorage, YAML) atomically.

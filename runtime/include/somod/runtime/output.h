@@ -43,7 +43,8 @@ SOMOD_RUNTIME_EXPORT formats::Diagnostics writeTopView(const Model& model, const
 
 /// Draws one look (both retinas, 1D strips stretched for viewing, the candidate regions, the
 /// attended region's foveal view) with caption lines under it, as a PNG.
-SOMOD_RUNTIME_EXPORT formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::string>& caption,
+SOMOD_RUNTIME_EXPORT formats::Diagnostics writeLookPicture(const Look& look,
+                                                           const std::vector<std::string>& caption,
                                                            const std::string& path);
 
 }  // namespace somod::runtime

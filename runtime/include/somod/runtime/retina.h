@@ -69,7 +69,8 @@ class SOMOD_RUNTIME_EXPORT RetinaRenderer {
     std::vector<Eigen::Affine3d> stretch;  ///< per instance listed, world to world
   };
   /// A scene of the given instances (the agent's near objects, say).
-  ScenePtr scene(const State& state, const std::vector<int>& instances, const SceneOptions* options = nullptr) const;
+  ScenePtr scene(const State& state, const std::vector<int>& instances,
+                 const SceneOptions* options = nullptr) const;
 
   /// Renders a retina seen from `eye` (its x axis the line of sight) up to `range` metres,
   /// adding Gaussian noise of standard deviation `noise` from rng (no noise when null).

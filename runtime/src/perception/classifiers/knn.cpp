@@ -20,8 +20,10 @@ class Knn : public Classifier {
     knn_->setDefaultK(k_);
     knn_->setIsClassifier(true);
     cv::Mat responses(static_cast<int>(labels.size()), 1, CV_32F);
-    for (std::size_t i = 0; i < labels.size(); ++i) responses.at<float>(static_cast<int>(i)) = static_cast<float>(labels[i]);
-    if (!knn_->train(samples, cv::ml::ROW_SAMPLE, responses)) return "k nearest neighbours did not train";
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      responses.at<float>(static_cast<int>(i)) = static_cast<float>(labels[i]);
+    if (!knn_->train(samples, cv::ml::ROW_SAMPLE, responses))
+      return "k nearest neighbours did not train";
     return "";
   }
 
@@ -31,7 +33,8 @@ class Knn : public Classifier {
     Prediction p;
     p.label = static_cast<int>(result.at<float>(0));
     int agree = 0;
-    for (int i = 0; i < neighbours.cols; ++i) agree += static_cast<int>(neighbours.at<float>(0, i)) == p.label ? 1 : 0;
+    for (int i = 0; i < neighbours.cols; ++i)
+      agree += static_cast<int>(neighbours.at<float>(0, i)) == p.label ? 1 : 0;
     p.confidence = static_cast<double>(agree) / std::max(1, neighbours.cols);
     return p;
   }
@@ -46,9 +49,11 @@ class Knn : public Classifier {
     k_ = static_cast<int>(node["k"]);
     knn_ = cv::ml::KNearest::create();
     knn_->read(node);
-    if (k_ < 1 || !knn_->isTrained()) return "the neighbours in the file are not a trained k-nearest-neighbours model";
+    if (k_ < 1 || !knn_->isTrained())
+      return "the neighbours in the file are not a trained k-nearest-neighbours model";
     if (knn_->getVarCount() != features)
-      return "the neighbours have " + std::to_string(knn_->getVarCount()) + " features, the model says " + std::to_string(features);
+      return "the neighbours have " + std::to_string(knn_->getVarCount()) +
+             " features, the model says " + std::to_string(features);
     knn_->setDefaultK(k_);
     return "";
   }
@@ -60,6 +65,8 @@ class Knn : public Classifier {
 
 }  // namespace
 
-std::unique_ptr<Classifier> makeKnn() { return std::make_unique<Knn>(); }
+std::unique_ptr<Classifier> makeKnn() {
+  return std::make_unique<Knn>();
+}
 
 }  // namespace somod::runtime

@@ -25,10 +25,13 @@ class Mlp : public Classifier {
     } else {
       net_->setTrainMethod(cv::ml::ANN_MLP::BACKPROP, 0.05, 0.1);
     }
-    net_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, options.iterations, 1e-6));
+    net_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS,
+                                           options.iterations, 1e-6));
     cv::Mat targets = cv::Mat::zeros(samples.rows, classes, CV_32F);
-    for (int i = 0; i < samples.rows; ++i) targets.at<float>(i, labels[static_cast<std::size_t>(i)]) = 1.0f;
-    if (!net_->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, targets))) return "the network did not train";
+    for (int i = 0; i < samples.rows; ++i)
+      targets.at<float>(i, labels[static_cast<std::size_t>(i)]) = 1.0f;
+    if (!net_->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, targets)))
+      return "the network did not train";
     return "";
   }
 
@@ -45,11 +48,14 @@ class Mlp : public Classifier {
     net_ = cv::ml::ANN_MLP::create();
     net_->read(node);
     const cv::Mat layers = net_->getLayerSizes();
-    if (!net_->isTrained() || layers.total() < 3) return "the network in the file is not a trained multi-layer perceptron";
-    if (layers.at<int>(0) != features || layers.at<int>(static_cast<int>(layers.total()) - 1) != classes)
+    if (!net_->isTrained() || layers.total() < 3)
+      return "the network in the file is not a trained multi-layer perceptron";
+    if (layers.at<int>(0) != features ||
+        layers.at<int>(static_cast<int>(layers.total()) - 1) != classes)
       return "the network takes " + std::to_string(layers.at<int>(0)) + " features and gives " +
-             std::to_string(layers.at<int>(static_cast<int>(layers.total()) - 1)) + " classes, but the model says " +
-             std::to_string(features) + " and " + std::to_string(classes);
+             std::to_string(layers.at<int>(static_cast<int>(layers.total()) - 1)) +
+             " classes, but the model says " + std::to_string(features) + " and " +
+             std::to_string(classes);
     return "";
   }
 
@@ -59,7 +65,9 @@ class Mlp : public Classifier {
 
 }  // namespace
 
-std::unique_ptr<Classifier> makeMlp() { return std::make_unique<Mlp>(); }
+std::unique_ptr<Classifier> makeMlp() {
+  return std::make_unique<Mlp>();
+}
 
 Prediction fromScores(const float* scores, int classes, double sharpness) {
   Prediction p;

@@ -23,14 +23,18 @@ class Som : public Classifier {
     if (n == 0) return "no samples";
     Rng rng(options.seed);
     weights_ = cv::Mat(units, samples.cols, CV_32F);
-    for (int u = 0; u < units; ++u) samples.row(static_cast<int>(rng.next() % static_cast<std::uint64_t>(n))).copyTo(weights_.row(u));
+    for (int u = 0; u < units; ++u)
+      samples.row(static_cast<int>(rng.next() % static_cast<std::uint64_t>(n)))
+          .copyTo(weights_.row(u));
     const int epochs = std::max(1, std::min(options.iterations, 60));
     std::vector<int> order(static_cast<std::size_t>(n));
     std::iota(order.begin(), order.end(), 0);
     const double radius0 = 0.5 * side_, steps = static_cast<double>(epochs) * n;
     double step = 0;
     for (int e = 0; e < epochs; ++e) {
-      for (int i = n - 1; i > 0; --i) std::swap(order[static_cast<std::size_t>(i)], order[rng.next() % static_cast<std::uint64_t>(i + 1)]);
+      for (int i = n - 1; i > 0; --i)
+        std::swap(order[static_cast<std::size_t>(i)],
+                  order[rng.next() % static_cast<std::uint64_t>(i + 1)]);
       for (int i : order) {
         const double t = step++ / steps;
         const double rate = 0.5 * (1 - t) + 0.01, radius = radius0 * (1 - t) + 0.5;
@@ -48,14 +52,18 @@ class Som : public Classifier {
       }
     }
     // Label each unit by majority of the samples it wins; unused units take a neighbour's.
-    std::vector<std::vector<int>> votes(static_cast<std::size_t>(units), std::vector<int>(static_cast<std::size_t>(classes), 0));
+    std::vector<std::vector<int>> votes(static_cast<std::size_t>(units),
+                                        std::vector<int>(static_cast<std::size_t>(classes), 0));
     std::vector<double> distances;
     for (int i = 0; i < n; ++i) {
       const auto [u, d] = best(samples.row(i));
-      ++votes[static_cast<std::size_t>(u)][static_cast<std::size_t>(labels[static_cast<std::size_t>(i)])];
+      ++votes[static_cast<std::size_t>(u)]
+             [static_cast<std::size_t>(labels[static_cast<std::size_t>(i)])];
       distances.push_back(d);
     }
-    std::nth_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(distances.size() * 9 / 10), distances.end());
+    std::nth_element(distances.begin(),
+                     distances.begin() + static_cast<std::ptrdiff_t>(distances.size() * 9 / 10),
+                     distances.end());
     typical_ = std::max(distances[distances.size() * 9 / 10], 1e-6);
     labels_.assign(static_cast<std::size_t>(units), -1);
     purity_.assign(static_cast<std::size_t>(units), 0.0);
@@ -71,7 +79,9 @@ class Som : public Classifier {
       if (labels_[static_cast<std::size_t>(u)] >= 0) continue;
       double nearest = 1e18;
       for (int o = 0; o < units; ++o) {
-        if (votes[static_cast<std::size_t>(o)] == std::vector<int>(static_cast<std::size_t>(classes), 0)) continue;
+        if (votes[static_cast<std::size_t>(o)] ==
+            std::vector<int>(static_cast<std::size_t>(classes), 0))
+          continue;
         const double d = cv::norm(weights_.row(u), weights_.row(o));
         if (d < nearest) {
           nearest = d;
@@ -87,12 +97,14 @@ class Som : public Classifier {
     const auto [u, d] = best(sample);
     Prediction p;
     p.label = labels_[static_cast<std::size_t>(u)];
-    p.confidence = purity_[static_cast<std::size_t>(u)] * std::exp(-std::max(0.0, d - typical_) / typical_);
+    p.confidence =
+        purity_[static_cast<std::size_t>(u)] * std::exp(-std::max(0.0, d - typical_) / typical_);
     return p;
   }
 
   void write(cv::FileStorage& fs) const override {
-    fs << "side" << side_ << "weights" << weights_ << "labels" << labels_ << "purity" << purity_ << "typical" << typical_;
+    fs << "side" << side_ << "weights" << weights_ << "labels" << labels_ << "purity" << purity_
+       << "typical" << typical_;
   }
 
   std::string read(const cv::FileNode& node, int features, int classes) override {
@@ -101,10 +113,14 @@ class Som : public Classifier {
     node["labels"] >> labels_;
     node["purity"] >> purity_;
     typical_ = static_cast<double>(node["typical"]);
-    const std::size_t units = static_cast<std::size_t>(side_) * static_cast<std::size_t>(std::max(side_, 0));
-    if (side_ < 2 || weights_.rows != static_cast<int>(units) || labels_.size() != units || purity_.size() != units || !(typical_ > 0))
+    const std::size_t units =
+        static_cast<std::size_t>(side_) * static_cast<std::size_t>(std::max(side_, 0));
+    if (side_ < 2 || weights_.rows != static_cast<int>(units) || labels_.size() != units ||
+        purity_.size() != units || !(typical_ > 0))
       return "the map in the file is not a trained self-organising map";
-    if (weights_.cols != features) return "the map's units have " + std::to_string(weights_.cols) + " features, the model says " + std::to_string(features);
+    if (weights_.cols != features)
+      return "the map's units have " + std::to_string(weights_.cols) +
+             " features, the model says " + std::to_string(features);
     for (int l : labels_)
       if (l < 0 || l >= classes) return "a unit of the map has a class the model does not list";
     return "";
@@ -133,6 +149,8 @@ class Som : public Classifier {
 
 }  // namespace
 
-std::unique_ptr<Classifier> makeSom() { return std::make_unique<Som>(); }
+std::unique_ptr<Classifier> makeSom() {
+  return std::make_unique<Som>();
+}
 
 }  // namespace somod::runtime
