@@ -28,14 +28,32 @@ function(somod_warnings target)
     -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual -Wimplicit-fallthrough -Werror)
 endfunction()
 
-# Fuzzing instruments the project's own code for coverage and sanitizers, statically linked.
+set(SOMOD_SANITIZE "" CACHE STRING
+  "Sanitizers for the project's code and tests: address,undefined or thread (empty: none)")
+
+# Fuzzing instruments the project's own code for coverage, with address and undefined
+# behaviour sanitizers, statically linked. The same build runs the whole test suite.
 if(SOMOD_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SOMOD_BUILD_FUZZERS needs clang (libFuzzer)")
   endif()
+  if(SOMOD_SANITIZE STREQUAL "")
+    set(SOMOD_SANITIZE "address,undefined")
+  elseif(NOT SOMOD_SANITIZE MATCHES "address")
+    message(FATAL_ERROR "SOMOD_BUILD_FUZZERS needs SOMOD_SANITIZE with address")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(NOT SOMOD_SANITIZE STREQUAL "")
+  if(NOT SOMOD_SANITIZE MATCHES "^(address|undefined|thread)(,(address|undefined|thread))*$")
+    message(FATAL_ERROR "SOMOD_SANITIZE='${SOMOD_SANITIZE}': expected address, undefined or "
+                        "thread, comma-separated")
+  endif()
   set(SOMOD_SHARED OFF)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Undefined behaviour stops the program (a test fails) instead of printing and going on.
+  add_compile_options(-fsanitize=${SOMOD_SANITIZE} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SOMOD_SANITIZE})
 endif()
 if(SOMOD_SHARED)
   set(SOMOD_LIBRARY_TYPE SHARED)

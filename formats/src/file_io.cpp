@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <fstream>
 
@@ -25,7 +26,8 @@ std::optional<std::string> readTextFile(const std::string& path, std::size_t max
                                         Diagnostics& diagnostics) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) {
-    diagnostics.add(fileError(path, "unreadable", std::string("cannot open: ") + std::strerror(errno)));
+    diagnostics.add(
+        fileError(path, "unreadable", std::string("cannot open: ") + std::strerror(errno)));
     return std::nullopt;
   }
   if (S_ISDIR(info.st_mode)) {
@@ -40,7 +42,8 @@ std::optional<std::string> readTextFile(const std::string& path, std::size_t max
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    diagnostics.add(fileError(path, "unreadable", std::string("cannot open: ") + std::strerror(errno)));
+    diagnostics.add(
+        fileError(path, "unreadable", std::string("cannot open: ") + std::strerror(errno)));
     return std::nullopt;
   }
   // Read in chunks so that a file growing (or a pipe) cannot exceed the limit either.
@@ -49,9 +52,9 @@ std::optional<std::string> readTextFile(const std::string& path, std::size_t max
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > maxBytes) {
-      diagnostics.add(fileError(path, "too-large",
-                                "file is larger than the limit of " + std::to_string(maxBytes) +
-                                    " bytes"));
+      diagnostics.add(
+          fileError(path, "too-large",
+                    "file is larger than the limit of " + std::to_string(maxBytes) + " bytes"));
       return std::nullopt;
     }
   }
@@ -62,20 +65,39 @@ std::optional<std::string> readTextFile(const std::string& path, std::size_t max
   return text;
 }
 
-Diagnostics writeFileAtomic(const std::string& path, std::string_view text) {
+Diagnostics writeFileAtomic(const std::string& requested, std::string_view text) {
   Diagnostics diagnostics;
+  // Saving through a symbolic link replaces the file it points to, not the link.
+  std::string path = requested;
+  char resolved[PATH_MAX];
+  struct stat link {};
+  if (::lstat(requested.c_str(), &link) == 0 && S_ISLNK(link.st_mode) &&
+      ::realpath(requested.c_str(), resolved) != nullptr)
+    path = resolved;
+  struct stat info {};
+  const bool exists = ::stat(path.c_str(), &info) == 0;
+  if (exists && !S_ISREG(info.st_mode)) {
+    diagnostics.add(fileError(requested, "unwritable", "is not a regular file; nothing written"));
+    return diagnostics;
+  }
+  // A read-only file stays as it is even though its folder would let us replace it.
+  if (exists && ::access(path.c_str(), W_OK) != 0) {
+    diagnostics.add(fileError(requested, "unwritable",
+                              std::string("the file is read-only (") + std::strerror(errno) +
+                                  "); it was left as it was"));
+    return diagnostics;
+  }
   std::string tmpl = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) {
-    diagnostics.add(fileError(path, "unwritable",
+    diagnostics.add(fileError(requested, "unwritable",
                               std::string("cannot create a temporary file beside it: ") +
-                                  std::strerror(errno)));
+                                  std::strerror(errno) + "; the file was left as it was"));
     return diagnostics;
   }
   // Keep the permissions of the file being replaced; new files get 0644 less the umask.
-  struct stat info {};
   mode_t mode = 0644;
-  if (::stat(path.c_str(), &info) == 0) {
+  if (exists) {
     mode = info.st_mode & 07777;
   } else {
     const mode_t mask = ::umask(0);
@@ -83,31 +105,46 @@ Diagnostics writeFileAtomic(const std::string& path, std::string_view text) {
     mode &= ~mask;
   }
   ::fchmod(fd, mode);
+  // A write that fails part way (a full disk, a file size limit) leaves only the temporary
+  // file, which is removed: the target is replaced only by a complete, flushed copy.
   std::size_t written = 0;
-  bool ok = true;
-  while (written < text.size()) {
+  int failure = 0;
+  while (written < text.size() && failure == 0) {
     const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ok = false;
-      break;
-    }
-    written += static_cast<std::size_t>(n);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      failure = n < 0 ? errno : ENOSPC;
+    else
+      written += static_cast<std::size_t>(n);
   }
-  const int writeErrno = errno;
-  if (ok && ::fsync(fd) != 0) ok = false;
-  if (::close(fd) != 0) ok = false;
-  if (!ok) {
+  if (failure == 0 && ::fsync(fd) != 0) failure = errno;
+  if (::close(fd) != 0 && failure == 0) failure = errno;
+  if (failure != 0) {
     ::unlink(tmpl.c_str());
-    diagnostics.add(fileError(path, "unwritable",
-                              std::string("writing failed: ") + std::strerror(writeErrno)));
+    diagnostics.add(fileError(requested, "unwritable",
+                              std::string("writing failed after ") + std::to_string(written) +
+                                  " of " + std::to_string(text.size()) + " bytes: " +
+                                  std::strerror(failure) + "; the file was left as it was"));
     return diagnostics;
   }
   if (::rename(tmpl.c_str(), path.c_str()) != 0) {
     const int renameErrno = errno;
     ::unlink(tmpl.c_str());
-    diagnostics.add(fileError(path, "unwritable",
-                              std::string("cannot replace the file: ") + std::strerror(renameErrno)));
+    diagnostics.add(fileError(requested, "unwritable",
+                              std::string("cannot replace the file: ") +
+                                  std::strerror(renameErrno) + "; the file was left as it was"));
+    return diagnostics;
+  }
+  // The rename is durable once the folder is flushed too (best effort: not every file
+  // system lets a folder be opened for that).
+  const std::string::size_type slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "."
+                             : slash == 0               ? "/"
+                                                        : path.substr(0, slash);
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
   }
   return diagnostics;
 }

@@ -8,6 +8,7 @@ add_executable(formats_tests
   samples_test.cpp
   validator_test.cpp
   world_test.cpp
+  random_objects_test.cpp
 )
 target_link_libraries(formats_tests PRIVATE somod::formats GTest::gtest_main)
 target_compile_definitions(formats_tests PRIVATE

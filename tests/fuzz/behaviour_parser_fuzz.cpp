@@ -1,11 +1,11 @@
-// Fuzzes the behaviour and mission parsers. Whatever parses cleanly must print to text that
-// parses back to the same tree, and printing that tree again gives the same text.
+// Fuzzes the behaviour language parsers (behaviours, instruction lists, conditions). Whatever
+// parses cleanly must print to text that parses back to the same tree, and printing that tree
+// again gives the same text.
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
 
 #include "somod/formats/behaviour_text.h"
-#include "somod/formats/mission.h"
 
 using namespace somod::formats;
 
@@ -25,12 +25,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string printed = printInstructions(i.instructions);
     InstructionsParse again = parseInstructions(printed);
     if (!again.ok() || !(again.instructions == i.instructions)) std::abort();
-  }
-  MissionParse m = parseMission(text);
-  if (m.ok()) {
-    const std::string printed = printMission(m.mission);
-    MissionParse again = parseMission(printed);
-    if (!again.ok() || !(again.mission == m.mission)) std::abort();
   }
   (void)parseCondition(text);
   return 0;
