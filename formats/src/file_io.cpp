@@ -81,7 +81,7 @@ Diagnostics writeFileAtomic(const std::string& requested, std::string_view text)
     return diagnostics;
   }
   // A read-only file stays as it is even though its folder would let us replace it.
-  if (exists && ::access(path.c_str(), W_OK) != 0) {
+  if (exists && ::faccessat(AT_FDCWD, path.c_str(), W_OK, AT_EACCESS) != 0) {
     diagnostics.add(fileError(requested, "unwritable",
                               std::string("the file is read-only (") + std::strerror(errno) +
                                   "); it was left as it was"));

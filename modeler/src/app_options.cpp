@@ -8,11 +8,14 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QRegularExpression>
+#include <QTimer>
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "commands/change_value.h"
+#include "commands/random_edits.h"
 #include "preview/behaviour_preview_panel.h"
 #include "preview/perception_panel.h"
 #include "somod/formats/io.h"
@@ -141,6 +144,20 @@ bool lookFrom(MainWindow& window, const QString& spec, bool eyes) {
   return true;
 }
 
+/// The edits of --test-edits: seed 1, so a test can make the same ones in its own process.
+void startTestEdits(MainWindow& window, int count) {
+  auto* timer = new QTimer(&window);
+  auto random = std::make_shared<EditRandom>(1);
+  auto done = std::make_shared<int>(0);
+  QObject::connect(timer, &QTimer::timeout, &window, [&window, timer, random, done, count] {
+    randomEdit(window.document(), *random);
+    std::printf("edit %d\n", ++*done);
+    std::fflush(stdout);
+    if (*done >= count) timer->stop();
+  });
+  timer->start(20);
+}
+
 }  // namespace
 
 int runModeler(QApplication& app) {
@@ -180,6 +197,10 @@ int runModeler(QApplication& app) {
   const QCommandLineOption recover("recover", "Recover what a crash left without asking.");
   const QCommandLineOption testName("test-set-name",
                                     "Test hook: rename the object (an undoable edit).", "NAME");
+  const QCommandLineOption testEdits(
+      "test-edits",
+      "Test hook: make N seeded random edits, one every 20 ms, printing \"edit K\" after each.",
+      "N");
   const QCommandLineOption dump(
       "dump-object", "Test hook: write the open object's text to PATH and exit.", "PATH");
   const QCommandLineOption measure("measure",
@@ -187,7 +208,7 @@ int runModeler(QApplication& app) {
                                    "FRAMES frames, then exit.",
                                    "FRAMES");
   parser.addOptions({screenshot, size, panel, select, frame, motion, preview, viewpoint, eyes,
-                     recoveryDir, autosave, recover, testName, dump, measure});
+                     recoveryDir, autosave, recover, testName, testEdits, dump, measure});
   parser.process(app);
 
   const bool batch = parser.isSet(screenshot) || parser.isSet(dump) || parser.isSet(measure);
@@ -224,6 +245,11 @@ int runModeler(QApplication& app) {
     formats::Description d = window.document()->object().description;
     d.name = parser.value(testName).toStdString();
     changeDescription(window.document(), d, "name");
+  }
+  if (parser.isSet(testEdits)) {
+    double count = 0;
+    if (!number("--test-edits", parser.value(testEdits), 1, 1e6, &count)) return 2;
+    startTestEdits(window, static_cast<int>(count));
   }
   if (parser.isSet(select)) {
     const ItemRef ref = itemOfPointer(parser.value(select).toStdString());

@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "commands/random_edits.h"
 #include "modeler_test_util.h"
 #include "somod/formats/io.h"
 
@@ -128,6 +129,64 @@ class AppProcessTest : public QObject {
     QVERIFY(original.object);
     original.object->description.name = "Recovered box";
     QVERIFY(*read.object == *original.object);  // the edit, and nothing else
+  }
+
+  void killedInTheMiddleOfEditsRecoversUpToTheLastAutosave() {
+    QTemporaryDir dir;
+    const QString recovery = dir.filePath("recovery");
+    const QString object = dir.filePath("printer.smobj");
+    QVERIFY(QFile::copy(modeler::test::samplesObjects() + "/printer.smobj", object));
+
+    QProcess first;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_CONFIG_HOME", dir.path());
+    env.insert("XDG_DATA_HOME", dir.path());
+    first.setProcessEnvironment(env);
+    first.start(
+        QStringLiteral(SOMOD_MODELER_EXE),
+        {object, "--recovery-dir", recovery, "--autosave-interval", "1", "--test-edits", "100000"});
+    QVERIFY(first.waitForStarted());
+    // Edits go on while the autosave runs; wait for a few autosaves, then kill mid-edit.
+    QByteArray printed;
+    QString autosaved;
+    QTRY_VERIFY_WITH_TIMEOUT(
+        (printed += first.readAllStandardOutput(), printed.count('\n') >= 150) &&
+            recoveryFiles(recovery).size() == 1 &&
+            !(autosaved = readAll(recovery + "/" + recoveryFiles(recovery).front())).isEmpty(),
+        60000);
+    first.kill();  // SIGKILL while editing
+    QVERIFY(first.waitForFinished());
+    printed += first.readAllStandardOutput();
+    const int made = printed.count('\n');
+
+    const QString dumped = dir.filePath("recovered.smobj");
+    QByteArray out, err;
+    QCOMPARE(run({"--recovery-dir", recovery, "--recover", "--dump-object", dumped}, dir.path(),
+                 &out, &err),
+             0);
+    formats::ObjectRead recovered = formats::readObjectFile(dumped.toStdString());
+    formats::ObjectRead seen = formats::readObjectText(autosaved.toStdString(), "autosaved.smobj");
+    QVERIFY(recovered.object && seen.object);
+
+    // Make the same edits here: the recovered object is the state after some edit k, no
+    // earlier than the autosave seen before the kill and no later than the edits made.
+    formats::Diagnostics d;
+    std::unique_ptr<modeler::ObjectDocument> doc = modeler::ObjectDocument::load(object, d);
+    QVERIFY(doc);
+    modeler::EditRandom random(1);
+    int k = -1, seenAt = -1;
+    for (int i = 0; i <= made && k < 0; ++i) {
+      if (i > 0) modeler::randomEdit(doc.get(), random);
+      if (seenAt < 0 && doc->object() == *seen.object) seenAt = i;
+      if (seenAt >= 0 && doc->object() == *recovered.object) k = i;
+    }
+    QVERIFY2(seenAt >= 0, "the autosave seen is not a state of the edits");
+    QVERIFY2(
+        k >= seenAt,
+        qPrintable(QString("recovered state not found after edit %1 of %2").arg(seenAt).arg(made)));
+    QVERIFY2(k > 0 && k <= made, qPrintable(QString("k = %1 of %2").arg(k).arg(made)));
+    qInfo("killed after %d edits; the recovery holds the first %d (autosave seen: %d)", made, k,
+          seenAt);
   }
 };
 

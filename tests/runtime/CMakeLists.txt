@@ -6,8 +6,10 @@ add_executable(runtime_tests
   retina_test.cpp
   scenario_test.cpp
   service_test.cpp
+  threads_test.cpp
 )
-target_link_libraries(runtime_tests PRIVATE somod::runtime GTest::gtest_main)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(runtime_tests PRIVATE somod::runtime GTest::gtest_main OpenMP::OpenMP_CXX)
 target_compile_definitions(runtime_tests PRIVATE
   SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}"
   SOMOD_TESTS_DIR="${SOMOD_TESTS_DIR}"
