@@ -37,8 +37,8 @@ std::optional<MissionStep> parseStep(TokenCursor& in) {
         step.timeout = in.expectNumber("a timeout in seconds");
         if (!step.timeout) return std::nullopt;
       } else {
-        in.error(in.peek(), "expected 'tag', 'within' or 'timeout', found " +
-                                detail::describe(in.peek()));
+        in.error(in.peek(),
+                 "expected 'tag', 'within' or 'timeout', found " + detail::describe(in.peek()));
         return std::nullopt;
       }
     }
@@ -76,7 +76,8 @@ std::optional<MissionStep> parseStep(TokenCursor& in) {
     if (!s) return std::nullopt;
     step.seconds = *s;
   } else {
-    in.error(head, "unknown step '" + word + "'", didYouMean(word, {"find", "use", "goto", "wait"}));
+    in.error(head, "unknown step '" + word + "'",
+             didYouMean(word, {"find", "use", "goto", "wait"}));
     return std::nullopt;
   }
   return step;
@@ -103,8 +104,23 @@ std::optional<MissionTask> parseTask(TokenCursor& in) {
         in.error(in.peek(), "expected 'resume' or 'abandon' after 'on_preempt'");
         return std::nullopt;
       }
+    } else if (in.acceptWord("repeat")) {
+      if (in.acceptWord("forever")) {
+        task.repeat = kRepeatForever;
+      } else {
+        const detail::Token at = in.peek();
+        const std::optional<std::int64_t> n =
+            in.expectInteger("a count or 'forever' after 'repeat'");
+        if (!n) return std::nullopt;
+        if (*n < 1 || *n > 1000000) {
+          in.error(at, "a task repeats 1 to 1000000 times (or 'forever')");
+          return std::nullopt;
+        }
+        task.repeat = static_cast<int>(*n);
+      }
     } else {
-      in.error(in.peek(), "expected 'priority' or 'on_preempt', found " + detail::describe(in.peek()));
+      in.error(in.peek(), "expected 'priority', 'on_preempt' or 'repeat', found " +
+                              detail::describe(in.peek()));
       return std::nullopt;
     }
   }
@@ -161,7 +177,8 @@ MissionParse parseMission(std::string_view text, const std::string& file) {
     in.skipNewlines();
   }
   if (!in.isWord("mission")) {
-    in.error(in.peek(), "a mission file starts with 'mission NAME', found " + detail::describe(in.peek()));
+    in.error(in.peek(),
+             "a mission file starts with 'mission NAME', found " + detail::describe(in.peek()));
     return result;
   }
   const detail::Token head = in.next();
@@ -197,7 +214,8 @@ MissionParse parseMission(std::string_view text, const std::string& file) {
 
 MissionParse readMissionFile(const std::string& path) {
   MissionParse result;
-  const std::optional<std::string> text = readTextFile(path, std::size_t{1} << 20, result.diagnostics);
+  const std::optional<std::string> text =
+      readTextFile(path, std::size_t{1} << 20, result.diagnostics);
   if (!text) return result;
   return parseMission(*text, path);
 }
@@ -212,10 +230,14 @@ std::string printMission(const Mission& m) {
     out += "task " + t.name;
     if (t.priority != 0) out += " priority " + std::to_string(t.priority);
     if (t.onPreempt == PreemptPolicy::Abandon) out += " on_preempt abandon";
+    if (t.repeat == kRepeatForever) out += " repeat forever";
+    if (t.repeat > 1) out += " repeat " + std::to_string(t.repeat);
     out += trailing(t.comment) + "\n";
     for (const MissionStep& s : t.steps) {
       switch (s.kind) {
-        case MissionStep::Kind::Comment: out += commentLine(s.comment, "  "); continue;
+        case MissionStep::Kind::Comment:
+          out += commentLine(s.comment, "  ");
+          continue;
         case MissionStep::Kind::Find:
           out += "  find " + s.className;
           if (!s.tag.empty()) out += " tag " + s.tag;
@@ -233,7 +255,9 @@ std::string printMission(const Mission& m) {
           }
           out += optionalNumber("timeout", s.timeout);
           break;
-        case MissionStep::Kind::Wait: out += "  wait " + formatReal(s.seconds); break;
+        case MissionStep::Kind::Wait:
+          out += "  wait " + formatReal(s.seconds);
+          break;
       }
       out += trailing(s.comment) + "\n";
     }
@@ -246,13 +270,13 @@ std::string printMission(const Mission& m) {
 
 bool MissionStep::operator==(const MissionStep& o) const {
   return kind == o.kind && className == o.className && tag == o.tag && within == o.within &&
-         timeout == o.timeout && behaviour == o.behaviour && place == o.place &&
-         point == o.point && heading == o.heading && seconds == o.seconds && comment == o.comment;
+         timeout == o.timeout && behaviour == o.behaviour && place == o.place && point == o.point &&
+         heading == o.heading && seconds == o.seconds && comment == o.comment;
 }
 
 bool MissionTask::operator==(const MissionTask& o) const {
   return name == o.name && priority == o.priority && onPreempt == o.onPreempt &&
-         steps == o.steps && comments == o.comments && comment == o.comment;
+         repeat == o.repeat && steps == o.steps && comments == o.comments && comment == o.comment;
 }
 
 bool Mission::operator==(const Mission& o) const {

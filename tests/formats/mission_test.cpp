@@ -59,6 +59,19 @@ TEST(Mission, PrintsBackExactly) {
   EXPECT_EQ(printMission(p.mission), kMission);
 }
 
+TEST(Mission, RepeatCountsAndForeverParseAndPrint) {
+  const char* text =
+      "mission patrol\n\ntask round repeat forever\n  goto a\nend\n\ntask thrice priority 1 "
+      "repeat 3\n  wait 1.0\nend\n\ntask once\n  wait 1.0\nend\n";
+  MissionParse p = parseMission(text);
+  ASSERT_TRUE(p.ok()) << formatDiagnostic(p.diagnostics.items()[0]);
+  ASSERT_EQ(p.mission.tasks.size(), 3u);
+  EXPECT_EQ(p.mission.tasks[0].repeat, kRepeatForever);
+  EXPECT_EQ(p.mission.tasks[1].repeat, 3);
+  EXPECT_EQ(p.mission.tasks[2].repeat, 1);
+  EXPECT_EQ(printMission(p.mission), text);
+}
+
 TEST(Mission, BadMissionsGetPositions) {
   struct Case {
     const char* text;
@@ -67,11 +80,20 @@ TEST(Mission, BadMissionsGetPositions) {
   } cases[] = {
       {"task a\nend\n", 1, 1, "a mission file starts with 'mission NAME', found 'task'"},
       {"mission m\ntask a\n  fnd cone\nend\n", 3, 3, "unknown step 'fnd'"},
-      {"mission m\ntask a priority high\nend\n", 2, 17, "expected an integer priority, found 'high'"},
-      {"mission m\ntask a\n  find cone within\nend\n", 3, 19, "expected a radius in metres, found the end of the line"},
-      {"mission m\ntask a\n  goto 1.0\nend\n", 3, 11, "expected y in metres, found the end of the line"},
+      {"mission m\ntask a priority high\nend\n", 2, 17,
+       "expected an integer priority, found 'high'"},
+      {"mission m\ntask a\n  find cone within\nend\n", 3, 19,
+       "expected a radius in metres, found the end of the line"},
+      {"mission m\ntask a\n  goto 1.0\nend\n", 3, 11,
+       "expected y in metres, found the end of the line"},
       {"mission m\ntask a\n  wait 1\n", 4, 1, "missing 'end' of task 'a' begun at line 2"},
       {"mission m\n", 2, 1, "mission 'm' has no tasks"},
+      {"mission m\ntask a repeat\nend\n", 2, 14,
+       "expected a count or 'forever' after 'repeat', found the end of the line"},
+      {"mission m\ntask a repeat 0\nend\n", 2, 15,
+       "a task repeats 1 to 1000000 times (or 'forever')"},
+      {"mission m\ntask a repeat always\nend\n", 2, 15,
+       "expected a count or 'forever' after 'repeat', found 'always'"},
   };
   for (const Case& c : cases) {
     MissionParse p = parseMission(c.text, "x.mission");

@@ -212,6 +212,23 @@ TEST(Scenario, ASeedGivesTheSameTraceByteForByte) {
   EXPECT_EQ(first.trace, second.trace);
 }
 
+TEST(Scenario, ARepeatingTaskStartsOverEveryTimeItCompletes) {
+  // Three agents take turns grasping the three primitives, again and again (the soak world).
+  const WorldRun run =
+      test::runWorld(std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/soak.world.json", 0, 12000);
+  ASSERT_TRUE(run.model);
+  EXPECT_EQ(run.state.tick, 12000);  // a mission that repeats forever does not end
+  for (int agent = 0; agent < 3; ++agent) {
+    int rounds = 0;
+    for (const runtime::Event& e : run.events)
+      rounds += e.agent == agent && e.kind == "task-repeated";
+    EXPECT_GE(rounds, 1) << "agent " << agent << "\n" << run.eventLog();
+    EXPECT_EQ(run.state.agents[static_cast<std::size_t>(agent)].mission.status,
+              runtime::MissionState::Status::Running)
+        << run.eventLog();
+  }
+}
+
 TEST(Scenario, StuckAgentsFailInsteadOfLooping) {
   const WorldRun run = test::runWorld(
       std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/walled_in.world.json", 0, 2000);

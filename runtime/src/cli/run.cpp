@@ -135,7 +135,7 @@ int run(const Options& o) {
   if (!o.frames.empty() && state.tick % frameTicks != 0) writeFrame();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  int completed = 0, failed = 0, unfinished = 0;
+  int completed = 0, failed = 0, unfinished = 0, ongoing = 0;
   for (std::size_t i = 0; i < state.agents.size(); ++i) {
     const runtime::MissionState& m = state.agents[i].mission;
     switch (m.status) {
@@ -146,6 +146,12 @@ int run(const Options& o) {
         ++failed;
         break;
       case runtime::MissionState::Status::Running:
+        if (m.task < static_cast<int>(model.agents[i].tasks.size()) &&
+            model.agents[i].tasks[static_cast<std::size_t>(m.task)].repeat ==
+                formats::kRepeatForever) {
+          ++ongoing;  // a mission that repeats forever ends only at the limit
+          break;
+        }
         ++unfinished;
         std::cout << model.agents[i].name << ": mission " << model.agents[i].missionName
                   << " unfinished at the time limit\n";
@@ -161,6 +167,7 @@ int run(const Options& o) {
                 static_cast<long long>(state.tick), state.time, wall, state.agents.size(),
                 completed, failed, unfinished);
   std::cout << summary
+            << (ongoing > 0 ? ", " + std::to_string(ongoing) + " repeating forever" : std::string())
             << (frame > 0 ? "; " + std::to_string(frame) + " frame(s) in " + o.frames
                           : std::string())
             << "\n";
@@ -192,7 +199,8 @@ void addRun(CLI::App& app, int* exitCode) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("-q,--quiet", o->quiet, "Only the summary");
   cmd->footer(
-      "Exit status: 0 every mission completed, 1 one failed or did not finish, 2 bad input.");
+      "Exit status: 0 every mission completed (or repeats forever), 1 one failed or did not "
+      "finish, 2 bad input.");
   cmd->callback([o, exitCode] { *exitCode = run(*o); });
 }
 

@@ -269,8 +269,16 @@ struct Runner {
         continue;
       }
       if (m.step >= static_cast<int>(task.steps.size())) {
-        m.taskDone[static_cast<std::size_t>(m.task)] = 1;
         emit(state, agent, "task-completed", "task '" + task.name + "' completed");
+        const int runs = ++m.taskRuns[static_cast<std::size_t>(m.task)];
+        if (task.repeat == formats::kRepeatForever || runs < task.repeat) {
+          emit(state, agent, "task-repeated",
+               "task '" + task.name + "' starts run " + std::to_string(runs + 1));
+          m.target = -1;
+          enterStep(0);
+          continue;
+        }
+        m.taskDone[static_cast<std::size_t>(m.task)] = 1;
         if (m.suspended >= 0) {
           m.task = m.suspended;
           m.suspended = -1;

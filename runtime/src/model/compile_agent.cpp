@@ -58,6 +58,7 @@ std::vector<TaskModel> compileMission(const formats::Mission& mission, const std
     TaskModel task;
     task.name = t.name;
     task.priority = t.priority;
+    task.repeat = t.repeat;
     task.onPreempt = t.onPreempt;
     if (!taskNames.insert(t.name).second) error(t.span, "duplicate task name '" + t.name + "'");
     int lastClass = -1;

@@ -25,7 +25,7 @@ double matchRadius(const Percept& p) {
 
 RetinaPerceiver::RetinaPerceiver(const Model& model,
                                  std::shared_ptr<const PerceptionModel> classifier)
-    : model_(model), renderer_(model), classifier_(std::move(classifier)) {
+    : renderer_(model), classifier_(std::move(classifier)) {
   for (const std::string& name : classifier_->classes())
     classMap_.push_back(model.classIndex(name));
 }

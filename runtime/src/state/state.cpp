@@ -114,6 +114,7 @@ State makeState(const Model& model, std::uint64_t seed) {
       a.arms.push_back(std::move(as));
     }
     a.mission.taskDone.assign(am.tasks.size(), 0);
+    a.mission.taskRuns.assign(am.tasks.size(), 0);
     a.mission.status =
         am.tasks.empty() ? MissionState::Status::Idle : MissionState::Status::Running;
   }

@@ -38,11 +38,15 @@ struct MissionStep {
 /// What happens to a task when a more important one preempts it.
 enum class PreemptPolicy { Resume, Abandon };
 
+/// MissionTask::repeat of a task that starts again every time it completes.
+inline constexpr int kRepeatForever = 0;
+
 /// A task: steps run in order; priority decides preemption.
 struct MissionTask {
   std::string name;
   int priority = 0;  ///< higher is more important
   PreemptPolicy onPreempt = PreemptPolicy::Resume;
+  int repeat = 1;  ///< times the task runs, >= 1; kRepeatForever: again and again
   std::vector<MissionStep> steps;
   std::vector<std::string> comments;  ///< comment lines just before the task
   std::string comment;                ///< trailing comment of the task line

@@ -187,6 +187,7 @@ struct TaskModel {
   std::string name;
   int priority = 0;
   formats::PreemptPolicy onPreempt = formats::PreemptPolicy::Resume;
+  int repeat = 1;  ///< runs of the task; formats::kRepeatForever: no end
   std::vector<StepModel> steps;
 };
 

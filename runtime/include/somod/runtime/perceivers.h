@@ -45,7 +45,6 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
  private:
   void associate(const Model& model, const State& state, const AgentState& a, Percept& p,
                  bool piece) const;
-  const Model& model_;
   RetinaRenderer renderer_;
   std::shared_ptr<const PerceptionModel> classifier_;
   std::vector<int> classMap_;  ///< classifier label to Model::classes index (-1: not in the world)

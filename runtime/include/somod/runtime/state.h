@@ -96,6 +96,7 @@ struct MissionState {
   double stepStart = 0.0;      ///< seconds
   int target = -1;             ///< instance found by the task's last Find
   std::vector<int> taskDone;   ///< per task: 0 pending, 1 completed, 2 abandoned
+  std::vector<int> taskRuns;   ///< per task: times it has completed so far (repeat)
   int suspended = -1;          ///< task to resume after a preemption
   double searchClock = 0.0;    ///< seconds spent searching
   double searchHeading = 0.0;  ///< radians: where the search sweep began
