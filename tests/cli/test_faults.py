@@ -21,8 +21,9 @@ def unprivileged():
 
 
 def limited(nbytes):
+    """A file size limit, as `ulimit -f` sets it (SIGXFSZ left as it is: somod must cope)."""
     def limit():
-        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        signal.signal(signal.SIGXFSZ, signal.SIG_DFL)
         resource.setrlimit(resource.RLIMIT_FSIZE, (nbytes, nbytes))
     return limit
 

@@ -1,9 +1,13 @@
 // somod: validate, print and format smart object files; later run, train, perceive, serve.
+#include <csignal>
 #include <iostream>
 
 #include "cli_common.h"
 
 int main(int argc, char** argv) {
+  // A file size limit makes writes fail (and saving say so, leaving nothing behind) instead
+  // of killing the process half way through a save.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"somod — smart objects and perception-guided agents"};
   app.set_version_flag("--version", std::string("somod ") + SOMOD_VERSION);
   app.require_subcommand(1);
