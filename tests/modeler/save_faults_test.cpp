@@ -90,7 +90,8 @@ class SaveFaultsTest : public QObject {
   void aFullDiskKeepsTheFile() {
     QTemporaryDir dir;
     test::SmallDisk disk(dir.filePath("disk"), 256);
-    if (!disk.mounted()) QSKIP("cannot mount a tmpfs here (needs root and CAP_SYS_ADMIN)");
+    // (QSKIP takes a second, ignored, argument: with one, clang -Wpedantic warns.)
+    if (!disk.mounted()) QSKIP("cannot mount a tmpfs here (needs root and CAP_SYS_ADMIN)", "");
     const QString path = dir.filePath("disk/door.smobj");
     auto window = openEdited(path, dir.filePath("recovery"));
     QVERIFY(window);
