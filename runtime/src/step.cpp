@@ -2,6 +2,7 @@
 // objects. Agent-local phases run in parallel; everything that touches shared objects runs
 // in a fixed order, so a seed gives the same run on any number of threads.
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 
 #include "agent/agent.h"
@@ -107,6 +108,18 @@ void flushNotes(State& state) {
 }  // namespace
 
 void step(const Model& model, State& state, Perceiver& perceiver) {
+  step(model, state, perceiver, nullptr);
+}
+
+void step(const Model& model, State& state, Perceiver& perceiver, StepTimes* times) {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point mark = times ? Clock::now() : Clock::time_point();
+  auto lap = [&](double StepTimes::*phase) {
+    if (!times) return;
+    const Clock::time_point now = Clock::now();
+    (*times).*phase += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   state.events.clear();
   const double dt = model.timeStep;
   const int n = static_cast<int>(state.agents.size());
@@ -115,6 +128,7 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
   detail::SpatialGrid grid;
   grid.build(state);
   for (int i = 0; i < n; ++i) detail::updateNear(model, state, grid, i);
+  lap(&StepTimes::near);
 
   std::vector<std::vector<Percept>> percepts(static_cast<std::size_t>(n));
   const bool threads = perceiver.costly() && n >= kParallelAgents;
@@ -126,6 +140,7 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
   for (int i = 0; i < n; ++i)
     state.agents[static_cast<std::size_t>(i)].percepts =
         std::move(percepts[static_cast<std::size_t>(i)]);
+  lap(&StepTimes::sense);
 
   // Reasoning touches shared objects: one agent after another, the more important first.
   std::vector<int> order(static_cast<std::size_t>(n));
@@ -144,6 +159,7 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
     detail::advanceMission(model, state, i);
     detail::advanceRun(model, state, i);
   }
+  lap(&StepTimes::reason);
 
   for (int i = 0; i < n; ++i) {
     Rng rng = Rng::stream(state.seed, state.tick, kOdometryStream + static_cast<std::uint64_t>(i));
@@ -153,7 +169,9 @@ void step(const Model& model, State& state, Perceiver& perceiver) {
       detail::armStep(model, state, i, static_cast<int>(arm), dt);
   }
   flushNotes(state);
+  lap(&StepTimes::act);
   advanceObjects(model, state, dt);
+  lap(&StepTimes::objects);
   ++state.tick;
   state.time = static_cast<double>(state.tick) * dt;
 }

@@ -15,7 +15,7 @@ if(TARGET somod::runtime)
   target_link_libraries(runtime_bench PRIVATE somod::runtime benchmark::benchmark)
   target_compile_definitions(runtime_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
   somod_warnings(runtime_bench)
-  add_test(NAME bench.runtime_smoke COMMAND runtime_bench --benchmark_min_time=0.001 --benchmark_filter=BM_Tick/10$)
+  add_test(NAME bench.runtime_smoke COMMAND runtime_bench --benchmark_min_time=0.001 --benchmark_filter=BM_Tick/10/)
   set_tests_properties(bench.runtime_smoke PROPERTIES LABELS bench)
 
   add_executable(perception_bench perception_bench.cpp)
@@ -35,6 +35,22 @@ if(TARGET somod::runtime)
   add_test(NAME bench.perception_measures_smoke COMMAND perception_measures --placements 2 --looks 4)
   set_tests_properties(bench.perception_measures_smoke PROPERTIES LABELS bench)
 
+  add_executable(retina_bench retina_bench.cpp)
+  target_link_libraries(retina_bench PRIVATE somod::runtime benchmark::benchmark)
+  target_compile_definitions(retina_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
+  somod_warnings(retina_bench)
+  add_test(NAME bench.retina_smoke COMMAND retina_bench --benchmark_min_time=0.001
+           --benchmark_filter=BM_Retina/64/1/10/|BM_RetinaScene/10)
+  set_tests_properties(bench.retina_smoke PROPERTIES LABELS bench)
+
+  add_executable(classifier_bench classifier_bench.cpp)
+  target_link_libraries(classifier_bench PRIVATE somod::runtime benchmark::benchmark)
+  target_compile_definitions(classifier_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
+  somod_warnings(classifier_bench)
+  add_test(NAME bench.classifier_smoke COMMAND classifier_bench --benchmark_min_time=0.001
+           --benchmark_filter=BM_Train/3/|BM_PredictBatch/3/)
+  set_tests_properties(bench.classifier_smoke PROPERTIES LABELS bench)
+
   add_executable(service_bench service_bench.cpp)
   target_link_libraries(service_bench PRIVATE somod::runtime benchmark::benchmark)
   target_compile_definitions(service_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
@@ -42,3 +58,4 @@ if(TARGET somod::runtime)
   add_test(NAME bench.service_smoke COMMAND service_bench --benchmark_min_time=0.001 --benchmark_filter=/1/real_time$)
   set_tests_properties(bench.service_smoke PROPERTIES LABELS bench)
 endif()
+

@@ -64,6 +64,7 @@ void BM_ReadAndValidateObject(benchmark::State& state) {
     benchmark::DoNotOptimize(d);
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));  // files validated
   state.SetLabel(kNames[state.range(0)]);
 }
 BENCHMARK(BM_ReadAndValidateObject)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "somod/runtime/compile.h"
+#include "somod/runtime/features.h"
 #include "somod/runtime/perceivers.h"
 #include "somod/runtime/perception.h"
 #include "somod/runtime/retina.h"
@@ -161,6 +162,36 @@ void BM_Predict(benchmark::State& bench) {
   bench.SetLabel(classifier->kind() + ", " + std::to_string(features.size()) + " features");
 }
 BENCHMARK(BM_Predict)->Unit(benchmark::kMicrosecond);
+
+// The features of the attended object's foveal view (the shipped model's extractor): the
+// "features" stage of a look, apart from sensing (rendering, stereo, regions, saccade) and
+// classifying (BM_Predict). Arg: 1 or 2 (dimensions of the retina).
+void BM_Features(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  Model model = *g.model;
+  if (bench.range(0) == 2) {
+    formats::PerceptionSettings& s = model.agents[0].perception;
+    s.retina = "2d";
+    s.width = s.height = 64;
+  }
+  formats::Diagnostics d;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      PerceptionModel::load(perceptionModelFile(model, 0), d);
+  if (!classifier) return bench.SkipWithError("no model");
+  const RetinaPerceiver perceiver(model, classifier);
+  Rng rng(7);
+  const RetinaPerceiver::Glance glance = perceiver.glance(model, g.state, 0, rng, {});
+  if (!glance.look.observation) return bench.SkipWithError("nothing in focus");
+  const auto extractor = makeExtractor(classifier->pipeline().extractor);
+  std::vector<float> out;
+  for (auto _ : bench) {
+    extractor->extract(glance.look.observation->region, glance.look.observation->fovea, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  bench.SetLabel(classifier->pipeline().extractor + ", " + std::to_string(out.size()) +
+                 " features, " + (bench.range(0) == 2 ? "64x64 images" : "128 px strips"));
+}
+BENCHMARK(BM_Features)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace somod::runtime

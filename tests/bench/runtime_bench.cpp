@@ -1,72 +1,63 @@
-// Ticks per second of the runtime with 1, 10, 100 and 1,000 agents perceiving through the
-// oracle, each working through the grasp mission on its own counter of primitives (four
-// objects per agent, laid out on a grid 4 m apart).
+// Ticks per second of the whole runtime with 1 to 1,000 agents in one world, each working
+// through the grasp mission on its own counter of primitives (bench_worlds.h): perceiving
+// through the oracle (BM_Tick) and through their retinas with the shipped 1D model
+// (BM_TickRetina), with the median and 99th percentile tick time and the share of each phase
+// of a tick (near, sense, reason, act, objects: StepTimes).
 #include <benchmark/benchmark.h>
 
-#include <cmath>
+#include <algorithm>
+#include <chrono>
 
-#include "somod/runtime/compile.h"
+#include "bench_worlds.h"
+#include "somod/runtime/perceivers.h"
 #include "somod/runtime/step.h"
 
 namespace {
 
 using namespace somod;
+using Clock = std::chrono::steady_clock;
 
-std::shared_ptr<const runtime::Model> crowd(int agents) {
-  formats::WorldSpec w;
-  w.source.path =
-      std::string(SOMOD_SAMPLES_DIR) + "/worlds/bench.world.json";  // anchors relative paths
-  w.name = "bench";
-  const int side = static_cast<int>(std::ceil(std::sqrt(agents)));
-  for (int i = 0; i < agents; ++i) {
-    const double x = 4.0 * (i % side), y = 4.0 * (i / side);
-    auto place = [&](const std::string& name, const std::string& file, double dx, double dy,
-                     double z) {
-      formats::ObjectInstance o;
-      o.name = name + std::to_string(i);
-      o.file = "../objects/" + file + ".smobj";
-      o.pose.translation = formats::Vec3(x + dx, y + dy, z);
-      w.objects.push_back(o);
-    };
-    place("counter", "counter", 1.5, 0, 0);
-    place("cone", "cone", 1.25, -0.5, 1.0);
-    place("cylinder", "cylinder", 1.25, 0, 1.0);
-    place("sphere", "sphere", 1.25, 0.5, 1.0);
-    formats::AgentSpec a;
-    a.name = "agent" + std::to_string(i);
-    a.body = "humanoid";
-    a.pose.translation = formats::Vec3(x - 1.0, y, 0);
-    a.perception.perceiver = "oracle";
-    a.perception.range = 3.0;
-    a.mission = "../missions/grasp.mission";
-    w.agents.push_back(a);
-  }
-  w.places.push_back({"start", formats::Vec3(-1, 0, 0), 0.0, formats::Json::object()});
-  runtime::CompileResult r = runtime::compileWorld(w);
-  if (!r.ok()) throw std::runtime_error(formats::formatDiagnostic(r.diagnostics.items()[0]));
-  return r.model;
-}
-
-void BM_Tick(benchmark::State& bench) {
+void ticks(benchmark::State& bench, const std::string& perceiverName) {
   const int agents = static_cast<int>(bench.range(0));
-  const auto model = crowd(agents);
-  runtime::OraclePerceiver oracle;
+  const auto model = somod::bench::crowd(agents, perceiverName);
+  formats::Diagnostics d;
+  auto perceiver = runtime::makePerceivers(*model, perceiverName, d);
+  if (!perceiver) return bench.SkipWithError("no perceiver");
   runtime::State warm = runtime::makeState(*model);
-  for (int i = 0; i < 50; ++i) runtime::step(*model, warm, oracle);  // walking, searching, reaching
+  for (int i = 0; i < 50; ++i) runtime::step(*model, warm, *perceiver);  // walking, searching
   runtime::State state = warm;
+  runtime::StepTimes phases;
+  std::vector<double> seconds;
   for (auto _ : bench) {
-    runtime::step(*model, state, oracle);
+    const auto start = Clock::now();
+    runtime::step(*model, state, *perceiver, &phases);
+    seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
     if (state.tick > 1500 || runtime::missionsEnded(state)) {
       bench.PauseTiming();
       state = warm;
       bench.ResumeTiming();
     }
   }
+  std::sort(seconds.begin(), seconds.end());
+  auto quantile = [&](double q) {
+    return seconds[std::min(seconds.size() - 1, static_cast<std::size_t>(q * seconds.size()))];
+  };
+  const double n = static_cast<double>(bench.iterations());
   bench.counters["agents"] = agents;
-  bench.counters["ticks/s"] =
-      benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
-  bench.counters["agent-ticks/s"] = benchmark::Counter(
-      static_cast<double>(bench.iterations()) * agents, benchmark::Counter::kIsRate);
+  bench.counters["ticks/s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  bench.counters["agent-ticks/s"] = benchmark::Counter(n * agents, benchmark::Counter::kIsRate);
+  bench.counters["p50_ms"] = 1e3 * quantile(0.50);
+  bench.counters["p99_ms"] = 1e3 * quantile(0.99);
+  bench.counters["near_ms"] = 1e3 * phases.near / n;
+  bench.counters["sense_ms"] = 1e3 * phases.sense / n;
+  bench.counters["reason_ms"] = 1e3 * phases.reason / n;
+  bench.counters["act_ms"] = 1e3 * phases.act / n;
+  bench.counters["objects_ms"] = 1e3 * phases.objects / n;
+  bench.SetLabel(perceiverName + ", " + std::to_string(agents) + " agents");
+}
+
+void BM_Tick(benchmark::State& bench) {
+  ticks(bench, "oracle");
 }
 BENCHMARK(BM_Tick)
     ->Arg(1)
@@ -75,6 +66,17 @@ BENCHMARK(BM_Tick)
     ->Arg(1000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// Enough ticks at each size for a 99th percentile (fewer where a tick costs more).
+void BM_TickRetina(benchmark::State& bench) {
+  ticks(bench, "retina");
+}
+BENCHMARK(BM_TickRetina)->Arg(1)->Iterations(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TickRetina)->Arg(10)->Iterations(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TickRetina)->Arg(30)->Iterations(500)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TickRetina)->Arg(100)->Iterations(300)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TickRetina)->Arg(300)->Iterations(200)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TickRetina)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

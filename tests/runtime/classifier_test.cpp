@@ -100,6 +100,25 @@ TEST(Classifier, SavedAndLoadedModelsPredictTheSame) {
   }
 }
 
+TEST(Classifier, ABatchPredictsAsOneAtATime) {
+  for (const std::string kind : {"mlp", "som", "knn"}) {
+    const Trained t(kind);
+    ASSERT_TRUE(t.model);
+    const std::vector<TrainingView> views = unseen(t, 6);
+    std::vector<float> rows;
+    for (const TrainingView& v : views)
+      rows.insert(rows.end(), v.features.begin(), v.features.end());
+    const std::vector<Prediction> batch =
+        t.model->predictBatch(rows, static_cast<int>(views.size()));
+    ASSERT_EQ(batch.size(), views.size()) << kind;
+    for (std::size_t i = 0; i < views.size(); ++i) {
+      const Prediction one = t.model->predict(views[i].features);
+      EXPECT_EQ(batch[i].label, one.label) << kind;
+      EXPECT_NEAR(batch[i].confidence, one.confidence, 1e-5) << kind;
+    }
+  }
+}
+
 TEST(Classifier, TheSameSeedTrainsTheSameModel) {
   const Trained a("mlp", 11), b("mlp", 11);
   ASSERT_TRUE(a.model && b.model);

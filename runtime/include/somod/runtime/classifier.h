@@ -65,6 +65,10 @@ class SOMOD_RUNTIME_EXPORT PerceptionModel {
   /// The class (or -1) and confidence for one feature vector; a confidence below minimum
   /// gives -1 ("unknown").
   Prediction predict(const std::vector<float>& features, double minimum = 0.0) const;
+  /// predict() for `count` feature vectors laid end to end in one call (one OpenCV call for
+  /// the kinds that take a batch).
+  std::vector<Prediction> predictBatch(const std::vector<float>& features, int count,
+                                       double minimum = 0.0) const;
 
   const std::vector<std::string>& classes() const { return classes_; }
   const PipelineSettings& pipeline() const { return pipeline_; }

@@ -12,6 +12,19 @@ namespace somod::runtime {
 /// reasoning (missions and behaviours), acting (walking, gaze, arms, hands), objects.
 SOMOD_RUNTIME_EXPORT void step(const Model& model, State& state, Perceiver& perceiver);
 
+/// Wall-clock seconds one step spent in each of its phases (benchmarks read them).
+struct StepTimes {
+  double near = 0.0;     ///< seconds: near objects found and sorted
+  double sense = 0.0;    ///< seconds: perception (retinas, features, classification)
+  double reason = 0.0;   ///< seconds: missions and behaviours
+  double act = 0.0;      ///< seconds: walking, gaze, arms and hands
+  double objects = 0.0;  ///< seconds: objects' commands, attached parts, haptics
+};
+
+/// step(), adding the seconds of each phase to `times` when it is not null.
+SOMOD_RUNTIME_EXPORT void step(const Model& model, State& state, Perceiver& perceiver,
+                               StepTimes* times);
+
 /// Whether every agent's mission has ended (completed, failed, or there was none).
 SOMOD_RUNTIME_EXPORT bool missionsEnded(const State& state);
 

@@ -21,6 +21,13 @@ class Classifier {
                             const ClassifierOptions& options) = 0;
   /// Scores of each class for one sample (1 x features); thread-safe.
   virtual Prediction predict(const cv::Mat& sample) const = 0;
+  /// Predictions for many samples (one per row); kinds that can answer a batch in one call
+  /// override it. Thread-safe.
+  virtual void predictRows(const cv::Mat& samples, std::vector<Prediction>& out) const {
+    out.resize(static_cast<std::size_t>(samples.rows));
+    for (int r = 0; r < samples.rows; ++r)
+      out[static_cast<std::size_t>(r)] = predict(samples.row(r));
+  }
   /// Writes itself under the current FileStorage node.
   virtual void write(cv::FileStorage& fs) const = 0;
   /// Reads itself from a node; returns an error message or "" (sizes are checked).

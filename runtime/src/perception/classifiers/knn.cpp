@@ -28,15 +28,23 @@ class Knn : public Classifier {
   }
 
   Prediction predict(const cv::Mat& sample) const override {
+    std::vector<Prediction> out;
+    predictRows(sample, out);
+    return out[0];
+  }
+
+  void predictRows(const cv::Mat& samples, std::vector<Prediction>& out) const override {
     cv::Mat result, neighbours;
-    knn_->findNearest(sample, k_, result, neighbours);
-    Prediction p;
-    p.label = static_cast<int>(result.at<float>(0));
-    int agree = 0;
-    for (int i = 0; i < neighbours.cols; ++i)
-      agree += static_cast<int>(neighbours.at<float>(0, i)) == p.label ? 1 : 0;
-    p.confidence = static_cast<double>(agree) / std::max(1, neighbours.cols);
-    return p;
+    knn_->findNearest(samples, k_, result, neighbours);
+    out.resize(static_cast<std::size_t>(samples.rows));
+    for (int r = 0; r < samples.rows; ++r) {
+      Prediction& p = out[static_cast<std::size_t>(r)];
+      p.label = static_cast<int>(result.at<float>(r));
+      int agree = 0;
+      for (int i = 0; i < neighbours.cols; ++i)
+        agree += static_cast<int>(neighbours.at<float>(r, i)) == p.label ? 1 : 0;
+      p.confidence = static_cast<double>(agree) / std::max(1, neighbours.cols);
+    }
   }
 
   void write(cv::FileStorage& fs) const override {

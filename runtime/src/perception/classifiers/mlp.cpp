@@ -41,6 +41,14 @@ class Mlp : public Classifier {
     return fromScores(out.ptr<float>(0), out.cols, 4.0);
   }
 
+  void predictRows(const cv::Mat& samples, std::vector<Prediction>& out) const override {
+    cv::Mat scores;
+    net_->predict(samples, scores);
+    out.resize(static_cast<std::size_t>(samples.rows));
+    for (int r = 0; r < samples.rows; ++r)
+      out[static_cast<std::size_t>(r)] = fromScores(scores.ptr<float>(r), scores.cols, 4.0);
+  }
+
   void write(cv::FileStorage& fs) const override { net_->write(fs); }
 
   std::string read(const cv::FileNode& node, int features, int classes) override {

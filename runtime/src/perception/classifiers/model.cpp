@@ -101,6 +101,25 @@ Prediction PerceptionModel::predict(const std::vector<float>& features, double m
   return p;
 }
 
+std::vector<Prediction> PerceptionModel::predictBatch(const std::vector<float>& features, int count,
+                                                      double minimum) const {
+  const std::size_t n = mean_.size();
+  if (!classifier_ || count <= 0 || features.size() != n * static_cast<std::size_t>(count))
+    return std::vector<Prediction>(static_cast<std::size_t>(std::max(count, 0)));
+  cv::Mat rows(count, static_cast<int>(n), CV_32F);
+  for (int r = 0; r < count; ++r) {
+    float* row = rows.ptr<float>(r);
+    const float* in = features.data() + static_cast<std::size_t>(r) * n;
+    for (std::size_t f = 0; f < n; ++f) row[f] = (in[f] - mean_[f]) * scale_[f];
+  }
+  std::vector<Prediction> out;
+  classifier_->predictRows(rows, out);
+  for (Prediction& p : out)
+    if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || p.confidence < minimum)
+      p.label = -1;
+  return out;
+}
+
 formats::Diagnostics PerceptionModel::save(const std::string& path) const {
   formats::Diagnostics out;
   try {
