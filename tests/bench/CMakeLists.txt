@@ -51,6 +51,20 @@ if(TARGET somod::runtime)
            --benchmark_filter=BM_Train/3/|BM_PredictBatch/3/)
   set_tests_properties(bench.classifier_smoke PROPERTIES LABELS bench)
 
+  # The paper's route to 2D retinas, an OpenGL Z-buffer through EGL, as a peer of our rays:
+  # only here, never in the runtime. Built when the EGL and OpenGL (glvnd) libraries are.
+  find_package(OpenGL COMPONENTS OpenGL EGL)
+  if(OpenGL_OpenGL_FOUND AND OpenGL_EGL_FOUND)
+    add_executable(gl_depth_bench gl_depth_bench.cpp gl_depth.cpp)
+    target_link_libraries(gl_depth_bench PRIVATE somod::runtime benchmark::benchmark
+                          OpenGL::OpenGL OpenGL::EGL)
+    target_compile_definitions(gl_depth_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
+    somod_warnings(gl_depth_bench)
+    add_test(NAME bench.gl_depth_smoke COMMAND gl_depth_bench --benchmark_min_time=0.001
+             --benchmark_filter=/10/64/)
+    set_tests_properties(bench.gl_depth_smoke PROPERTIES LABELS bench)
+  endif()
+
   add_executable(service_bench service_bench.cpp)
   target_link_libraries(service_bench PRIVATE somod::runtime benchmark::benchmark)
   target_compile_definitions(service_bench PRIVATE SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}")
