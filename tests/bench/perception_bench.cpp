@@ -131,12 +131,17 @@ void BM_OverviewStep1D(benchmark::State& bench) {
 }
 BENCHMARK(BM_OverviewStep1D)->Unit(benchmark::kMicrosecond);
 
-void BM_PerceptionStep2D(benchmark::State& bench) {
-  const GraspScene& g = grasp();
-  Model model = *g.model;
+// The grasp world's model with its agent's retinas made 64x64 images (the shipped 2D model's).
+Model with2D(const Model& of) {
+  Model model = of;
   formats::PerceptionSettings& s = model.agents[0].perception;
   s.retina = "2d";
   s.width = s.height = 64;
+  return model;
+}
+
+void BM_PerceptionStep2D(benchmark::State& bench) {
+  const Model model = with2D(*grasp().model);
   formats::Diagnostics d;
   const std::shared_ptr<const PerceptionModel> classifier =
       PerceptionModel::load(perceptionModelFile(model, 0), d);
@@ -168,12 +173,7 @@ BENCHMARK(BM_Predict)->Unit(benchmark::kMicrosecond);
 // classifying (BM_Predict). Arg: 1 or 2 (dimensions of the retina).
 void BM_Features(benchmark::State& bench) {
   const GraspScene& g = grasp();
-  Model model = *g.model;
-  if (bench.range(0) == 2) {
-    formats::PerceptionSettings& s = model.agents[0].perception;
-    s.retina = "2d";
-    s.width = s.height = 64;
-  }
+  const Model model = bench.range(0) == 2 ? with2D(*g.model) : *g.model;
   formats::Diagnostics d;
   const std::shared_ptr<const PerceptionModel> classifier =
       PerceptionModel::load(perceptionModelFile(model, 0), d);
