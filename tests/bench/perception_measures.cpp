@@ -1,9 +1,11 @@
-// Perception quality on the sample worlds (not speed): how often the grasp world's missions
-// complete with real perception over random placements, how well parts are detected on
-// the door's handle and the chair's legs, and how far stereo puts objects from where they
-// are. Run by scripts/bench; prints a table and, with --json, one JSON object.
+// Perception quality on the sample worlds (not speed): how often the grasp world's and the
+// chair world's missions complete with real perception over random placements and why the
+// others fail, how well parts are detected on the door's handle and the chair's legs, and how
+// far stereo puts objects from where they are. Run by scripts/experiments; prints a table
+// and, with --json, one JSON object.
 //
-//   perception_measures [--placements N] [--looks N] [--json]
+//   perception_measures [--placements N] [--looks N] [--only WHAT[,WHAT]] [--json]
+//   WHAT: parts, position, grasp, chair (all by default)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,63 +16,34 @@
 #include <string>
 
 #include "../runtime/look_util.h"
-#include "somod/formats/io.h"
-#include "somod/runtime/compile.h"
-#include "somod/runtime/perceivers.h"
-#include "somod/runtime/step.h"
+#include "measures.h"
 
-namespace somod::runtime {
+namespace somod::runtime::measures {
 namespace {
 
-const std::string kSamples = SOMOD_SAMPLES_DIR;
-
-double uniform(Rng& rng, double lo, double hi) {
-  return lo + (hi - lo) * rng.uniform();
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
-struct Glances {
-  std::shared_ptr<const Model> model;
-  std::unique_ptr<AgentPerceivers> perceivers;
-  State state;
-  explicit Glances(const std::string& world) {
-    const CompileResult r = compileWorldFile(kSamples + "/worlds/" + world);
-    if (!r.ok()) throw std::runtime_error(world + " does not compile");
-    model = r.model;
-    formats::Diagnostics d;
-    perceivers = makePerceivers(*model, "retina", d);
-    if (!perceivers) throw std::runtime_error(world + ": no retina perceiver");
-    state = makeState(*model);
-  }
-  const RetinaPerceiver& retina() const {
-    return static_cast<const RetinaPerceiver&>(perceivers->of(0));
-  }
-  Vec3 partCentre(int instance, int part) const {
-    const ObjectModel& om = model->objects[static_cast<std::size_t>(
-        model->instances[static_cast<std::size_t>(instance)].object)];
-    return om.parts[static_cast<std::size_t>(part)]
-        .bounds
-        .transformed(state.instances[static_cast<std::size_t>(instance)]
-                         .partWorld[static_cast<std::size_t>(part)])
-        .center();
-  }
-  int part(int instance, const std::string& name) const {
-    const ObjectModel& om = model->objects[static_cast<std::size_t>(
-        model->instances[static_cast<std::size_t>(instance)].object)];
-    for (std::size_t p = 0; p < om.parts.size(); ++p)
-      if (om.parts[p].name == name) return static_cast<int>(p);
-    throw std::runtime_error("no part " + name);
-  }
-};
-
 // Looks at a part from random places in front of it; counts looks that report it as a part
-// of its instance (and the class the classifier gave).
+// of its instance (and the class the classifier gave), how often the whole/part flag is
+// right for looks that found the instance, and how far the reported position is from the
+// part's centre (metres) when it was found as the part.
 nlohmann::json partDetection(const std::string& world, const std::string& object,
                              const std::vector<std::string>& parts, const Vec3& facing, int looks,
                              double minRange, double maxRange) {
   Glances g(world);
   const int instance = g.model->findInstance(object);
-  int asPart = 0, seen = 0;
+  int asPart = 0, seen = 0, ofInstance = 0, flagRight = 0;
+  std::vector<double> errors;
   std::map<std::string, int> classes;
+  const auto isListed = [&](int part) {
+    return part >= 0 &&
+           std::find(parts.begin(), parts.end(),
+                     g.object(instance).parts[static_cast<std::size_t>(part)].name) != parts.end();
+  };
   for (int k = 0; k < looks; ++k) {
     Rng rng = Rng::stream(99, k, 1);
     const int part = g.part(instance, parts[static_cast<std::size_t>(k) % parts.size()]);
@@ -83,15 +56,15 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
     if (!glance.percept) continue;
     ++seen;
     const Percept& p = *glance.percept;
-    const bool right =
-        !p.whole && p.instance == instance && p.part >= 0 &&
-        std::find(parts.begin(), parts.end(),
-                  g.model
-                      ->objects[static_cast<std::size_t>(
-                          g.model->instances[static_cast<std::size_t>(instance)].object)]
-                      .parts[static_cast<std::size_t>(p.part)]
-                      .name) != parts.end();
-    asPart += right ? 1 : 0;
+    if (p.instance == instance && glance.look.observation) {
+      ++ofInstance;
+      const bool onPart = isListed(glance.look.observation->truthPart);
+      flagRight += p.whole != onPart ? 1 : 0;
+    }
+    if (!p.whole && p.instance == instance && isListed(p.part)) {
+      ++asPart;
+      errors.push_back((p.position - g.partCentre(instance, p.part)).norm());
+    }
     ++classes[p.classIndex >= 0 ? g.model->classes[static_cast<std::size_t>(p.classIndex)]
                                 : "unknown"];
   }
@@ -100,6 +73,10 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
           {"attended", seen},
           {"detected_as_part", asPart},
           {"rate", looks > 0 ? static_cast<double>(asPart) / looks : 0.0},
+          {"found_instance", ofInstance},
+          {"flag_accuracy", ofInstance > 0 ? static_cast<double>(flagRight) / ofInstance : 0.0},
+          {"position_error_median_m", quantile(errors, 0.5)},
+          {"position_error_p95_m", quantile(errors, 0.95)},
           {"classes", classes}};
 }
 
@@ -120,70 +97,18 @@ nlohmann::json positionError(int looks) {
     const double eyeRange = (target - eyePoses(*g.model, g.state, 0).center).norm();
     relative.push_back((glance.percept->position - target).norm() / eyeRange);
   }
-  std::sort(relative.begin(), relative.end());
-  auto quantile = [&](double q) {
-    return relative.empty() ? 0.0 : relative[static_cast<std::size_t>(q * (relative.size() - 1))];
-  };
   const auto within =
       std::count_if(relative.begin(), relative.end(), [](double r) { return r <= 0.05; });
   return {
       {"looks", looks},
       {"located", relative.size()},
-      {"median", quantile(0.5)},
-      {"p95", quantile(0.95)},
+      {"median", quantile(relative, 0.5)},
+      {"p95", quantile(relative, 0.95)},
       {"within_5_percent", relative.empty() ? 0.0 : static_cast<double>(within) / relative.size()}};
 }
 
-// The grasp world with its three primitives and the agent placed at random.
-nlohmann::json graspPlacements(int placements, const std::string& perceiver) {
-  formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/grasp.world.json");
-  if (!read.ok()) throw std::runtime_error("grasp world does not read");
-  int completed = 0;
-  std::vector<int> failedSeeds;
-  double ticks = 0;
-  for (int seed = 0; seed < placements; ++seed) {
-    formats::WorldSpec w = *read.world;
-    Rng rng = Rng::stream(2024, seed, 3);
-    std::vector<Vec3> placed;
-    for (formats::ObjectInstance& o : w.objects) {
-      if (o.name == "counter") continue;
-      Vec3 at;
-      do at = Vec3(uniform(rng, 1.2, 1.35), uniform(rng, -0.7, 0.7), 1.0);
-      while (std::any_of(placed.begin(), placed.end(),
-                         [&](const Vec3& p) { return (p - at).norm() < 0.2; }));
-      placed.push_back(at);
-      o.pose.translation = at;
-      o.pose.rpy.z() = uniform(rng, -0.5, 0.5);  // radians; the front stays off the counter
-    }
-    w.agents[0].pose.translation = Vec3(uniform(rng, -1.5, 0.0), uniform(rng, -1.2, 1.2), 0.0);
-    w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
-    w.seed = static_cast<std::uint64_t>(seed + 1);
-    const CompileResult r = compileWorld(w);
-    if (!r.ok())
-      throw std::runtime_error(
-          "placement " + std::to_string(seed) + " does not compile: " +
-          (r.diagnostics.empty() ? "" : formats::formatDiagnostic(r.diagnostics.items()[0])));
-    formats::Diagnostics d;
-    const auto perceivers = makePerceivers(*r.model, perceiver, d);
-    if (!perceivers) throw std::runtime_error("no perceiver " + perceiver);
-    State state = makeState(*r.model);
-    while (state.tick < 30000 && !missionsEnded(state)) step(*r.model, state, *perceivers);
-    ticks += static_cast<double>(state.tick);
-    if (state.agents[0].mission.status == MissionState::Status::Completed)
-      ++completed;
-    else
-      failedSeeds.push_back(seed);
-  }
-  return {{"perceiver", perceiver},
-          {"placements", placements},
-          {"completed", completed},
-          {"rate", placements > 0 ? static_cast<double>(completed) / placements : 0.0},
-          {"mean_seconds", placements > 0 ? ticks / placements * read.world->timeStep : 0.0},
-          {"failed_seeds", failedSeeds}};
-}
-
 }  // namespace
-}  // namespace somod::runtime
+}  // namespace somod::runtime::measures
 
 // A count from the command line: a whole number from 0 to 100000.
 bool count(const char* text, int& out) {
@@ -199,52 +124,79 @@ bool count(const char* text, int& out) {
 
 int main(int argc, char** argv) {
   using namespace somod::runtime;
+  using namespace somod::runtime::measures;
   int placements = 100, looks = 200;
   bool json = false;
+  std::string only = "parts,position,grasp,chair";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--placements") && i + 1 < argc) {
       if (!count(argv[++i], placements)) return 2;
     } else if (!std::strcmp(argv[i], "--looks") && i + 1 < argc) {
       if (!count(argv[++i], looks)) return 2;
+    } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
+      only = argv[++i];
     } else if (!std::strcmp(argv[i], "--json")) {
       json = true;
     } else {
-      std::fprintf(stderr, "usage: perception_measures [--placements N] [--looks N] [--json]\n");
+      std::fprintf(stderr,
+                   "usage: perception_measures [--placements N] [--looks N] "
+                   "[--only parts,position,grasp,chair] [--json]\n");
       return 2;
     }
   }
+  const auto wanted = [&](const char* what) { return only.find(what) != std::string::npos; };
   try {
     nlohmann::json out;
-    out["door_handle"] =
-        partDetection("door.world.json", "door", {"handle"}, Vec3(-1, 0, 0), looks, 0.6, 2.5);
-    out["chair_legs"] =
-        partDetection("chair.world.json", "chair", {"leg_fl", "leg_fr", "leg_bl", "leg_br"},
-                      Vec3(-1, -0.5, 0), looks, 0.8, 3.0);
-    out["position"] = positionError(looks);
-    out["grasp_retina"] = graspPlacements(placements, "retina");
-    out["grasp_oracle"] = graspPlacements(placements, "oracle");
+    if (wanted("parts")) {
+      out["door_handle"] =
+          partDetection("door.world.json", "door", {"handle"}, Vec3(-1, 0, 0), looks, 0.6, 2.5);
+      out["chair_legs"] =
+          partDetection("chair.world.json", "chair", {"leg_fl", "leg_fr", "leg_bl", "leg_br"},
+                        Vec3(-1, -0.5, 0), looks, 0.8, 3.0);
+    }
+    if (wanted("position")) out["position"] = positionError(looks);
+    for (const char* perceiver : {"retina", "oracle"}) {
+      if (wanted("grasp"))
+        out[std::string("grasp_") + perceiver] = graspPlacements(placements, perceiver);
+      if (wanted("chair"))
+        out[std::string("chair_") + perceiver] = chairPlacements(placements, perceiver);
+    }
     if (json) {
       std::printf("%s\n", out.dump().c_str());
       return 0;
     }
-    for (const char* key : {"door_handle", "chair_legs"})
+    for (const char* key : {"door_handle", "chair_legs"}) {
+      if (!out.contains(key)) continue;
+      const auto& p = out[key];
       std::printf(
-          "part detection, %-12s %3d of %3d looks found it as a part (%.1f%%); classes %s\n", key,
-          out[key]["detected_as_part"].get<int>(), looks, 100.0 * out[key]["rate"].get<double>(),
-          out[key]["classes"].dump().c_str());
-    const auto& p = out["position"];
-    std::printf(
-        "position from stereo, 0.6-3 m: %d of %d located; error/range median %.2f%%, p95 %.2f%%, "
-        "%.1f%% within 5%%\n",
-        p["located"].get<int>(), looks, 100 * p["median"].get<double>(),
-        100 * p["p95"].get<double>(), 100 * p["within_5_percent"].get<double>());
-    for (const char* key : {"grasp_retina", "grasp_oracle"})
+          "part detection, %-12s %3d of %3d looks found it as a part (%.1f%%); whole/part flag "
+          "right in %.1f%% of %d looks at the instance; position error median %.3f m, p95 %.3f "
+          "m; classes %s\n",
+          key, p["detected_as_part"].get<int>(), looks, 100.0 * p["rate"].get<double>(),
+          100.0 * p["flag_accuracy"].get<double>(), p["found_instance"].get<int>(),
+          p["position_error_median_m"].get<double>(), p["position_error_p95_m"].get<double>(),
+          p["classes"].dump().c_str());
+    }
+    if (out.contains("position")) {
+      const auto& p = out["position"];
       std::printf(
-          "grasp world, %-6s %d random placements: %d completed (%.1f%%), %.1f s simulated on "
-          "average; failed seeds %s\n",
-          out[key]["perceiver"].get<std::string>().c_str(), placements,
-          out[key]["completed"].get<int>(), 100 * out[key]["rate"].get<double>(),
-          out[key]["mean_seconds"].get<double>(), out[key]["failed_seeds"].dump().c_str());
+          "position from stereo, 0.6-3 m: %d of %d located; error/range median %.2f%%, p95 "
+          "%.2f%%, %.1f%% within 5%%\n",
+          p["located"].get<int>(), looks, 100 * p["median"].get<double>(),
+          100 * p["p95"].get<double>(), 100 * p["within_5_percent"].get<double>());
+    }
+    for (const char* key : {"grasp_retina", "grasp_oracle", "chair_retina", "chair_oracle"}) {
+      if (!out.contains(key)) continue;
+      const auto& p = out[key];
+      std::printf(
+          "%s, %-6s %d random placements: %d completed (%.1f%%), %.1f s simulated on average; "
+          "failures by cause %s; %d of %d looks misclassified, %d unknown\n",
+          p["world"].get<std::string>().c_str(), p["perceiver"].get<std::string>().c_str(),
+          placements, p["completed"].get<int>(), 100 * p["rate"].get<double>(),
+          p["mean_seconds"].get<double>(), p["causes"].dump().c_str(),
+          p["misclassified_looks"].get<int>(), p["looks"].get<int>(),
+          p["unknown_looks"].get<int>());
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "perception_measures: %s\n", e.what());
     return 1;

@@ -1,0 +1,68 @@
+// Shared pieces of perception_measures: a sample world with its retina perceivers, and the
+// placement experiments (measures_placements.cpp).
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "somod/runtime/compile.h"
+#include "somod/runtime/perceivers.h"
+#include "somod/runtime/step.h"
+
+namespace somod::runtime::measures {
+
+inline const std::string kSamples = SOMOD_SAMPLES_DIR;
+
+inline double uniform(Rng& rng, double lo, double hi) {
+  return lo + (hi - lo) * rng.uniform();
+}
+
+/// A sample world compiled, its agents' perceivers, and a state to aim the eyes in.
+struct Glances {
+  std::shared_ptr<const Model> model;
+  std::unique_ptr<AgentPerceivers> perceivers;
+  State state;
+  explicit Glances(const std::string& world) {
+    const CompileResult r = compileWorldFile(kSamples + "/worlds/" + world);
+    if (!r.ok()) throw std::runtime_error(world + " does not compile");
+    model = r.model;
+    formats::Diagnostics d;
+    perceivers = makePerceivers(*model, "retina", d);
+    if (!perceivers) throw std::runtime_error(world + ": no retina perceiver");
+    state = makeState(*model);
+  }
+  const RetinaPerceiver& retina() const {
+    return static_cast<const RetinaPerceiver&>(perceivers->of(0));
+  }
+  const ObjectModel& object(int instance) const {
+    return model->objects[static_cast<std::size_t>(
+        model->instances[static_cast<std::size_t>(instance)].object)];
+  }
+  /// World centre of a part's bounds, metres.
+  Vec3 partCentre(int instance, int part) const {
+    return object(instance)
+        .parts[static_cast<std::size_t>(part)]
+        .bounds
+        .transformed(state.instances[static_cast<std::size_t>(instance)]
+                         .partWorld[static_cast<std::size_t>(part)])
+        .center();
+  }
+  int part(int instance, const std::string& name) const {
+    const int p = object(instance).findPart(name);
+    if (p < 0) throw std::runtime_error("no part " + name);
+    return p;
+  }
+};
+
+/// The grasp world (section 7) with its cone, cylinder and sphere and the agent placed and
+/// turned at random, `placements` seeded runs with `perceiver` ("retina" or "oracle"):
+/// completions, simulated seconds, and each failure's cause (misclassified, not found,
+/// unreachable, grasp missed, timed out), plus the share of looks classified wrongly.
+nlohmann::json graspPlacements(int placements, const std::string& perceiver);
+
+/// The chair world (Figure 11): the chair and the robot placed and turned at random.
+nlohmann::json chairPlacements(int placements, const std::string& perceiver);
+
+}  // namespace somod::runtime::measures

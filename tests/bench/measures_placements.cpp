@@ -1,0 +1,166 @@
+// The placement experiments of perception_measures: the grasp world (section 7) and the chair
+// world (Figure 11) run to the end of their missions from seeded random placements, each
+// failure put down to one cause.
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "measures.h"
+#include "somod/formats/io.h"
+
+namespace somod::runtime::measures {
+namespace {
+
+constexpr double kMemorySeconds = 2.5;      // seconds a percept stays remembered (perception.md)
+constexpr std::int64_t kTickLimit = 30000;  // ticks: 600 simulated seconds
+
+// The world's perceivers, counting for each look the class given against what is really
+// there (the look is the one the real perceiver makes: same memory, same random draws).
+class CountingPerceiver : public Perceiver {
+ public:
+  explicit CountingPerceiver(AgentPerceivers& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  bool costly() const override { return inner_.costly(); }
+  void perceive(const Model& model, const State& state, int agent, Rng& rng,
+                std::vector<Percept>& out) override {
+    if (inner_.of(agent).name() == "retina") {
+      const auto& retina = static_cast<const RetinaPerceiver&>(inner_.of(agent));
+      std::vector<Percept> memory;
+      for (const Percept& p : state.agents[static_cast<std::size_t>(agent)].percepts)
+        if (state.time - p.seenAt < kMemorySeconds) memory.push_back(p);
+      Rng copy = rng;
+      const RetinaPerceiver::Glance g = retina.glance(model, state, agent, copy, memory);
+      const int seen = g.look.observation ? g.look.observation->truthInstance : -1;
+      const ObjectModel* truth = seen >= 0
+                                     ? &model.objects[static_cast<std::size_t>(
+                                           model.instances[static_cast<std::size_t>(seen)].object)]
+                                     : nullptr;
+      if (g.percept && truth && truth->perceptible) {  // looks at objects perception knows
+        ++looks;
+        if (g.percept->classIndex < 0)
+          ++unknown;
+        else if (g.percept->classIndex != truth->classIndex)
+          ++wrong[truth->classIndex];
+      }
+    }
+    inner_.perceive(model, state, agent, rng, out);
+  }
+  int looks = 0, unknown = 0;
+  std::map<int, int> wrong;  ///< looks at an object of this class classified as another
+
+ private:
+  AgentPerceivers& inner_;
+};
+
+bool has(const std::string& text, const char* what) {
+  return text.find(what) != std::string::npos;
+}
+
+// Why agent 0's mission did not complete.
+std::string cause(const Model& model, const State& state, const CountingPerceiver& counts) {
+  const AgentState& a = state.agents[0];
+  const MissionState& m = a.mission;
+  const auto& tasks = model.agents[0].tasks;
+  const StepModel* step =
+      m.task < static_cast<int>(tasks.size()) &&
+              m.step < static_cast<int>(tasks[static_cast<std::size_t>(m.task)].steps.size())
+          ? &tasks[static_cast<std::size_t>(m.task)].steps[static_cast<std::size_t>(m.step)]
+          : nullptr;
+  const bool finding = step && step->kind == formats::MissionStep::Kind::Find;
+  const std::string& f = m.failure;
+  if (finding && (m.status == MissionState::Status::Running || has(f, "did not find"))) {
+    const auto w = counts.wrong.find(step->classIndex);
+    return w != counts.wrong.end() && w->second > 0 ? "misclassified" : "not found";
+  }
+  if (m.status == MissionState::Status::Running) return "timed out";
+  if (has(f, "reach") || has(f, "cannot go") || has(f, "stuck") || has(f, "no way") ||
+      has(f, "inside"))
+    return "unreachable";
+  return "grasp missed";
+}
+
+using Placer = std::function<void(formats::WorldSpec&, Rng&)>;
+
+nlohmann::json run(const std::string& world, int placements, const std::string& perceiver,
+                   std::uint64_t key, const Placer& place) {
+  formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/" + world);
+  if (!read.ok()) throw std::runtime_error(world + " does not read");
+  int completed = 0, looks = 0, unknown = 0, wrong = 0;
+  double ticks = 0;
+  std::map<std::string, int> causes{{"misclassified", 0},
+                                    {"not found", 0},
+                                    {"unreachable", 0},
+                                    {"grasp missed", 0},
+                                    {"timed out", 0}};
+  nlohmann::json failed = nlohmann::json::array();
+  for (int seed = 0; seed < placements; ++seed) {
+    Rng rng = Rng::stream(key, seed, 3);
+    std::shared_ptr<const Model> model;
+    for (int attempt = 0; attempt < 20 && !model; ++attempt) {  // redraw what cannot compile
+      formats::WorldSpec w = *read.world;
+      place(w, rng);
+      w.seed = static_cast<std::uint64_t>(seed + 1);
+      model = compileWorld(w).model;
+    }
+    if (!model)
+      throw std::runtime_error(world + ": placement " + std::to_string(seed) + " never compiles");
+    formats::Diagnostics d;
+    const auto perceivers = makePerceivers(*model, perceiver, d);
+    if (!perceivers) throw std::runtime_error("no perceiver " + perceiver);
+    CountingPerceiver counting(*perceivers);
+    State state = makeState(*model);
+    while (state.tick < kTickLimit && !missionsEnded(state)) step(*model, state, counting);
+    ticks += static_cast<double>(state.tick);
+    looks += counting.looks;
+    unknown += counting.unknown;
+    for (const auto& [cls, n] : counting.wrong) wrong += n;
+    if (state.agents[0].mission.status == MissionState::Status::Completed) {
+      ++completed;
+      continue;
+    }
+    const std::string why = cause(*model, state, counting);
+    ++causes[why];
+    failed.push_back(
+        {{"seed", seed}, {"cause", why}, {"failure", state.agents[0].mission.failure}});
+  }
+  const double n = std::max(placements, 1);
+  return {{"world", world},           {"perceiver", perceiver},
+          {"placements", placements}, {"completed", completed},
+          {"rate", completed / n},    {"mean_seconds", ticks / n * read.world->timeStep},
+          {"causes", causes},         {"failed", failed},
+          {"looks", looks},           {"misclassified_looks", wrong},
+          {"unknown_looks", unknown}};
+}
+
+}  // namespace
+
+nlohmann::json graspPlacements(int placements, const std::string& perceiver) {
+  return run("grasp.world.json", placements, perceiver, 2024, [](formats::WorldSpec& w, Rng& rng) {
+    std::vector<Vec3> placed;
+    for (formats::ObjectInstance& o : w.objects) {
+      if (o.name == "counter") continue;
+      Vec3 at;
+      do at = Vec3(uniform(rng, 1.2, 1.35), uniform(rng, -0.7, 0.7), 1.0);  // metres
+      while (std::any_of(placed.begin(), placed.end(),
+                         [&](const Vec3& p) { return (p - at).norm() < 0.2; }));
+      placed.push_back(at);
+      o.pose.translation = at;
+      o.pose.rpy.z() = uniform(rng, -0.5, 0.5);  // radians; the front stays off the counter
+    }
+    w.agents[0].pose.translation = Vec3(uniform(rng, -1.5, 0.0), uniform(rng, -1.2, 1.2), 0.0);
+    w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
+  });
+}
+
+nlohmann::json chairPlacements(int placements, const std::string& perceiver) {
+  return run("chair.world.json", placements, perceiver, 2025, [](formats::WorldSpec& w, Rng& rng) {
+    // The chair anywhere 1.6 to 3.2 m ahead of the robot, turned any way (radians).
+    w.objects[0].pose.translation = Vec3(uniform(rng, 0.6, 2.2), uniform(rng, -1.2, 1.2), 0.0);
+    w.objects[0].pose.rpy.z() = uniform(rng, -M_PI, M_PI);
+    w.agents[0].pose.translation = Vec3(-1.0, uniform(rng, -0.5, 0.5), 0.0);
+    w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
+  });
+}
+
+}  // namespace somod::runtime::measures
