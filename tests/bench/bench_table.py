@@ -86,7 +86,8 @@ def comparisons(table):
         ours = find(table, r"^BM_ReadAndValidateObject/%d$" % i)
         peer = find(table, r"^BM_RawJsonParse/%d$" % i)
         pair("formats: read+validate vs raw nlohmann parse, %s (MB/s)" % name,
-             ours[0] if ours else None, peer[0] if peer else None, rate("bytes_per_second"))
+             ours[0] if ours else None, peer[0] if peer else None,
+             lambda r: r["raw"].get("bytes_per_second", 0) * 1e-6)
     for clients in (1, 8, 64):
         ours = find(table, r"^BM_RemoteLook/%d/" % clients)
         peer = find(table, r"^BM_InProcessLook/%d/" % clients)
