@@ -45,6 +45,11 @@ if(TARGET somod::runtime)
     SMOKE --placements 1 --looks 4)
   target_link_libraries(perception_measures PRIVATE nlohmann_json::nlohmann_json)
 
+  # scripts/experiments --smoke: every step of the experiments once, tiny, in its own folder.
+  add_test(NAME bench.experiments_smoke COMMAND ${SOMOD_SOURCE_DIR}/scripts/experiments --smoke)
+  set_tests_properties(bench.experiments_smoke PROPERTIES LABELS bench
+    ENVIRONMENT "SOMOD_NO_BUILD=1;SOMOD_BUILD_DIR=${CMAKE_BINARY_DIR};SOMOD_EXPERIMENTS_OUT=${CMAKE_CURRENT_BINARY_DIR}/experiments-smoke")
+
   # The experiments' plots and picture rows, drawn with OpenCV.
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
   add_executable(plot plot.cpp)
