@@ -48,6 +48,24 @@ std::shared_ptr<const Model> compiled(const std::string& world) {
   return r.model;
 }
 
+TEST(RetinaRuns, StepTimesItsPhasesWithoutChangingTheRun) {
+  const std::shared_ptr<const Model> model = compiled("grasp.world.json");
+  formats::Diagnostics d;
+  const auto perceivers = makePerceivers(*model, "retina", d);
+  ASSERT_TRUE(perceivers);
+  State timed = makeState(*model), plain = makeState(*model);
+  StepTimes times;
+  for (int t = 0; t < 50; ++t) {
+    step(*model, timed, *perceivers, &times);
+    step(*model, plain, *perceivers);
+  }
+  for (double seconds : {times.near, times.sense, times.reason, times.act, times.objects})
+    EXPECT_GE(seconds, 0.0);
+  EXPECT_GT(times.sense, 0.0) << "retinas take time";
+  EXPECT_EQ(timed.agents[0].x, plain.agents[0].x);
+  EXPECT_EQ(timed.agents[0].percepts.size(), plain.agents[0].percepts.size());
+}
+
 TEST(RetinaModels, AModelForAnotherRetinaIsRefused) {
   std::shared_ptr<const Model> model = compiled("grasp.world.json");
   ASSERT_TRUE(model);
