@@ -137,6 +137,14 @@ struct Hit {
   float u = 0, v = 0;
 };
 
+/// The per-render buffers of one thread.
+struct RenderScratch {
+  std::vector<Vec3> dirs;
+  std::vector<std::size_t> index;
+  std::vector<Hit> hits;
+  std::vector<RTCRayHit> rays;
+};
+
 void shadePixel(const Model& model, const RetinaRenderer::Scene& scene, const Vec3& origin,
                 const Vec3& dir, const Hit& h, double noise, Rng* rng, RetinaImage& out,
                 std::size_t index) {
@@ -179,8 +187,13 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
   // A retina's rays leave one point in neighbouring directions: coherent.
   if (mode != RayMode::Single) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   const int count = (x1 - x0) * (y1 - y0);
-  std::vector<Vec3> dirs(static_cast<std::size_t>(count));
-  std::vector<std::size_t> index(static_cast<std::size_t>(count));
+  // Buffers of this thread, kept from one render to the next: a 64 x 64 image's rays are
+  // about 330 KB, which malloc would map and unmap on every render (5x slower in all).
+  thread_local RenderScratch scratch;
+  std::vector<Vec3>& dirs = scratch.dirs;
+  std::vector<std::size_t>& index = scratch.index;
+  dirs.resize(static_cast<std::size_t>(count));
+  index.resize(static_cast<std::size_t>(count));
   // pixelDirection() with the focal lengths worked out once, not per pixel.
   const double f = spec.focal(), fv = spec.verticalFocal();
   for (int y = y0, k = 0; y < y1; ++y)
@@ -190,7 +203,8 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
                   .normalized();
       index[static_cast<std::size_t>(k)] = static_cast<std::size_t>(y * spec.width + x);
     }
-  std::vector<Hit> hits(static_cast<std::size_t>(count));
+  std::vector<Hit>& hits = scratch.hits;
+  hits.assign(static_cast<std::size_t>(count), Hit{});
   auto setRay = [&](RTCRay& ray, const Vec3& d) {
     ray.org_x = static_cast<float>(origin.x());
     ray.org_y = static_cast<float>(origin.y());
@@ -238,7 +252,8 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
       }
     }
   } else {
-    std::vector<RTCRayHit> rays(static_cast<std::size_t>(count));
+    std::vector<RTCRayHit>& rays = scratch.rays;
+    rays.resize(static_cast<std::size_t>(count));
     for (int k = 0; k < count; ++k) {
       RTCRayHit& rh = rays[static_cast<std::size_t>(k)];
       setRay(rh.ray, dirs[static_cast<std::size_t>(k)]);
