@@ -192,7 +192,10 @@ def main(argv=None):
         problems.append("the server died (exit %s): %s" % (code, server.proc.stderr.read()[-2000:]))
     elif code != 0:
         problems.append("the server exited %s on SIGTERM: %s" % (code, server.log[-2000:]))
-    if not flat:
+    if os.environ.get("SOMOD_SANITIZER"):
+        print("  (memory not judged: the %s sanitizer's allocator keeps freed memory in "
+              "quarantine)" % os.environ["SOMOD_SANITIZER"])
+    elif not flat:
         problems.append("memory grew: the last quarter reached %d KiB" % max(last))
     if tally.counts.get("valid queries answered", 0) == 0:
         problems.append("no valid query was answered")

@@ -199,7 +199,9 @@ def test_memory_stays_bounded_under_a_flood(server):
     for t in threads:
         t.join(60)
     assert server.alive()
-    assert server.rss_kib() - before < 150 * 1024
+    # A sanitizer's allocator keeps freed memory in quarantine: judge memory without one.
+    if not os.environ.get("SOMOD_SANITIZER"):
+        assert server.rss_kib() - before < 150 * 1024
     c = Conn(server.port)
     c.hello()
 

@@ -18,6 +18,19 @@ function(somod_modeler_test name)
   set_tests_properties(modeler.${name} PROPERTIES LABELS modeler)
 endfunction()
 
+# Tests that render with OpenGL (Mesa's llvmpipe on Xvfb). Under AddressSanitizer they run
+# without leak detection: llvmpipe's JIT-compiled shaders allocate memory that
+# LeakSanitizer cannot attribute to any library (an "unknown module"), so it can be neither
+# suppressed by name nor told from a leak of ours. The other modeler tests keep it.
+function(somod_gl_tests)
+  if(SOMOD_SANITIZE MATCHES "address")
+    foreach(name ${ARGN})
+      set_tests_properties(modeler.${name} PROPERTIES
+        ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+    endforeach()
+  endif()
+endfunction()
+
 somod_modeler_test(document_test)
 somod_modeler_test(references_test)
 somod_modeler_test(viewport_test)
@@ -29,3 +42,5 @@ somod_modeler_test(kinematics_test)
 somod_modeler_test(preview_test)
 somod_modeler_test(undo_property_test)
 somod_modeler_test(save_faults_test)
+somod_gl_tests(viewport_test samples_test app_process_test window_test preview_test
+  save_faults_test)

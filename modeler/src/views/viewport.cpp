@@ -40,6 +40,9 @@ Viewport::Viewport(ViewScene* scene, QWidget* parent, int samples)
 }
 
 Viewport::~Viewport() {
+  // The context outlives this part of the object (QOpenGLWidget destroys it): it must not
+  // call back into a Viewport that is gone.
+  if (context() != nullptr) disconnect(context(), nullptr, this, nullptr);
   cleanupGl();
 }
 

@@ -63,6 +63,8 @@ const char* somod_status_name(somod_status status) {
       return "SOMOD_ERROR_UNSUPPORTED";
     case SOMOD_ERROR_INTERNAL:
       return "SOMOD_ERROR_INTERNAL";
+    case SOMOD_STATUS_RANGE_:
+      break;
   }
   return "SOMOD_UNKNOWN_STATUS";
 }

@@ -30,6 +30,8 @@ bool featureNames(const formats::SmartObject& o, somod_feature feature,
       return add(o.variables);
     case SOMOD_FEATURE_BEHAVIOURS:
       return add(o.behaviours);
+    case SOMOD_FEATURE_RANGE_:
+      break;
   }
   return false;
 }

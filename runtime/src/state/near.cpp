@@ -12,8 +12,14 @@ namespace somod::runtime::detail {
 
 namespace {
 constexpr double kCellSize = 2.0;  // metres
-std::int64_t key(int ix, int iy) {
-  return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy);
+std::uint64_t key(int ix, int iy) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
+         static_cast<std::uint32_t>(iy);
+}
+/// The grid cell of a coordinate, clamped so that far or non-finite values stay in range.
+int cell(double v) {
+  const double c = std::floor(v / kCellSize);
+  return std::isnan(c) ? 0 : static_cast<int>(std::clamp(c, -1.0e6, 1.0e6));
 }
 }  // namespace
 
@@ -22,10 +28,8 @@ void SpatialGrid::build(const State& state) {
   for (std::size_t i = 0; i < state.instances.size(); ++i) {
     const Aabb& b = state.instances[i].bounds;
     if (b.empty()) continue;
-    const int x0 = static_cast<int>(std::floor(b.min.x() / kCellSize)),
-              x1 = static_cast<int>(std::floor(b.max.x() / kCellSize));
-    const int y0 = static_cast<int>(std::floor(b.min.y() / kCellSize)),
-              y1 = static_cast<int>(std::floor(b.max.y() / kCellSize));
+    const int x0 = cell(b.min.x()), x1 = cell(b.max.x());
+    const int y0 = cell(b.min.y()), y1 = cell(b.max.y());
     for (int ix = x0; ix <= x1; ++ix)
       for (int iy = y0; iy <= y1; ++iy) cells_[key(ix, iy)].push_back(static_cast<int>(i));
   }
@@ -33,10 +37,8 @@ void SpatialGrid::build(const State& state) {
 
 void SpatialGrid::query(double x, double y, double radius, std::vector<int>& out) const {
   out.clear();
-  const int x0 = static_cast<int>(std::floor((x - radius) / kCellSize)),
-            x1 = static_cast<int>(std::floor((x + radius) / kCellSize));
-  const int y0 = static_cast<int>(std::floor((y - radius) / kCellSize)),
-            y1 = static_cast<int>(std::floor((y + radius) / kCellSize));
+  const int x0 = cell(x - radius), x1 = cell(x + radius);
+  const int y0 = cell(y - radius), y1 = cell(y + radius);
   for (int ix = x0; ix <= x1; ++ix)
     for (int iy = y0; iy <= y1; ++iy) {
       const auto it = cells_.find(key(ix, iy));

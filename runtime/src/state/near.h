@@ -18,7 +18,7 @@ class SpatialGrid {
   void query(double x, double y, double radius, std::vector<int>& out) const;
 
  private:
-  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
 };
 
 /// Refreshes an agent's near list from the grid.

@@ -26,7 +26,8 @@ typedef enum somod_status {
   SOMOD_ERROR_IO = 3,               /**< a file could not be read or written */
   SOMOD_ERROR_INVALID_INPUT = 4,    /**< the input has errors: see the diagnostics */
   SOMOD_ERROR_UNSUPPORTED = 5,      /**< this build lacks what was asked (e.g. a perceiver) */
-  SOMOD_ERROR_INTERNAL = 6          /**< an unexpected failure (out of memory, a bug) */
+  SOMOD_ERROR_INTERNAL = 6,         /**< an unexpected failure (out of memory, a bug) */
+  SOMOD_STATUS_RANGE_ = 0x7FFFFFFF  /**< not a status: makes the type as wide as int */
 } somod_status;
 
 /** The interface version the library was built with (SOMOD_C_API_VERSION). */

@@ -49,7 +49,10 @@ typedef enum somod_feature {
   SOMOD_FEATURE_POSITIONS = 3,
   SOMOD_FEATURE_GESTURES = 4,
   SOMOD_FEATURE_VARIABLES = 5,
-  SOMOD_FEATURE_BEHAVIOURS = 6
+  SOMOD_FEATURE_BEHAVIOURS = 6,
+  /** Not a feature: makes the type as wide as int, so that any int a caller passes is a value
+      of the type (and answered with SOMOD_ERROR_INVALID_ARGUMENT when it names no feature). */
+  SOMOD_FEATURE_RANGE_ = 0x7FFFFFFF
 } somod_feature;
 
 /** Number of items of a feature class (0 for NULL or an unknown class). */
