@@ -4,6 +4,7 @@
 // a well-formed answer, bad requests a protocol error with a code, never an "internal" one
 // (an exception the session did not expect), and the session must go on after errors.
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -60,7 +61,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::abort();
       if (answer["type"] == "error" && (!answer.contains("code") || answer["code"] == "internal"))
         std::abort();
-      (void)answer.dump();  // answers must serialise (e.g. valid UTF-8 in messages)
+      try {
+        (void)answer.dump();  // answers must serialise (e.g. valid UTF-8 in messages)
+      } catch (const Json::exception& e) {
+        std::fprintf(stderr, "answer does not serialise (%s): %s\n", e.what(),
+                     answer.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
+        std::abort();
+      }
     }
     if (reply.close) break;
   }

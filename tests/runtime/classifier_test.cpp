@@ -193,6 +193,11 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   write(scratch("other.yml"), "%YAML:1.0\n---\nanswer: 42\n");
   EXPECT_NE(loadError(scratch("other.yml")).find("not a somod perception model"),
             std::string::npos);
+  // Found by the model_loader fuzzer: OpenCV throws std::length_error, not cv::Exception,
+  // on this file; it used to end the program.
+  const std::string fuzzed =
+      std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-length-error.yml";
+  EXPECT_NE(loadError(fuzzed).find("cannot read the model"), std::string::npos);
 }
 
 TEST(Classifier, FeaturesOfTheWrongLengthAreUnknown) {

@@ -44,6 +44,13 @@ bool sameToken(const std::string& a, const std::string& b) {
   return diff == 0;
 }
 
+/// Text that is valid UTF-8: invalid bytes (a parser's message quoting the bad input)
+/// become U+FFFD, so that every answer serialises.
+std::string validUtf8(const std::string& text) {
+  return Json::parse(Json(text).dump(-1, ' ', false, Json::error_handler_t::replace))
+      .get<std::string>();
+}
+
 const std::vector<std::string> kCapabilities = {"retina-images", "train"};
 
 }  // namespace
@@ -94,14 +101,14 @@ Reply Session::handle(const std::string& frame) {
     reply.frames.push_back(std::move(answer));
   } catch (const ServiceError& e) {
     const bool fatal = e.code() == "unsupported-version" || e.code() == "unauthorized";
-    Json error = errorJson(e.code(), e.what(), fatal, seq);
+    Json error = errorJson(e.code(), validUtf8(e.what()), fatal, seq);
     if (e.code() == "declare-failed" || e.code() == "model-failed")
       error["diagnostics"] = lastDiagnostics_;
     reply.frames.push_back(std::move(error));
     reply.close = reply.close || fatal;
     reply.error = e.code() + ": " + e.what();
   } catch (const std::exception& e) {
-    reply.frames.push_back(errorJson("internal", e.what(), false, seq));
+    reply.frames.push_back(errorJson("internal", validUtf8(e.what()), false, seq));
     reply.error = std::string("internal: ") + e.what();
   }
   lastDiagnostics_ = Json::array();

@@ -235,6 +235,12 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
     out.add(problem(path, "cannot read the model: " + what +
                               " (damaged or cut short? retrain it with somod train)"));
     return nullptr;
+  } catch (const std::exception& e) {
+    // OpenCV's parser throws more than cv::Exception on some damaged files (a string length
+    // that does not fit: std::length_error; found by the model_loader fuzzer).
+    out.add(problem(path, std::string("cannot read the model: ") + e.what() +
+                              " (damaged or cut short? retrain it with somod train)"));
+    return nullptr;
   }
 }
 
