@@ -12,7 +12,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app_world.h"
 #include "commands/change_value.h"
+#include "document/world_document.h"
 #include "preview/behaviour_preview_panel.h"
 #include "preview/perception_panel.h"
 #include "somod/formats/io.h"
@@ -151,7 +153,7 @@ int runModeler(QApplication& app) {
   parser.setApplicationDescription(QStringLiteral("somod-modeler: author smart objects."));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument("file", "A .smobj file to open.", "[FILE]");
+  parser.addPositionalArgument("file", "A .smobj or .world.json file to open.", "[FILE]");
   const QCommandLineOption screenshot("screenshot", "Render the window once into PNG and exit.",
                                       "PNG");
   const QCommandLineOption size("size", "Window size for --screenshot (default 1400x900).", "WxH",
@@ -186,9 +188,44 @@ int runModeler(QApplication& app) {
                                    "Print the time to open FILE and the orbit frame rate over "
                                    "FRAMES frames, then exit.",
                                    "FRAMES");
-  parser.addOptions({screenshot, size, panel, select, frame, motion, preview, viewpoint, eyes,
-                     recoveryDir, autosave, recover, testName, dump, measure});
+  const QCommandLineOption run("run", "World: run the live run for SECONDS (or to the end) first.",
+                               "SECONDS|end");
+  const QCommandLineOption seed("seed", "World: the seed of the run (default: the world's).", "N");
+  const QCommandLineOption trace("trace", "World: replay this trace of `somod run --trace`.",
+                                 "FILE.jsonl");
+  const QCommandLineOption tick("tick", "World: with --trace, show this tick.", "N");
+  const QCommandLineOption frameDir("frames",
+                                    "World: write a frame sequence of the run (or the replay) "
+                                    "into DIR, one every 0.5 s, then exit.",
+                                    "DIR");
+  parser.addOptions({screenshot, size, panel,       select,   frame,   motion,   preview,
+                     viewpoint,  eyes, recoveryDir, autosave, recover, testName, dump,
+                     measure,    run,  seed,        trace,    tick,    frameDir});
   parser.process(app);
+
+  const QString first = parser.positionalArguments().value(0);
+  if (isWorldFile(first)) {
+    WorldCommandLine w;
+    w.file = first;
+    w.screenshot = parser.value(screenshot);
+    const QRegularExpressionMatch wh =
+        QRegularExpression("^(\\d+)x(\\d+)$").match(parser.value(size));
+    if (!wh.hasMatch()) {
+      fail(QStringLiteral("--size wants WIDTHxHEIGHT, not '%1'").arg(parser.value(size)));
+      return 2;
+    }
+    w.width = wh.captured(1).toInt();
+    w.height = wh.captured(2).toInt();
+    w.panel = parser.value(panel);
+    w.select = parser.value(select);
+    w.run = parser.value(run);
+    w.seed = parser.value(seed);
+    w.trace = parser.value(trace);
+    w.tick = parser.value(tick);
+    w.frames = parser.value(frameDir);
+    w.measure = parser.value(measure);
+    return runWorldWindow(app, w);
+  }
 
   const bool batch = parser.isSet(screenshot) || parser.isSet(dump) || parser.isSet(measure);
   WindowOptions options;

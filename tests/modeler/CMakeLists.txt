@@ -11,6 +11,7 @@ function(somod_modeler_test name)
     SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}"
     SOMOD_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
     SOMOD_MODELER_EXE="$<TARGET_FILE:somod-modeler>"
+    SOMOD_CLI_EXE="$<TARGET_FILE:somod>"
     SOMOD_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   somod_warnings(${name})
@@ -27,3 +28,6 @@ add_dependencies(app_process_test somod-modeler)
 somod_modeler_test(window_test)
 somod_modeler_test(kinematics_test)
 somod_modeler_test(preview_test)
+somod_modeler_test(world_document_test)
+somod_modeler_test(world_run_test)
+add_dependencies(world_run_test somod)

@@ -4,6 +4,12 @@
 namespace somod::modeler {
 
 /// Merge ids; commands with other ids never merge.
-enum CommandId { kChangeItemId = 1, kChangeDescriptionId = 2, kEditBehavioursId = 3 };
+enum CommandId {
+  kChangeItemId = 1,
+  kChangeDescriptionId = 2,
+  kEditBehavioursId = 3,
+  kChangeWorldId = 4,
+  kEditMissionId = 5
+};
 
 }  // namespace somod::modeler

@@ -15,6 +15,7 @@
 #include "somod/formats/behaviour_text.h"
 #include "somod/formats/validator.h"
 #include "views/behaviour_highlighter.h"
+#include "views/text_marks.h"
 
 namespace somod::modeler {
 
@@ -213,36 +214,6 @@ void BehaviourEditor::commitNow() {
   parseText();
 }
 
-namespace {
-
-/// A wavy underline of [start, end) in the text, with the message as its tool tip.
-QTextEdit::ExtraSelection underline(QTextDocument* text, int line, int column, bool wholeLine,
-                                    const formats::Diagnostic& d) {
-  QTextEdit::ExtraSelection s;
-  const QTextBlock block = text->findBlockByNumber(line - 1);
-  s.cursor = QTextCursor(block);
-  const QString content = block.text();
-  int first = 0;
-  while (first < content.size() && content[first].isSpace()) ++first;
-  const int at =
-      wholeLine ? first : std::clamp(column - 1, 0, std::max(0, int(content.size()) - 1));
-  s.cursor.setPosition(block.position() + at);
-  s.cursor.movePosition(wholeLine ? QTextCursor::EndOfBlock : QTextCursor::EndOfWord,
-                        QTextCursor::KeepAnchor);
-  if (!s.cursor.hasSelection())
-    s.cursor.movePosition(QTextCursor::EndOfBlock, QTextCursor::KeepAnchor);
-  if (!s.cursor.hasSelection())
-    s.cursor.movePosition(QTextCursor::PreviousCharacter, QTextCursor::KeepAnchor);
-  s.format.setUnderlineStyle(QTextCharFormat::WaveUnderline);
-  s.format.setUnderlineColor(d.severity == formats::Severity::Error ? Qt::red
-                                                                    : QColor(0xd0, 0x90, 0x00));
-  s.format.setToolTip(
-      QString::fromStdString(d.message + (d.suggestion.empty() ? "" : " (" + d.suggestion + ")")));
-  return s;
-}
-
-}  // namespace
-
 void BehaviourEditor::parseText() {
   const formats::BehavioursParse parsed =
       formats::parseBehaviours(edit_->toPlainText().toStdString());
@@ -250,7 +221,7 @@ void BehaviourEditor::parseText() {
   errors_ = 0;
   for (const formats::Diagnostic& d : parsed.diagnostics.items()) {
     if (d.line <= 0 || !edit_->document()->findBlockByNumber(d.line - 1).isValid()) continue;
-    marks << underline(edit_->document(), d.line, d.column, false, d);
+    marks << diagnosticMark(edit_->document(), d.line, d.column, false, d);
     if (d.severity == formats::Severity::Error) ++errors_;
   }
   if (!parsed.ok()) {
@@ -287,7 +258,7 @@ void BehaviourEditor::parseText() {
                          ? b.instructions[std::size_t(instruction)].span.line
                          : b.span.line;
     if (line <= 0) continue;
-    marks << underline(edit_->document(), line, 0, true, d);
+    marks << diagnosticMark(edit_->document(), line, 0, true, d);
     ++problems;
   }
   edit_->setExtraSelections(marks);

@@ -1,5 +1,8 @@
 #include "views/gl_renderer.h"
 
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+
 #include <vector>
 
 namespace somod::modeler {
@@ -203,6 +206,88 @@ void GlRenderer::drawLines(const Lines& lines, bool onTop) {
   glDrawArrays(GL_LINES, 0, GLsizei(lines.points.size()));
   lineVao_.release();
   if (onTop) glEnable(GL_DEPTH_TEST);
+}
+
+int GpuMeshes::idOf(GlRenderer& renderer, const std::shared_ptr<const runtime::Mesh>& mesh) {
+  auto it = meshes_.find(mesh.get());
+  if (it == meshes_.end())
+    it = meshes_.emplace(mesh.get(), std::make_pair(mesh, renderer.upload(*mesh))).first;
+  used_.insert(mesh.get());
+  return it->second.second;
+}
+
+void GpuMeshes::sweep(GlRenderer& renderer) {
+  for (auto it = meshes_.begin(); it != meshes_.end();) {
+    if (used_.count(it->first) == 0) {
+      renderer.forget(it->second.second);
+      it = meshes_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  used_.clear();
+}
+
+void GpuMeshes::clear() {
+  meshes_.clear();
+  used_.clear();
+}
+
+void releaseGl(QOpenGLWidget* widget, std::unique_ptr<GlRenderer>& renderer, GpuMeshes& meshes) {
+  if (!renderer || widget->context() == nullptr) return;
+  widget->makeCurrent();
+  meshes.clear();
+  renderer->release();
+  renderer.reset();
+  widget->doneCurrent();
+}
+
+QMatrix4x4 toQt(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix4d m = t.matrix();
+  return QMatrix4x4(float(m(0, 0)), float(m(0, 1)), float(m(0, 2)), float(m(0, 3)), float(m(1, 0)),
+                    float(m(1, 1)), float(m(1, 2)), float(m(1, 3)), float(m(2, 0)), float(m(2, 1)),
+                    float(m(2, 2)), float(m(2, 3)), 0, 0, 0, 1);
+}
+
+formats::Material glyphMaterial(double r, double g, double b) {
+  formats::Material m;
+  m.color = Eigen::Vector3d(r, g, b);
+  m.ambient = 0.35;
+  m.diffuse = 0.6;
+  m.specular = 0.1;
+  return m;
+}
+
+QSurfaceFormat viewportFormat(int samples) {
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setSamples(samples);
+  return format;
+}
+
+std::unique_ptr<GlRenderer> createRenderer(QOpenGLContext* context, QString* problem,
+                                           QString* info) {
+  const QSurfaceFormat f = context->format();
+  if (f.majorVersion() * 10 + f.minorVersion() < 33) {
+    *problem = QObject::tr("OpenGL 3.3 is needed; this display offers %1.%2")
+                   .arg(f.majorVersion())
+                   .arg(f.minorVersion());
+    return nullptr;
+  }
+  auto renderer = std::make_unique<GlRenderer>();
+  QString log;
+  if (!renderer->initialize(&log)) {
+    *problem = QObject::tr("the viewport shaders did not compile: %1").arg(log);
+    return nullptr;
+  }
+  auto* gl = context->functions();
+  if (info != nullptr)
+    *info = QStringLiteral("%1, OpenGL %2")
+                .arg(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER)),
+                     reinterpret_cast<const char*>(gl->glGetString(GL_VERSION)));
+  return renderer;
 }
 
 }  // namespace somod::modeler

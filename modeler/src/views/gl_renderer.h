@@ -7,9 +7,12 @@
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
+#include <QOpenGLWidget>
+#include <QSurfaceFormat>
 
 #include <memory>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "somod/formats/common.h"
 #include "somod/runtime/geometry.h"
@@ -63,5 +66,36 @@ class GlRenderer : protected QOpenGLExtraFunctions {
   QMatrix4x4 view_, projection_;
   QVector3D eye_;
 };
+
+/// Meshes uploaded to a renderer, by the mesh they were made from; a sweep frees those a
+/// frame did not ask for (parts that went away).
+class GpuMeshes {
+ public:
+  /// The id of mesh on renderer, uploaded the first time; marks it used this frame.
+  int idOf(GlRenderer& renderer, const std::shared_ptr<const runtime::Mesh>& mesh);
+  /// Frees the meshes not asked for since the last sweep.
+  void sweep(GlRenderer& renderer);
+  /// Forgets every mesh (the renderer is going away with its buffers).
+  void clear();
+
+ private:
+  std::unordered_map<const runtime::Mesh*, std::pair<std::shared_ptr<const runtime::Mesh>, int>>
+      meshes_;
+  std::unordered_set<const runtime::Mesh*> used_;
+};
+
+/// Frees a widget's renderer and meshes with its context current (before the context goes).
+void releaseGl(QOpenGLWidget* widget, std::unique_ptr<GlRenderer>& renderer, GpuMeshes& meshes);
+
+/// An isometry as a Qt matrix.
+QMatrix4x4 toQt(const Eigen::Isometry3d& t);
+/// A matt material of one colour (linear RGB) for glyphs and figures.
+formats::Material glyphMaterial(double r, double g, double b);
+/// The surface format the viewports ask for: OpenGL 3.3 core, depth, samples per pixel.
+QSurfaceFormat viewportFormat(int samples);
+/// A renderer for the current context; null with problem set when the context is older
+/// than OpenGL 3.3 or the shaders do not compile. info gets GL_RENDERER and GL_VERSION.
+std::unique_ptr<GlRenderer> createRenderer(QOpenGLContext* context, QString* problem,
+                                           QString* info);
 
 }  // namespace somod::modeler

@@ -14,6 +14,7 @@
 #include "commands/import_geometry.h"
 #include "views/import_dialog.h"
 #include "views/main_window.h"
+#include "views/world_window.h"
 
 namespace somod::modeler {
 
@@ -57,14 +58,27 @@ void MainWindow::newDocument() {
 
 void MainWindow::openDialog() {
   if (!maybeSave()) return;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open smart object"),
-                                                    QSettings().value("files/lastDir").toString(),
-                                                    tr("Smart objects (*.smobj);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open smart object or world"), QSettings().value("files/lastDir").toString(),
+      tr("Smart objects (*.smobj);;Worlds (*.world.json);;All files (*)"));
   if (!path.isEmpty()) openFile(path);
 }
 
 bool MainWindow::openFile(const QString& path, formats::Diagnostics* out) {
   formats::Diagnostics diagnostics;
+  if (isWorldFile(path)) {
+    // A world is a document of its own, in its own window; the object stays open here.
+    std::unique_ptr<WorldWindow> world = WorldWindow::open(path, diagnostics, options_.interactive);
+    if (out != nullptr) *out = diagnostics;
+    if (!world) {
+      showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), describe(diagnostics));
+      return false;
+    }
+    world->setAttribute(Qt::WA_DeleteOnClose);
+    world.release()->show();
+    addRecent(QFileInfo(path).absoluteFilePath());
+    return true;
+  }
   std::unique_ptr<ObjectDocument> doc = ObjectDocument::load(path, diagnostics);
   if (out != nullptr) *out = diagnostics;
   if (!doc) {

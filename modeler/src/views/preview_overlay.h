@@ -40,7 +40,23 @@ struct FigureMeshes {
   runtime::Mesh heldPalms;  ///< palms of hands that hold something
 };
 
-/// Tessellates a figure (a capsule-like trunk, a sphere head, rods and joint balls).
+/// One solid piece of a figure: a cylinder along its pose's z (radius, length metres,
+/// centred on the pose) or a sphere (radius metres) at the pose.
+struct FigurePiece {
+  enum class Shape { Cylinder, Sphere };
+  enum class Role { Body, Palm, HeldPalm };
+  Shape shape = Shape::Sphere;
+  Role role = Role::Body;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  double radius = 0.0;
+  double length = 0.0;
+};
+
+/// The pieces of a figure (a capsule-like trunk, a sphere head with a nose, rods and joint
+/// balls for the arms, palms), object frame.
+std::vector<FigurePiece> figurePieces(const AgentFigure& figure);
+
+/// Tessellates a figure's pieces.
 FigureMeshes figureMeshes(const AgentFigure& figure);
 
 }  // namespace somod::modeler

@@ -23,12 +23,7 @@ Viewport::Viewport(ViewScene* scene, QWidget* parent, int samples)
     const QVariant setting = QSettings().value("viewport/samples");
     samples = setting.isValid() ? setting.toInt() : scene->triangleCount() > kHeavyScene ? 0 : 4;
   }
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setSamples(samples);
-  setFormat(format);
+  setFormat(viewportFormat(samples));
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setMinimumSize(320, 240);
@@ -44,35 +39,13 @@ Viewport::~Viewport() {
 }
 
 void Viewport::cleanupGl() {
-  if (!renderer_ || context() == nullptr) return;
-  makeCurrent();
-  gpu_.clear();
-  renderer_->release();
-  renderer_.reset();
-  doneCurrent();
+  releaseGl(this, renderer_, gpu_);
 }
 
 void Viewport::initializeGL() {
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::cleanupGl,
           Qt::UniqueConnection);
-  const QSurfaceFormat f = context()->format();
-  if (f.majorVersion() * 10 + f.minorVersion() < 33) {
-    glProblem_ = tr("OpenGL 3.3 is needed; this display offers %1.%2")
-                     .arg(f.majorVersion())
-                     .arg(f.minorVersion());
-    return;
-  }
-  renderer_ = std::make_unique<GlRenderer>();
-  QString log;
-  if (!renderer_->initialize(&log)) {
-    glProblem_ = tr("the viewport shaders did not compile: %1").arg(log);
-    renderer_.reset();
-    return;
-  }
-  auto* gl = context()->functions();
-  glInfo_ = QStringLiteral("%1, OpenGL %2")
-                .arg(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER)),
-                     reinterpret_cast<const char*>(gl->glGetString(GL_VERSION)));
+  renderer_ = createRenderer(context(), &glProblem_, &glInfo_);
 }
 
 void Viewport::resizeGL(int w, int h) {

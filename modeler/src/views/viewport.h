@@ -72,8 +72,7 @@ class Viewport : public QOpenGLWidget {
   ViewScene* scene_;
   OrbitCamera camera_;
   std::unique_ptr<GlRenderer> renderer_;
-  std::unordered_map<const runtime::Mesh*, std::pair<std::shared_ptr<const runtime::Mesh>, int>>
-      gpu_;
+  GpuMeshes gpu_;
   std::optional<runtime::Mesh> footprint_;
   QString glProblem_;
   QString glInfo_;

@@ -14,22 +14,6 @@ namespace {
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
-QMatrix4x4 toQt(const Isometry3d& t) {
-  const Eigen::Matrix4d m = t.matrix();
-  return QMatrix4x4(float(m(0, 0)), float(m(0, 1)), float(m(0, 2)), float(m(0, 3)), float(m(1, 0)),
-                    float(m(1, 1)), float(m(1, 2)), float(m(1, 3)), float(m(2, 0)), float(m(2, 1)),
-                    float(m(2, 2)), float(m(2, 3)), 0, 0, 0, 1);
-}
-
-formats::Material glyphMaterial(double r, double g, double b) {
-  formats::Material m;
-  m.color = Vector3d(r, g, b);
-  m.ambient = 0.35;
-  m.diffuse = 0.6;
-  m.specular = 0.1;
-  return m;
-}
-
 const QVector3D kSelectedTint(0.18f, 0.16f, 0.02f);
 
 }  // namespace
@@ -64,27 +48,15 @@ void Viewport::paintGL() {
 void Viewport::drawParts() {
   const formats::SmartObject& o = scene_->document()->object();
   const ItemRef current = scene_->document()->currentItem();
-  std::unordered_set<const runtime::Mesh*> used;
   const auto& placements = scene_->placements();
   for (int i = 0; i < int(o.parts.size()); ++i) {
     std::shared_ptr<const runtime::Mesh> mesh = scene_->partMesh(i);
     if (!mesh) continue;
-    auto it = gpu_.find(mesh.get());
-    if (it == gpu_.end())
-      it = gpu_.emplace(mesh.get(), std::make_pair(mesh, renderer_->upload(*mesh))).first;
-    used.insert(mesh.get());
     const bool selected = current.kind == ItemKind::Part && current.index == i;
-    renderer_->drawMesh(it->second.second, toQt(placements[std::size_t(i)]),
+    renderer_->drawMesh(gpu_.idOf(*renderer_, mesh), toQt(placements[std::size_t(i)]),
                         o.parts[std::size_t(i)].material, selected ? kSelectedTint : QVector3D());
   }
-  for (auto it = gpu_.begin(); it != gpu_.end();) {
-    if (used.count(it->first) == 0) {
-      renderer_->forget(it->second.second);
-      it = gpu_.erase(it);
-    } else {
-      ++it;
-    }
-  }
+  gpu_.sweep(*renderer_);
 }
 
 void Viewport::drawOverlays(Lines& lines) {

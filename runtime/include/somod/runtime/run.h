@@ -57,6 +57,9 @@ class SOMOD_RUNTIME_EXPORT Run {
   const State& state() const { return state_; }
   /// The name of the perceiver every agent uses.
   std::string perceiverName() const { return perceiver_->name(); }
+  /// The perceiver of the run (per agent: an AgentPerceivers), e.g. to show what an agent's
+  /// retinas see; perceiving through it does not change the run.
+  const Perceiver& perceiver() const { return *perceiver_; }
 
  private:
   Run(std::shared_ptr<const Model> model, State state, std::unique_ptr<Perceiver> perceiver);
