@@ -9,8 +9,8 @@
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTableWidget>
-#include <QTreeWidget>
 #include <QTemporaryDir>
+#include <QTreeWidget>
 #include <QtTest>
 
 #include <fstream>
