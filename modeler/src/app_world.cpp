@@ -52,32 +52,35 @@ bool selectItem(WorldWindow& window, const QString& spec) {
   return false;
 }
 
-/// Runs the live run for "SECONDS" or to "end"; false with a message when it cannot.
-bool runFor(WorldWindow& window, const QString& spec) {
-  WorldSession* session = window.session();
-  if (!session->startRun()) {
-    fail(QStringLiteral("--run: the world does not compile"));
-    return false;
-  }
-  WorldRunner* runner = session->runner();
-  if (spec == "end") {
-    session->runToEnd();
-    return waitUntil([&] { return runner->ended(); }, 600000) || (fail("--run: timed out"), false);
-  }
-  bool ok = false;
-  const double seconds = spec.toDouble(&ok);
+/// Runs the live run for "SECONDS" or to "end": 0, or 1 when it cannot run (diagnostics on
+/// stderr), 2 for a spec that is neither.
+int runFor(WorldWindow& window, const QString& spec) {
+  bool ok = spec == "end";
+  const double seconds = ok ? 0.0 : spec.toDouble(&ok);
   if (!ok || !std::isfinite(seconds) || seconds < 0 || seconds > 3600) {
     fail(QStringLiteral("--run wants SECONDS from 0 to 3600 or 'end', not '%1'").arg(spec));
-    return false;
+    return 2;
   }
-  const auto ticks = std::int64_t(std::lround(seconds / session->model()->timeStep));
+  WorldSession* session = window.session();
+  if (!session->startRun()) {
+    for (const formats::Diagnostic& d : session->diagnostics().items())
+      std::fprintf(stderr, "%s\n", formats::formatDiagnostic(d).c_str());
+    fail(QStringLiteral("--run: the world does not compile"));
+    return 1;
+  }
+  WorldRunner* runner = session->runner();
   waitUntil([&] { return runner->frame() != nullptr || !runner->problem().isEmpty(); }, 60000);
   if (!runner->problem().isEmpty()) {
     fail(runner->problem());
-    return false;
+    return 1;
   }
-  runner->runToEnd(ticks);
-  return waitUntil([&] { return runner->ended(); }, 600000);
+  if (spec == "end")
+    session->runToEnd();
+  else
+    runner->runToEnd(std::int64_t(std::lround(seconds / session->model()->timeStep)));
+  if (waitUntil([&] { return runner->ended(); }, 600000)) return 0;
+  fail(QStringLiteral("--run: timed out"));
+  return 1;
 }
 
 /// Plays the run and prints the viewport's frame time over frames frames.
@@ -143,14 +146,12 @@ int runWorldWindow(QApplication& app, const WorldCommandLine& o) {
   }
   window->show();
   settle(*window);
-  if (!o.run.isEmpty() && !runFor(*window, o.run)) return 1;
+  if (!o.run.isEmpty()) {
+    if (const int failed = runFor(*window, o.run)) return failed;
+  }
   if (!o.trace.isEmpty()) {
     formats::Diagnostics d;
-    if (!window->openTrace(o.trace, &d)) {
-      for (const formats::Diagnostic& x : d.items())
-        std::fprintf(stderr, "%s\n", formats::formatDiagnostic(x).c_str());
-      return 1;
-    }
+    if (!window->openTrace(o.trace, &d)) return 1;  // the window says why
     if (!o.tick.isEmpty())
       window->session()->seek(window->session()->replay()->indexOfTick(o.tick.toLongLong()));
   }

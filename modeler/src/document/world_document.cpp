@@ -42,19 +42,22 @@ std::unique_ptr<WorldDocument> WorldDocument::load(const QString& path,
   document->world_ = std::move(*read.world);
   document->filePath_ = QFileInfo(path).absoluteFilePath();
   document->world_.source.path = document->filePath_.toStdString();
-  for (int i = 0; i < int(document->world_.agents.size()); ++i) {
-    const std::string file = document->missionPath(i);
-    if (file.empty() || document->missions_.count(file) > 0) continue;
-    formats::Diagnostics missing;
-    std::optional<std::string> text = formats::readTextFile(file, kMaxMissionBytes, missing);
-    for (formats::Diagnostic d : missing.items()) {
-      d.severity = formats::Severity::Warning;  // the editor can still write it
-      diagnostics.add(d);
-    }
-    document->missions_[file] = text.value_or("");
-    if (text) document->saved_[file] = *text;
-  }
+  for (int i = 0; i < int(document->world_.agents.size()); ++i)
+    document->readMission(document->missionPath(i), &diagnostics);
   return document;
+}
+
+void WorldDocument::readMission(const std::string& file, formats::Diagnostics* diagnostics) {
+  if (file.empty() || missions_.count(file) > 0) return;
+  formats::Diagnostics missing;
+  const std::optional<std::string> text = formats::readTextFile(file, kMaxMissionBytes, missing);
+  for (formats::Diagnostic d : missing.items()) {
+    d.severity = formats::Severity::Warning;  // the editor can still write it
+    if (diagnostics != nullptr) diagnostics->add(d);
+  }
+  // One that cannot be read starts empty, and is written when the world is saved.
+  missions_[file] = text.value_or("");
+  if (text) saved_[file] = *text;
 }
 
 std::string WorldDocument::absolute(const std::string& relative) const {
@@ -132,10 +135,8 @@ void WorldDocument::setWorld(const formats::WorldSpec& world) {
   const formats::SourceInfo source = world_.source;
   world_ = world;
   world_.source = source;
-  for (int i = 0; i < int(world_.agents.size()); ++i) {
-    const std::string file = missionPath(i);
-    if (!file.empty() && missions_.count(file) == 0) missions_[file] = "";
-  }
+  // A mission file named for the first time (an agent pointed at another file) is read.
+  for (int i = 0; i < int(world_.agents.size()); ++i) readMission(missionPath(i), nullptr);
   fixCurrent();
   emit worldChanged(structural);
   emit changed();

@@ -96,6 +96,8 @@ class WorldDocument : public QObject {
 
  private:
   std::string absolute(const std::string& relative) const;
+  /// Reads a mission file the document does not hold yet (problems as warnings).
+  void readMission(const std::string& file, formats::Diagnostics* diagnostics);
   void fixCurrent();
 
   formats::WorldSpec world_;

@@ -230,7 +230,11 @@ std::unique_ptr<TraceReplay> TraceReplay::load(const QString& path,
       else
         throw TraceError("neither an agent, an object nor an interaction record");
     } catch (const Json::parse_error& e) {
-      return fail(lineNumber, int(e.byte), std::string("not JSON: ") + e.what());
+      // nlohmann says "[json.exception.parse_error.101] parse error at line 1, column 2: why".
+      const std::string what = e.what();
+      const std::size_t why = what.find(": ");
+      return fail(lineNumber, int(e.byte),
+                  "not JSON: " + (why == std::string::npos ? what : what.substr(why + 2)));
     } catch (const TraceError& e) {
       return fail(lineNumber, e.column, e.what());
     } catch (const Json::exception& e) {

@@ -73,7 +73,10 @@ void BehaviourTextEdit::complete() {
   if (!completions_) return;
   QString previous;
   const QString prefix = wordBeforeCursor(&previous);
-  model_->setStringList(completions_(previous, prefix));
+  QStringList offered = completions_(previous, prefix);
+  offered.removeDuplicates();
+  offered.sort();
+  model_->setStringList(offered);
   completer_->setCompletionPrefix(prefix);
   if (completer_->completionCount() == 0) {
     completer_->popup()->hide();
@@ -167,16 +170,9 @@ BehaviourEditor::BehaviourEditor(ObjectDocument* document, QWidget* parent)
         out << QString::fromStdString(itemName(o, kind, i));
     if (previous.isEmpty() || kindsAfter(previous).size() > 2)
       out << BehaviourHighlighter::keywords();
-    out.removeDuplicates();
-    out.sort();
     return out;
   });
-  parseTimer_.setSingleShot(true);
-  parseTimer_.setInterval(300);
-  connect(&parseTimer_, &QTimer::timeout, this, &BehaviourEditor::parseText);
-  connect(edit_, &QPlainTextEdit::textChanged, this, [this] {
-    if (!applying_) parseTimer_.start();
-  });
+  parseWhenTypingPauses(edit_, &parseTimer_, &applying_, [this] { parseText(); });
   connect(document, &ObjectDocument::changed, this, &BehaviourEditor::reloadFromDocument);
   connect(document, &ObjectDocument::currentItemChanged, this, [this](ItemRef ref) {
     if (ref.kind == ItemKind::Behaviour && ref.valid()) goToLine(lineOf(ref.index, -1));

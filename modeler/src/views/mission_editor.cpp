@@ -41,16 +41,9 @@ MissionEditor::MissionEditor(WorldDocument* document, QWidget* parent)
       out = QStringList{"mission", "task", "end", "find", "use", "goto", "wait"};
     else
       out = QStringList{"within", "timeout", "tag", "priority", "on_preempt", "heading"};
-    out.removeDuplicates();
-    out.sort();
     return out;
   });
-  parseTimer_.setSingleShot(true);
-  parseTimer_.setInterval(300);
-  connect(&parseTimer_, &QTimer::timeout, this, &MissionEditor::parseText);
-  connect(edit_, &QPlainTextEdit::textChanged, this, [this] {
-    if (!applying_) parseTimer_.start();
-  });
+  parseWhenTypingPauses(edit_, &parseTimer_, &applying_, [this] { parseText(); });
   connect(document, &WorldDocument::currentItemChanged, this, &MissionEditor::showAgent);
   connect(document, &WorldDocument::worldChanged, this, &MissionEditor::showAgent);
   connect(document, &WorldDocument::missionChanged, this, [this](const QString& path) {

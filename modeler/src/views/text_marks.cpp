@@ -31,4 +31,14 @@ QTextEdit::ExtraSelection diagnosticMark(QTextDocument* text, int line, int colu
   return s;
 }
 
+void parseWhenTypingPauses(QPlainTextEdit* edit, QTimer* timer, const bool* applying,
+                           std::function<void()> parse, int interval) {
+  timer->setSingleShot(true);
+  timer->setInterval(interval);
+  QObject::connect(timer, &QTimer::timeout, edit, std::move(parse));
+  QObject::connect(edit, &QPlainTextEdit::textChanged, timer, [timer, applying] {
+    if (!*applying) timer->start();
+  });
+}
+
 }  // namespace somod::modeler

@@ -2,7 +2,11 @@
 // with the message as its tool tip. The behaviour and mission editors share it.
 #pragma once
 
+#include <QPlainTextEdit>
 #include <QTextEdit>
+#include <QTimer>
+
+#include <functional>
 
 #include "somod/formats/diagnostics.h"
 
@@ -12,5 +16,10 @@ namespace somod::modeler {
 /// first non-blank character) of text, with d's message as the tool tip.
 QTextEdit::ExtraSelection diagnosticMark(QTextDocument* text, int line, int column, bool wholeLine,
                                          const formats::Diagnostic& d);
+
+/// Calls parse once typing in edit pauses (interval ms after the last change); changes made
+/// while *applying is true (the editor writing its own text) do not count.
+void parseWhenTypingPauses(QPlainTextEdit* edit, QTimer* timer, const bool* applying,
+                           std::function<void()> parse, int interval = 300);
 
 }  // namespace somod::modeler

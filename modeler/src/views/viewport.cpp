@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "views/camera_drag.h"
+
 namespace somod::modeler {
 
 namespace {
@@ -119,15 +121,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     if (!cursorTimer_.isActive()) cursorTimer_.start();
     return;
   }
-  const bool panning = button_ == Qt::MiddleButton ||
-                       (button_ == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
-  if (panning)
-    camera_.pan(delta.x(), delta.y());
-  else if (button_ == Qt::LeftButton)
-    camera_.orbit(-delta.x() * 0.008, delta.y() * 0.008);
-  else if (button_ == Qt::RightButton)
-    camera_.zoom(std::exp(delta.y() * 0.01));
-  update();
+  if (dragCamera(camera_, button_, event->modifiers(), delta)) update();
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {

@@ -11,6 +11,7 @@
 
 #include "preview/run_pose.h"
 #include "somod/runtime/perceiver.h"
+#include "views/camera_drag.h"
 #include "views/preview_overlay.h"
 
 namespace somod::modeler {
@@ -273,15 +274,7 @@ void WorldViewport::mouseMoveEvent(QMouseEvent* event) {
   lastPos_ = event->pos();
   if ((event->pos() - pressPos_).manhattanLength() > kClickSlop) moved_ = true;
   if (button_ == Qt::NoButton) return;
-  const bool panning = button_ == Qt::MiddleButton ||
-                       (button_ == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
-  if (panning)
-    camera_.pan(delta.x(), delta.y());
-  else if (button_ == Qt::LeftButton)
-    camera_.orbit(-delta.x() * 0.008, delta.y() * 0.008);
-  else if (button_ == Qt::RightButton)
-    camera_.zoom(std::exp(delta.y() * 0.01));
-  update();
+  if (dragCamera(camera_, button_, event->modifiers(), delta)) update();
 }
 
 void WorldViewport::mouseReleaseEvent(QMouseEvent* event) {
