@@ -242,6 +242,18 @@ void releaseGl(QOpenGLWidget* widget, std::unique_ptr<GlRenderer>& renderer, Gpu
   widget->doneCurrent();
 }
 
+bool beginFrame(QOpenGLContext* context, GlRenderer* renderer, const OrbitCamera& camera) {
+  QOpenGLFunctions* gl = context->functions();
+  gl->glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
+  gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (renderer == nullptr) return false;
+  gl->glEnable(GL_DEPTH_TEST);
+  const Eigen::Vector3d eye = camera.eye();
+  renderer->setCamera(camera.view(), camera.projection(),
+                      QVector3D(float(eye.x()), float(eye.y()), float(eye.z())));
+  return true;
+}
+
 QMatrix4x4 toQt(const Eigen::Isometry3d& t) {
   const Eigen::Matrix4d m = t.matrix();
   return QMatrix4x4(float(m(0, 0)), float(m(0, 1)), float(m(0, 2)), float(m(0, 3)), float(m(1, 0)),

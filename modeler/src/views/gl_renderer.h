@@ -17,6 +17,7 @@
 #include "somod/formats/common.h"
 #include "somod/runtime/geometry.h"
 #include "views/glyphs.h"
+#include "views/orbit_camera.h"
 
 namespace somod::modeler {
 
@@ -86,6 +87,10 @@ class GpuMeshes {
 
 /// Frees a widget's renderer and meshes with its context current (before the context goes).
 void releaseGl(QOpenGLWidget* widget, std::unique_ptr<GlRenderer>& renderer, GpuMeshes& meshes);
+
+/// Starts a viewport's frame: clears to the background and, when there is a renderer,
+/// turns depth testing on and sets camera's matrices; false when nothing can be drawn.
+bool beginFrame(QOpenGLContext* context, GlRenderer* renderer, const OrbitCamera& camera);
 
 /// An isometry as a Qt matrix.
 QMatrix4x4 toQt(const Eigen::Isometry3d& t);

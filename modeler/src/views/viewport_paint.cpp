@@ -20,16 +20,9 @@ const QVector3D kSelectedTint(0.18f, 0.16f, 0.02f);
 
 void Viewport::paintGL() {
   ++frames_;
-  QOpenGLFunctions* gl = context()->functions();
-  gl->glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-  gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!renderer_) return;
   camera_.setViewport(size());
-  if (!framed_) frameAll();
-  gl->glEnable(GL_DEPTH_TEST);
-  const Vector3d eye = camera_.eye();
-  renderer_->setCamera(camera_.view(), camera_.projection(),
-                       QVector3D(float(eye.x()), float(eye.y()), float(eye.z())));
+  if (renderer_ && !framed_) frameAll();
+  if (!beginFrame(context(), renderer_.get(), camera_)) return;
 
   const runtime::Aabb box = scene_->bounds();
   const double extent = box.empty() ? 2.0 : std::max(1.0, box.size().head<2>().norm());

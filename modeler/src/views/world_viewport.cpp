@@ -159,15 +159,8 @@ void WorldViewport::paintGL() {
   QElapsedTimer clock;
   clock.start();
   ++frames_;
-  QOpenGLFunctions* gl = context()->functions();
-  gl->glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-  gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!renderer_) return;
   camera_.setViewport(size());
-  gl->glEnable(GL_DEPTH_TEST);
-  const Vector3d eye = camera_.eye();
-  renderer_->setCamera(camera_.view(), camera_.projection(),
-                       QVector3D(float(eye.x()), float(eye.y()), float(eye.z())));
+  if (!beginFrame(context(), renderer_.get(), camera_)) return;
   const runtime::Aabb box = frame_ ? frame_->model->bounds : runtime::Aabb{};
   const double extent = box.empty() ? 4.0 : std::max(2.0, box.size().head<2>().norm());
   Lines lines = floorGrid(std::ceil(extent), 0.5);
