@@ -4,6 +4,7 @@
 // steps, inspects the selected agent, edits the mission with live diagnostics, replays and
 // exports PNGs; 100 agents keep the viewport drawing.
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QProcess>
 #include <QSlider>
@@ -26,7 +27,9 @@
 #include "somod/runtime/output.h"
 #include "views/agent_inspector.h"
 #include "views/behaviour_editor.h"
+#include "views/main_window.h"
 #include "views/mission_editor.h"
+#include "views/world_properties.h"
 #include "views/world_run_panel.h"
 #include "views/world_viewport.h"
 #include "views/world_window.h"
@@ -292,6 +295,42 @@ class WorldRunTest : public QObject {
     QVERIFY(hasContent(QImage(dir.filePath(
         QStringLiteral("frames/frame_%1.png").arg(frames - 1, 5, 10, QLatin1Char('0'))))));
     qInfo("screenshots in %s", SOMOD_TEST_OUTPUT_DIR "/screenshots");
+  }
+
+  void panelsEditThroughUndoAndObjectWindowsOpenWorlds() {
+    QTemporaryDir dir;
+    QVERIFY(test::copySamples(dir.path()));
+    formats::Diagnostics d;
+    std::unique_ptr<WorldWindow> window =
+        WorldWindow::open(dir.filePath("worlds/door.world.json"), d, false);
+    QVERIFY2(window != nullptr, qPrintable(test::joined(d)));
+    window->show();
+    WorldDocument* doc = window->document();
+    const formats::WorldSpec original = doc->world();
+    // The first spin box of an instance is its x (metres): a change there is one undo step.
+    doc->setCurrentItem({WorldItem::Kind::Instance, 0});
+    const QList<QDoubleSpinBox*> spins = window->properties()->findChildren<QDoubleSpinBox*>();
+    QVERIFY(!spins.isEmpty());
+    spins.front()->setValue(spins.front()->value() + 0.5);
+    QCOMPARE(doc->world().objects[0].pose.translation.x(),
+             original.objects[0].pose.translation.x() + 0.5);
+    QCOMPARE(doc->undoStack()->count(), 1);
+    doc->undoStack()->undo();
+    QVERIFY(doc->world() == original);
+    // The edit recompiles the world (half a second later) and shows its initial state.
+    QVERIFY(waitUntil([&] { return window->session()->frame() != nullptr; }, 10000));
+
+    // An object window opens a world in a window of its own and keeps its object.
+    MainWindow main(WindowOptions{QString(), 0, false, false});
+    const QString before = main.document()->displayName();
+    QVERIFY(main.openFile(dir.filePath("worlds/grasp.world.json")));
+    QCOMPARE(main.document()->displayName(), before);
+    WorldWindow* opened = nullptr;
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* ww = qobject_cast<WorldWindow*>(w); ww && ww != window.get()) opened = ww;
+    QVERIFY(opened != nullptr);
+    QCOMPARE(opened->document()->world().name, std::string("grasp"));
+    opened->close();
   }
 
   void hundredAgentsKeepTheViewportDrawing() {
