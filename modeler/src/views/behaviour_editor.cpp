@@ -15,6 +15,7 @@
 #include "somod/formats/behaviour_text.h"
 #include "somod/formats/validator.h"
 #include "views/behaviour_highlighter.h"
+#include "views/text_marks.h"
 
 namespace somod::modeler {
 
@@ -72,7 +73,10 @@ void BehaviourTextEdit::complete() {
   if (!completions_) return;
   QString previous;
   const QString prefix = wordBeforeCursor(&previous);
-  model_->setStringList(completions_(previous, prefix));
+  QStringList offered = completions_(previous, prefix);
+  offered.removeDuplicates();
+  offered.sort();
+  model_->setStringList(offered);
   completer_->setCompletionPrefix(prefix);
   if (completer_->completionCount() == 0) {
     completer_->popup()->hide();
@@ -166,16 +170,9 @@ BehaviourEditor::BehaviourEditor(ObjectDocument* document, QWidget* parent)
         out << QString::fromStdString(itemName(o, kind, i));
     if (previous.isEmpty() || kindsAfter(previous).size() > 2)
       out << BehaviourHighlighter::keywords();
-    out.removeDuplicates();
-    out.sort();
     return out;
   });
-  parseTimer_.setSingleShot(true);
-  parseTimer_.setInterval(300);
-  connect(&parseTimer_, &QTimer::timeout, this, &BehaviourEditor::parseText);
-  connect(edit_, &QPlainTextEdit::textChanged, this, [this] {
-    if (!applying_) parseTimer_.start();
-  });
+  parseWhenTypingPauses(edit_, &parseTimer_, &applying_, [this] { parseText(); });
   connect(document, &ObjectDocument::changed, this, &BehaviourEditor::reloadFromDocument);
   connect(document, &ObjectDocument::currentItemChanged, this, [this](ItemRef ref) {
     if (ref.kind == ItemKind::Behaviour && ref.valid()) goToLine(lineOf(ref.index, -1));
@@ -213,36 +210,6 @@ void BehaviourEditor::commitNow() {
   parseText();
 }
 
-namespace {
-
-/// A wavy underline of [start, end) in the text, with the message as its tool tip.
-QTextEdit::ExtraSelection underline(QTextDocument* text, int line, int column, bool wholeLine,
-                                    const formats::Diagnostic& d) {
-  QTextEdit::ExtraSelection s;
-  const QTextBlock block = text->findBlockByNumber(line - 1);
-  s.cursor = QTextCursor(block);
-  const QString content = block.text();
-  int first = 0;
-  while (first < content.size() && content[first].isSpace()) ++first;
-  const int at =
-      wholeLine ? first : std::clamp(column - 1, 0, std::max(0, int(content.size()) - 1));
-  s.cursor.setPosition(block.position() + at);
-  s.cursor.movePosition(wholeLine ? QTextCursor::EndOfBlock : QTextCursor::EndOfWord,
-                        QTextCursor::KeepAnchor);
-  if (!s.cursor.hasSelection())
-    s.cursor.movePosition(QTextCursor::EndOfBlock, QTextCursor::KeepAnchor);
-  if (!s.cursor.hasSelection())
-    s.cursor.movePosition(QTextCursor::PreviousCharacter, QTextCursor::KeepAnchor);
-  s.format.setUnderlineStyle(QTextCharFormat::WaveUnderline);
-  s.format.setUnderlineColor(d.severity == formats::Severity::Error ? Qt::red
-                                                                    : QColor(0xd0, 0x90, 0x00));
-  s.format.setToolTip(
-      QString::fromStdString(d.message + (d.suggestion.empty() ? "" : " (" + d.suggestion + ")")));
-  return s;
-}
-
-}  // namespace
-
 void BehaviourEditor::parseText() {
   const formats::BehavioursParse parsed =
       formats::parseBehaviours(edit_->toPlainText().toStdString());
@@ -250,7 +217,7 @@ void BehaviourEditor::parseText() {
   errors_ = 0;
   for (const formats::Diagnostic& d : parsed.diagnostics.items()) {
     if (d.line <= 0 || !edit_->document()->findBlockByNumber(d.line - 1).isValid()) continue;
-    marks << underline(edit_->document(), d.line, d.column, false, d);
+    marks << diagnosticMark(edit_->document(), d.line, d.column, false, d);
     if (d.severity == formats::Severity::Error) ++errors_;
   }
   if (!parsed.ok()) {
@@ -287,7 +254,7 @@ void BehaviourEditor::parseText() {
                          ? b.instructions[std::size_t(instruction)].span.line
                          : b.span.line;
     if (line <= 0) continue;
-    marks << underline(edit_->document(), line, 0, true, d);
+    marks << diagnosticMark(edit_->document(), line, 0, true, d);
     ++problems;
   }
   edit_->setExtraSelections(marks);

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "views/camera_drag.h"
+
 namespace somod::modeler {
 
 namespace {
@@ -23,12 +25,7 @@ Viewport::Viewport(ViewScene* scene, QWidget* parent, int samples)
     const QVariant setting = QSettings().value("viewport/samples");
     samples = setting.isValid() ? setting.toInt() : scene->triangleCount() > kHeavyScene ? 0 : 4;
   }
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setSamples(samples);
-  setFormat(format);
+  setFormat(viewportFormat(samples));
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setMinimumSize(320, 240);
@@ -47,35 +44,13 @@ Viewport::~Viewport() {
 }
 
 void Viewport::cleanupGl() {
-  if (!renderer_ || context() == nullptr) return;
-  makeCurrent();
-  gpu_.clear();
-  renderer_->release();
-  renderer_.reset();
-  doneCurrent();
+  releaseGl(this, renderer_, gpu_);
 }
 
 void Viewport::initializeGL() {
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::cleanupGl,
           Qt::UniqueConnection);
-  const QSurfaceFormat f = context()->format();
-  if (f.majorVersion() * 10 + f.minorVersion() < 33) {
-    glProblem_ = tr("OpenGL 3.3 is needed; this display offers %1.%2")
-                     .arg(f.majorVersion())
-                     .arg(f.minorVersion());
-    return;
-  }
-  renderer_ = std::make_unique<GlRenderer>();
-  QString log;
-  if (!renderer_->initialize(&log)) {
-    glProblem_ = tr("the viewport shaders did not compile: %1").arg(log);
-    renderer_.reset();
-    return;
-  }
-  auto* gl = context()->functions();
-  glInfo_ = QStringLiteral("%1, OpenGL %2")
-                .arg(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER)),
-                     reinterpret_cast<const char*>(gl->glGetString(GL_VERSION)));
+  renderer_ = createRenderer(context(), &glProblem_, &glInfo_);
 }
 
 void Viewport::resizeGL(int w, int h) {
@@ -149,15 +124,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     if (!cursorTimer_.isActive()) cursorTimer_.start();
     return;
   }
-  const bool panning = button_ == Qt::MiddleButton ||
-                       (button_ == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
-  if (panning)
-    camera_.pan(delta.x(), delta.y());
-  else if (button_ == Qt::LeftButton)
-    camera_.orbit(-delta.x() * 0.008, delta.y() * 0.008);
-  else if (button_ == Qt::RightButton)
-    camera_.zoom(std::exp(delta.y() * 0.01));
-  update();
+  if (dragCamera(camera_, button_, event->modifiers(), delta)) update();
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
