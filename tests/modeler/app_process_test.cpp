@@ -13,14 +13,19 @@ using namespace somod;
 
 namespace {
 
+/// The environment of a modeler process with settings of its own in dir.
+QProcessEnvironment ownSettings(const QString& dir) {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert("XDG_CONFIG_HOME", dir);
+  env.insert("XDG_DATA_HOME", dir);
+  return env;
+}
+
 /// Runs somod-modeler to the end; returns its exit code (-1 when it crashed or hung).
 int run(const QStringList& args, const QString& configDir, QByteArray* out = nullptr,
         QByteArray* err = nullptr) {
   QProcess p;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("XDG_CONFIG_HOME", configDir);  // settings of its own
-  env.insert("XDG_DATA_HOME", configDir);
-  p.setProcessEnvironment(env);
+  p.setProcessEnvironment(ownSettings(configDir));
   p.start(QStringLiteral(SOMOD_MODELER_EXE), args);
   if (!p.waitForFinished(60000)) {
     p.kill();
@@ -98,10 +103,7 @@ class AppProcessTest : public QObject {
     QVERIFY(QFile::copy(modeler::test::samplesObjects() + "/box.smobj", object));
 
     QProcess first;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("XDG_CONFIG_HOME", dir.path());
-    env.insert("XDG_DATA_HOME", dir.path());
-    first.setProcessEnvironment(env);
+    first.setProcessEnvironment(ownSettings(dir.path()));
     first.start(QStringLiteral(SOMOD_MODELER_EXE),
                 {object, "--recovery-dir", recovery, "--autosave-interval", "1", "--test-set-name",
                  "Recovered box"});
@@ -138,10 +140,7 @@ class AppProcessTest : public QObject {
     QVERIFY(QFile::copy(modeler::test::samplesObjects() + "/printer.smobj", object));
 
     QProcess first;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("XDG_CONFIG_HOME", dir.path());
-    env.insert("XDG_DATA_HOME", dir.path());
-    first.setProcessEnvironment(env);
+    first.setProcessEnvironment(ownSettings(dir.path()));
     first.start(
         QStringLiteral(SOMOD_MODELER_EXE),
         {object, "--recovery-dir", recovery, "--autosave-interval", "1", "--test-edits", "100000"});

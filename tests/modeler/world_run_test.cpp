@@ -63,13 +63,10 @@ std::vector<Json> readTrace(const QString& path) {
   return out;
 }
 
-/// An object record without when it was written, nor "users": the runtime does not mark an
-/// instance changed when an agent stops using a behaviour, so the trace's last record of it
-/// can still list the user (the final state compared here does not).
+/// An object record without when it was written.
 Json withoutTime(Json j) {
   j.erase("tick");
   j.erase("time");
-  j.erase("users");
   return j;
 }
 

@@ -338,6 +338,7 @@ void finish(const Model& model, State& state, int agent, const std::string& outc
   if (behaviour >= 0) {
     std::vector<int>& users = is.behaviourUsers[static_cast<std::size_t>(behaviour)];
     users.erase(std::remove(users.begin(), users.end(), agent), users.end());
+    is.changed = true;  // the trace records who uses the object
   }
   if (run.positionInstance >= 0)
     state.instances[static_cast<std::size_t>(run.positionInstance)]
@@ -371,6 +372,7 @@ std::string startBehaviour(const Model& model, State& state, int agent, int inst
   if (!refusal.empty()) return refusal;
   InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
   is.behaviourUsers[static_cast<std::size_t>(behaviour)].push_back(agent);
+  is.changed = true;
   HistoryEntry h;
   h.agent = agent;
   h.behaviour = behaviour;
