@@ -198,6 +198,10 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   const std::string fuzzed =
       std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-length-error.yml";
   EXPECT_NE(loadError(fuzzed).find("cannot read the model"), std::string::npos);
+  // Also found by it: kNN samples without their responses crashed OpenCV's findNearest().
+  const std::string knn =
+      std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-knn-without-responses.yml";
+  EXPECT_NE(loadError(knn).find("1 samples but 0 responses"), std::string::npos);
 }
 
 TEST(Classifier, FeaturesOfTheWrongLengthAreUnknown) {

@@ -53,7 +53,21 @@ class Knn : public Classifier {
   }
 
   std::string read(const cv::FileNode& node, int features, int classes) override {
-    (void)classes;
+    // OpenCV trusts what it reads: samples without matching responses crash findNearest()
+    // (found by the model_loader fuzzer), so check them before handing them over.
+    cv::Mat samples, responses;
+    node["samples"] >> samples;
+    node["responses"] >> responses;
+    if (samples.empty() || samples.type() != CV_32F || responses.type() != CV_32F ||
+        responses.total() != static_cast<std::size_t>(samples.rows))
+      return "the neighbours in the file are damaged: " + std::to_string(samples.rows) +
+             " samples but " + std::to_string(responses.total()) + " responses";
+    for (std::size_t i = 0; i < responses.total(); ++i) {
+      const float label = responses.ptr<float>()[i];
+      if (!(label >= 0.0f && label < static_cast<float>(classes)))
+        return "the neighbours in the file name a class outside the model's " +
+               std::to_string(classes);
+    }
     k_ = static_cast<int>(node["k"]);
     knn_ = cv::ml::KNearest::create();
     knn_->read(node);

@@ -52,7 +52,9 @@ class Mlp : public Classifier {
   void write(cv::FileStorage& fs) const override { net_->write(fs); }
 
   std::string read(const cv::FileNode& node, int features, int classes) override {
-    // OpenCV's trap: a failed read still leaves a non-empty object; check what it read.
+    // OpenCV trusts what it reads (weights of the wrong size crash or throw in predict()),
+    // and a failed read still leaves a non-empty object: check the file, then what it read.
+    if (const std::string problem = damage(node); !problem.empty()) return problem;
     net_ = cv::ml::ANN_MLP::create();
     net_->read(node);
     const cv::Mat layers = net_->getLayerSizes();
@@ -68,6 +70,40 @@ class Mlp : public Classifier {
   }
 
  private:
+  /// Why the network's data cannot be used (layer sizes, weights and scales that do not
+  /// match), or empty.
+  static std::string damage(const cv::FileNode& node) {
+    const cv::FileNode sizes = node["layer_sizes"];
+    if (!sizes.isSeq() || sizes.size() < 3 || sizes.size() > 16)
+      return "the network in the file has no usable layer sizes";
+    std::vector<std::size_t> layer;
+    for (const cv::FileNode& v : sizes) {
+      const int n = v.isInt() ? static_cast<int>(v) : 0;
+      if (n < 1 || n > 100000)
+        return "the network in the file has a layer of size " + std::to_string(n);
+      layer.push_back(static_cast<std::size_t>(n));
+    }
+    const auto holds = [&](const char* key, std::size_t values) {
+      const cv::FileNode v = node[key];
+      return v.isSeq() && v.size() == values;
+    };
+    const std::size_t last = layer.back();
+    if (!holds("input_scale", 2 * layer.front()) || !holds("output_scale", 2 * last) ||
+        !holds("inv_output_scale", 2 * last))
+      return "the network's input or output scales do not match its layers (damaged file?)";
+    const cv::FileNode weights = node["weights"];
+    if (!weights.isSeq() || weights.size() != layer.size() - 1)
+      return "the network has " + std::to_string(weights.size()) + " weight layers for " +
+             std::to_string(layer.size()) + " layers (damaged file?)";
+    for (std::size_t i = 1; i < layer.size(); ++i) {
+      const cv::FileNode w = weights[static_cast<int>(i - 1)];
+      if (!w.isSeq() || w.size() != (layer[i - 1] + 1) * layer[i])
+        return "the weights of layer " + std::to_string(i) +
+               " do not match its size (damaged file?)";
+    }
+    return "";
+  }
+
   cv::Ptr<cv::ml::ANN_MLP> net_;
 };
 

@@ -115,8 +115,8 @@ class Som : public Classifier {
     typical_ = static_cast<double>(node["typical"]);
     const std::size_t units =
         static_cast<std::size_t>(side_) * static_cast<std::size_t>(std::max(side_, 0));
-    if (side_ < 2 || weights_.rows != static_cast<int>(units) || labels_.size() != units ||
-        purity_.size() != units || !(typical_ > 0))
+    if (side_ < 2 || weights_.type() != CV_32F || weights_.rows != static_cast<int>(units) ||
+        labels_.size() != units || purity_.size() != units || !(typical_ > 0))
       return "the map in the file is not a trained self-organising map";
     if (weights_.cols != features)
       return "the map's units have " + std::to_string(weights_.cols) +
