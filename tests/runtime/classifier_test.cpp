@@ -202,6 +202,10 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   const std::string knn =
       std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-knn-without-responses.yml";
   EXPECT_NE(loadError(knn).find("1 samples but 0 responses"), std::string::npos);
+  // And a file on which OpenCV's YAML reader never returns: refused before it is parsed.
+  const std::string hang =
+      std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang.yml";
+  EXPECT_NE(loadError(hang).find("'---' must stand alone"), std::string::npos);
 }
 
 TEST(Classifier, FeaturesOfTheWrongLengthAreUnknown) {

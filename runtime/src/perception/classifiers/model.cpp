@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "classifier_impl.h"
 #include "somod/formats/io.h"
@@ -147,6 +148,25 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
   return out;
 }
 
+namespace {
+
+/// What in a model file would make OpenCV's YAML reader loop forever, or empty. Found by the
+/// model_loader fuzzer: a "---" document marker with content after it on its line, followed
+/// by a sequence, never returns from cv::FileStorage (OpenCV 4.6). Our writer puts "---"
+/// alone on its line.
+std::string yamlHang(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.rfind("---", 0) == 0 && line.find_first_not_of(" \t\r", 3) != std::string::npos)
+      return "line " + std::to_string(number) + ": '---' must stand alone on its line";
+  }
+  return "";
+}
+
+}  // namespace
+
 std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
                                                        formats::Diagnostics& out) {
   std::error_code ec;
@@ -156,6 +176,10 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
   }
   if (std::filesystem::file_size(path, ec) == 0) {
     out.add(problem(path, "model file is empty (retrain it with somod train)"));
+    return nullptr;
+  }
+  if (const std::string hang = yamlHang(path); !hang.empty()) {
+    out.add(problem(path, hang + " (damaged? retrain it with somod train)"));
     return nullptr;
   }
   try {
