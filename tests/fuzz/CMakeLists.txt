@@ -3,7 +3,10 @@
 # samples/ and the golden invalid files; ctest runs each for a short while (scripts/fuzz
 # runs one for long). The corpus each one grows is kept in the build folder, the seed
 # folders are only read.
-set(SOMOD_FUZZ_SECONDS 20 CACHE STRING "How long ctest runs each fuzzer (seconds)")
+# In the suite each fuzzer makes a fixed number of runs from a fixed seed, so that what CI
+# explores is what a developer explored before (within a time bound).
+set(SOMOD_FUZZ_RUNS 10000 CACHE STRING "Inputs ctest runs each fuzzer on")
+set(SOMOD_FUZZ_SECONDS 120 CACHE STRING "Longest ctest runs each fuzzer (seconds)")
 
 # somod_fuzzer(NAME MAX_LEN LIBRARY SEED_DIR...)
 function(somod_fuzzer name max_len library)
@@ -18,7 +21,8 @@ function(somod_fuzzer name max_len library)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name}.args
        "-max_len=${max_len} ${corpus} ${seeds}\n")
   add_test(NAME fuzz.${name}
-    COMMAND fuzz_${name} -max_total_time=${SOMOD_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+    COMMAND fuzz_${name} -seed=1 -runs=${SOMOD_FUZZ_RUNS} -max_total_time=${SOMOD_FUZZ_SECONDS}
+            -timeout=10 -rss_limit_mb=2048
             -max_len=${max_len} -print_final_stats=1 ${corpus} ${ARGN})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz
     ENVIRONMENT "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")

@@ -197,7 +197,7 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   // on this file; it used to end the program.
   const std::string fuzzed =
       std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-length-error.yml";
-  EXPECT_NE(loadError(fuzzed).find("cannot read the model"), std::string::npos);
+  EXPECT_NE(loadError(fuzzed).find("line 1128: a control byte"), std::string::npos);
   // Also found by it: kNN samples without their responses crashed OpenCV's findNearest().
   const std::string knn =
       std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-knn-without-responses.yml";
@@ -205,7 +205,11 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   // And a file on which OpenCV's YAML reader never returns: refused before it is parsed.
   const std::string hang =
       std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang.yml";
-  EXPECT_NE(loadError(hang).find("'---' must stand alone"), std::string::npos);
+  EXPECT_NE(loadError(hang).find("line 2: expected '---'"), std::string::npos);
+  EXPECT_NE(
+      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-2.yml")
+          .find("line 2: expected '---'"),
+      std::string::npos);
 }
 
 TEST(Classifier, FeaturesOfTheWrongLengthAreUnknown) {

@@ -150,19 +150,26 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
 
 namespace {
 
-/// What in a model file would make OpenCV's YAML reader loop forever, or empty. Found by the
-/// model_loader fuzzer: a "---" document marker with content after it on its line, followed
-/// by a sequence, never returns from cv::FileStorage (OpenCV 4.6). Our writer puts "---"
-/// alone on its line.
+/// What in a model file would make OpenCV's YAML reader loop forever, or empty. The
+/// model_loader fuzzer found inputs that never return from cv::FileStorage (OpenCV 4.6): a
+/// "---" marker with content after it on its line, and control bytes inside a top-level
+/// sequence. So only what somod train writes goes to OpenCV: "%YAML:1.0", then "---" alone,
+/// then text (no control bytes but tab, CR and LF), and no other "---" line with content.
 std::string yamlHang(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   int number = 0;
   for (std::string line; std::getline(in, line);) {
     ++number;
-    if (line.rfind("---", 0) == 0 && line.find_first_not_of(" \t\r", 3) != std::string::npos)
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (number == 1 && line != "%YAML:1.0") return "line 1: expected '%YAML:1.0'";
+    if (number == 2 && line != "---") return "line 2: expected '---'";
+    if (line.rfind("---", 0) == 0 && line.find_first_not_of(" \t", 3) != std::string::npos)
       return "line " + std::to_string(number) + ": '---' must stand alone on its line";
+    for (const char c : line)
+      if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
+        return "line " + std::to_string(number) + ": a control byte in a text file";
   }
-  return "";
+  return number < 2 ? "not a somod model file (it is shorter than its header)" : "";
 }
 
 }  // namespace
