@@ -186,7 +186,8 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
     return nullptr;
   }
   if (const std::string hang = yamlHang(path); !hang.empty()) {
-    out.add(problem(path, hang + " (damaged? retrain it with somod train)"));
+    out.add(problem(path,
+                    "cannot read the model: " + hang + " (damaged? retrain it with somod train)"));
     return nullptr;
   }
   try {
