@@ -1,5 +1,7 @@
 #include "views/world_properties.h"
 
+#include "views/property_forms_logic.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -23,8 +25,6 @@ namespace somod::modeler {
 
 namespace {
 
-constexpr double kDegrees = 180.0 / M_PI;
-
 QDoubleSpinBox* spin(double value, double lo, double hi, int decimals, const QString& suffix) {
   auto* s = new QDoubleSpinBox;
   s->setRange(lo, hi);
@@ -44,37 +44,11 @@ QLineEdit* line(const std::string& text) {
 std::optional<formats::Value> parseVariableValue(const formats::Variable& v, const QString& text,
                                                  bool* ok, QString* why) {
   *ok = true;
-  const QString t = text.trimmed();
-  if (t.isEmpty()) return std::nullopt;
-  bool number = false;
-  switch (v.type) {
-    case formats::VarType::Bool:
-      if (t == "true" || t == "false") return formats::Value(t == "true");
-      *why = QObject::tr("'%1' is not true or false").arg(t);
-      break;
-    case formats::VarType::Int: {
-      const qlonglong i = t.toLongLong(&number);
-      if (number) return formats::Value(std::int64_t(i));
-      *why = QObject::tr("'%1' is not an integer").arg(t);
-      break;
-    }
-    case formats::VarType::Float: {
-      const double d = t.toDouble(&number);
-      if (number && std::isfinite(d)) return formats::Value(d);
-      *why = QObject::tr("'%1' is not a number").arg(t);
-      break;
-    }
-    case formats::VarType::Enum:
-      for (const std::string& value : v.values)
-        if (value == t.toStdString()) return formats::Value(value);
-      *why =
-          QObject::tr("'%1' is not one of the values of %2").arg(t, QString::fromStdString(v.name));
-      break;
-    case formats::VarType::String:
-      return formats::Value(t.toStdString());
-  }
-  *ok = false;
-  return std::nullopt;
+  if (text.trimmed().isEmpty()) return std::nullopt;  // no override
+  // The object editor's parser of initial values, so both say the same about the same text.
+  std::optional<formats::Value> value = parseVariableValue(v, text.toStdString(), why);
+  *ok = value.has_value();
+  return value;
 }
 
 WorldProperties::WorldProperties(WorldDocument* document, QWidget* parent)
