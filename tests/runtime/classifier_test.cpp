@@ -210,6 +210,23 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-2.yml")
           .find("line 2: expected '---'"),
       std::string::npos);
+  // A matrix claiming more numbers than the file has bytes is refused before OpenCV
+  // allocates it.
+  std::ifstream knnIn(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/knn-patch-2d.yml",
+                      std::ios::binary);
+  std::string huge((std::istreambuf_iterator<char>(knnIn)), std::istreambuf_iterator<char>());
+  const std::size_t cols = huge.find("cols: ");
+  ASSERT_NE(cols, std::string::npos);
+  huge.replace(cols, huge.find('\n', cols) - cols, "cols: 900000000");
+  write(scratch("huge.yml"), huge);
+  EXPECT_NE(loadError(scratch("huge.yml")).find("numbers cannot be in a file of"),
+            std::string::npos)
+      << loadError(scratch("huge.yml"));
+  // And a matrix size that is not a number, on which OpenCV allocated 8 GiB for a 5 kB file.
+  EXPECT_NE(
+      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-matrix-size.yml")
+          .find("line 62: a matrix size must be a whole number, not '$98'"),
+      std::string::npos);
 }
 
 TEST(Classifier, FeaturesOfTheWrongLengthAreUnknown) {

@@ -150,24 +150,55 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
 
 namespace {
 
-/// What in a model file would make OpenCV's YAML reader loop forever, or empty. The
-/// model_loader fuzzer found inputs that never return from cv::FileStorage (OpenCV 4.6): a
+/// What in a model file OpenCV's YAML reader cannot be trusted with, or empty.
+///
+/// The model_loader fuzzer found inputs that never return from cv::FileStorage (OpenCV 4.6): a
 /// "---" marker with content after it on its line, and control bytes inside a top-level
 /// sequence. So only what somod train writes goes to OpenCV: "%YAML:1.0", then "---" alone,
 /// then text (no control bytes but tab, CR and LF), and no other "---" line with content.
-std::string yamlHang(const std::string& path) {
+///
+/// It also found that cv::read() allocates a matrix's rows x cols before it reads a number
+/// of it, and reads a size that is not a number ("cols: $98") as anything at all: 8 GiB for
+/// a 5 kB file. So every matrix size must be a whole number, and rows x cols numbers must fit
+/// in the file's bytes (each number takes at least one); n-dimensional matrices, which somod
+/// never writes, are refused.
+std::string unsafeYaml(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const auto bytes = static_cast<unsigned long long>(std::filesystem::file_size(path, ec));
   int number = 0;
+  unsigned long long rows = 0;
+  auto at = [&](const std::string& what) { return "line " + std::to_string(number) + ": " + what; };
   for (std::string line; std::getline(in, line);) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (number == 1 && line != "%YAML:1.0") return "line 1: expected '%YAML:1.0'";
     if (number == 2 && line != "---") return "line 2: expected '---'";
     if (line.rfind("---", 0) == 0 && line.find_first_not_of(" \t", 3) != std::string::npos)
-      return "line " + std::to_string(number) + ": '---' must stand alone on its line";
+      return at("'---' must stand alone on its line");
     for (const char c : line)
       if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
-        return "line " + std::to_string(number) + ": a control byte in a text file";
+        return at("a control byte in a text file");
+    if (line.find("!!opencv-nd-matrix") != std::string::npos)
+      return at("an n-dimensional matrix (somod models have none)");
+    const std::size_t key = line.find_first_not_of(" \t");
+    if (key == std::string::npos) continue;
+    const bool isRows = line.compare(key, 5, "rows:") == 0,
+               isCols = line.compare(key, 5, "cols:") == 0;
+    if (!isRows && !isCols) continue;
+    const std::size_t from = line.find_first_not_of(" \t", key + 5);
+    const std::size_t to = line.find_last_not_of(" \t");
+    const std::string value = from == std::string::npos ? "" : line.substr(from, to + 1 - from);
+    if (value.empty() || value.size() > 12 ||
+        value.find_first_not_of("0123456789") != std::string::npos)
+      return at("a matrix size must be a whole number, not '" + value + "'");
+    const unsigned long long n = std::stoull(value);
+    if (isRows) {
+      rows = n;
+    } else if (rows != 0 && n > bytes / rows) {
+      return at("a matrix of " + std::to_string(rows) + " x " + std::to_string(n) +
+                " numbers cannot be in a file of " + std::to_string(bytes) + " bytes");
+    }
   }
   return number < 2 ? "not a somod model file (it is shorter than its header)" : "";
 }
@@ -185,9 +216,9 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
     out.add(problem(path, "model file is empty (retrain it with somod train)"));
     return nullptr;
   }
-  if (const std::string hang = yamlHang(path); !hang.empty()) {
-    out.add(problem(path,
-                    "cannot read the model: " + hang + " (damaged? retrain it with somod train)"));
+  if (const std::string unsafe = unsafeYaml(path); !unsafe.empty()) {
+    out.add(problem(
+        path, "cannot read the model: " + unsafe + " (damaged? retrain it with somod train)"));
     return nullptr;
   }
   try {
