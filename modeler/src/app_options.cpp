@@ -219,9 +219,16 @@ int runModeler(QApplication& app) {
                                     "World: write a frame sequence of the run (or the replay) "
                                     "into DIR, one every 0.5 s, then exit.",
                                     "DIR");
-  parser.addOptions({screenshot, size,    panel,       select,   frame,   motion,   preview,
-                     viewpoint,  eyes,    recoveryDir, autosave, recover, testName, testEdits,
-                     dump,       measure, run,         seed,     trace,   tick,     frameDir});
+  const QCommandLineOption video("video",
+                                 "World: write a video of the run (or the replay) to FILE "
+                                 "(.avi Motion JPEG, .mp4 MPEG-4), then exit.",
+                                 "FILE");
+  const QCommandLineOption fps("fps", "World: frames per second of --video (default 25).", "FPS",
+                               "25");
+  parser.addOptions({screenshot, size,      panel,    select,      frame,    motion,
+                     preview,    viewpoint, eyes,     recoveryDir, autosave, recover,
+                     testName,   testEdits, dump,     measure,     run,      seed,
+                     trace,      tick,      frameDir, video,       fps});
   parser.process(app);
 
   const QString first = parser.positionalArguments().value(0);
@@ -244,6 +251,8 @@ int runModeler(QApplication& app) {
     w.trace = parser.value(trace);
     w.tick = parser.value(tick);
     w.frames = parser.value(frameDir);
+    w.video = parser.value(video);
+    w.fps = parser.value(fps);
     w.measure = parser.value(measure);
     return runWorldWindow(app, w);
   }

@@ -120,7 +120,8 @@ bool waitUntil(const std::function<bool()>& done, int milliseconds) {
 }
 
 int runWorldWindow(QApplication& app, const WorldCommandLine& o) {
-  const bool batch = !o.screenshot.isEmpty() || !o.frames.isEmpty() || !o.measure.isEmpty();
+  const bool batch =
+      !o.screenshot.isEmpty() || !o.frames.isEmpty() || !o.measure.isEmpty() || !o.video.isEmpty();
   formats::Diagnostics diagnostics;
   std::unique_ptr<WorldWindow> window = WorldWindow::open(o.file, diagnostics, !batch);
   for (const formats::Diagnostic& d : diagnostics.items())
@@ -156,6 +157,22 @@ int runWorldWindow(QApplication& app, const WorldCommandLine& o) {
       window->session()->seek(window->session()->replay()->indexOfTick(o.tick.toLongLong()));
   }
   if (!o.measure.isEmpty()) return measure(*window, std::max(1, o.measure.toInt()));
+  if (!o.video.isEmpty()) {
+    bool ok = false;
+    const double fps = o.fps.toDouble(&ok);
+    if (!ok || !(fps >= 0.1 && fps <= 240.0)) {
+      fail(QStringLiteral("--fps wants frames per second from 0.1 to 240, not '%1'").arg(o.fps));
+      return 2;
+    }
+    QString why;
+    const int n = window->saveVideo(o.video, fps, &why);
+    if (n < 0) {
+      fail(why);
+      return 2;
+    }
+    std::printf("%d frame(s) in %s\n", n, qPrintable(o.video));
+    return 0;
+  }
   if (!o.frames.isEmpty()) {
     QString why;
     const int n = window->saveFrames(o.frames, 0.5, &why);

@@ -46,5 +46,10 @@ somod_modeler_test(save_faults_test)
 somod_modeler_test(world_document_test)
 somod_modeler_test(world_run_test)
 add_dependencies(world_run_test somod)
+somod_modeler_test(world_edit_test)
+add_dependencies(world_edit_test somod-modeler)
+# It reads the exported videos back with OpenCV.
+find_package(OpenCV REQUIRED COMPONENTS core videoio)
+target_link_libraries(world_edit_test PRIVATE opencv_core opencv_videoio)
 somod_gl_tests(viewport_test samples_test app_process_test window_test preview_test
-  save_faults_test world_run_test)
+  save_faults_test world_run_test world_edit_test)

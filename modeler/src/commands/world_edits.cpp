@@ -45,6 +45,33 @@ bool ChangeWorldCommand::mergeWith(const QUndoCommand* other) {
   return true;
 }
 
+namespace {
+
+int nextDragSerial() {
+  static int serial = 0;
+  return ++serial;
+}
+
+}  // namespace
+
+WorldDrag::WorldDrag(WorldDocument* document, WorldItem item, bool rotation)
+    : document_(document),
+      item_(item),
+      start_(document->world()),
+      // The serial keeps two drags of one item apart in the undo stack.
+      field_(QStringLiteral("drag#%1").arg(nextDragSerial())) {
+  const std::size_t i = std::size_t(item.index);
+  const std::string& name =
+      item.kind == WorldItem::Kind::Instance ? start_.objects.at(i).name : start_.agents.at(i).name;
+  text_ = (rotation ? QObject::tr("Turn %1") : QObject::tr("Move %1"))
+              .arg(QString::fromStdString(name));
+}
+
+void WorldDrag::update(formats::WorldSpec world) {
+  if (world == document_->world()) return;
+  document_->undoStack()->push(new ChangeWorldCommand(document_, std::move(world), field_, text_));
+}
+
 EditMissionCommand::EditMissionCommand(WorldDocument* document, std::string path, std::string text,
                                        int session, QUndoCommand* parent)
     : QUndoCommand(

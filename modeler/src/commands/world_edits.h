@@ -90,6 +90,27 @@ void editAgent(WorldDocument* document, int index, const QString& field, F&& cha
   editWorldItem<formats::AgentSpec>(document, index, field, std::forward<F>(change));
 }
 
+/// One gizmo drag of an instance or agent: update() as the mouse moves; the whole drag is
+/// one undo step ("Move door", "Turn ana").
+class WorldDrag {
+ public:
+  /// rotation: the drag turns the item (else it moves it).
+  WorldDrag(WorldDocument* document, WorldItem item, bool rotation);
+  /// The item.
+  WorldItem item() const { return item_; }
+  /// The world as it was when the drag started.
+  const formats::WorldSpec& start() const { return start_; }
+  /// Sets the world to the dragged one as part of this drag.
+  void update(formats::WorldSpec world);
+
+ private:
+  WorldDocument* document_;
+  WorldItem item_;
+  formats::WorldSpec start_;
+  QString field_;
+  QString text_;
+};
+
 /// Places another instance of an object file (path relative to the world, or absolute)
 /// at a point; selects it. Returns its index.
 int addInstance(WorldDocument* document, const std::string& file, const Eigen::Vector3d& at);

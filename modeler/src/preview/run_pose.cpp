@@ -58,6 +58,8 @@ AgentFigure agentFigure(const runtime::Model& model, const runtime::State& state
   for (std::size_t i = 0; i < am.body.arms.size() && i < a.arms.size(); ++i) {
     f.arms.push_back(runtime::armPoints(am.body.arms[i], f.base, a.arms[i].joints));
     f.holding.push_back(a.arms[i].mode == runtime::ArmState::Mode::Holding);
+    f.palms.push_back(runtime::palmPose(am.body.arms[i], f.base, a.arms[i].joints));
+    f.fingers.emplace_back(a.arms[i].fingers.begin(), a.arms[i].fingers.end());
   }
   return f;
 }

@@ -29,6 +29,8 @@ class WorldSession : public QObject {
   /// Compiles the document now; true when it compiles. Shows its initial state while
   /// editing and starts a live run again from the new world.
   bool compileNow();
+  /// True when the document changed since the last compile (one is due shortly).
+  bool compilePending() const { return compileTimer_.isActive(); }
   /// The last successful compile (null before one), and what the last compile said.
   const std::shared_ptr<const runtime::Model>& model() const { return model_; }
   const formats::Diagnostics& diagnostics() const { return diagnostics_; }

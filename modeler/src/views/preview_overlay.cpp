@@ -68,11 +68,15 @@ std::vector<FigurePiece> figurePieces(const AgentFigure& f) {
       addRod(out, p[k - 1], p[k], kLimb);
       if (k + 1 < p.size()) addBall(out, p[k], kLimb * 1.2);
     }
-    if (p.empty()) continue;
+    if (p.empty() || hasHand(f, i)) continue;
     const bool held = i < f.holding.size() && f.holding[i];
     addBall(out, p.back(), kPalm, held ? FigurePiece::Role::HeldPalm : FigurePiece::Role::Palm);
   }
   return out;
+}
+
+bool hasHand(const AgentFigure& f, std::size_t arm) {
+  return arm < f.palms.size() && arm < f.fingers.size();
 }
 
 FigureMeshes figureMeshes(const AgentFigure& f) {
@@ -85,6 +89,11 @@ FigureMeshes figureMeshes(const AgentFigure& f) {
     mesh.append(primitive(rod ? formats::PrimitiveKind::Cylinder : formats::PrimitiveKind::Sphere,
                           p.radius, rod ? p.length : 0.0),
                 p.pose);
+  }
+  for (std::size_t i = 0; i < f.arms.size(); ++i) {
+    if (!hasHand(f, i)) continue;
+    const bool held = i < f.holding.size() && f.holding[i];
+    (held ? out.heldPalms : out.palms).append(handMesh(f.fingers[i]), f.palms[i]);
   }
   return out;
 }

@@ -20,6 +20,11 @@ struct AgentFigure {
   Eigen::Vector3d gaze = Eigen::Vector3d::UnitX();         ///< unit
   std::vector<std::vector<Eigen::Vector3d>> arms;          ///< shoulder, joints, palm
   std::vector<bool> holding;                               ///< per arm: a hand holds something
+  /// Per arm: the palm frame (x where the fingers point, the grasp point at the origin) and
+  /// the 16 finger joint angles (radians, docs/format.md order). Without them (an empty
+  /// list) palms are drawn as balls.
+  std::vector<Eigen::Isometry3d> palms;
+  std::vector<std::vector<double>> fingers;
 };
 
 /// Everything one preview draws.
@@ -53,10 +58,13 @@ struct FigurePiece {
 };
 
 /// The pieces of a figure (a capsule-like trunk, a sphere head with a nose, rods and joint
-/// balls for the arms, palms), object frame.
+/// balls for the arms, palms as balls where the figure has no hands), object frame.
 std::vector<FigurePiece> figurePieces(const AgentFigure& figure);
 
-/// Tessellates a figure's pieces.
+/// True when arm's hand is drawn with its fingers (the figure has its palm frame).
+bool hasHand(const AgentFigure& figure, std::size_t arm);
+
+/// Tessellates a figure's pieces, and its hands with their finger postures.
 FigureMeshes figureMeshes(const AgentFigure& figure);
 
 }  // namespace somod::modeler

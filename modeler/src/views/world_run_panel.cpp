@@ -32,6 +32,7 @@ WorldRunPanel::WorldRunPanel(WorldSession* session, WorldDocument* document, QWi
   auto* trace = new QPushButton(tr("Open trace…"), this);
   auto* view = new QPushButton(tr("Save view…"), this);
   auto* frames = new QPushButton(tr("Save frames…"), this);
+  auto* video = new QPushButton(tr("Save video…"), this);
   speed_->setRange(0.1, 100.0);
   speed_->setValue(1.0);
   speed_->setSuffix(tr(" ×"));
@@ -59,8 +60,9 @@ WorldRunPanel::WorldRunPanel(WorldSession* session, WorldDocument* document, QWi
   grid->addWidget(timeline_, 3, 1, 1, 2);
   grid->addWidget(tick_, 3, 3);
   grid->addWidget(leave_, 4, 0);
-  grid->addWidget(view, 4, 2);
-  grid->addWidget(frames, 4, 3);
+  grid->addWidget(view, 4, 1);
+  grid->addWidget(frames, 4, 2);
+  grid->addWidget(video, 4, 3);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addLayout(grid);
@@ -80,6 +82,7 @@ WorldRunPanel::WorldRunPanel(WorldSession* session, WorldDocument* document, QWi
   connect(trace, &QPushButton::clicked, this, &WorldRunPanel::openTraceRequested);
   connect(view, &QPushButton::clicked, this, &WorldRunPanel::saveViewRequested);
   connect(frames, &QPushButton::clicked, this, &WorldRunPanel::saveFramesRequested);
+  connect(video, &QPushButton::clicked, this, &WorldRunPanel::saveVideoRequested);
   connect(leave_, &QPushButton::clicked, session, &WorldSession::closeReplay);
   connect(timeline_, &QSlider::valueChanged, session, [this](int v) {
     if (session_->mode() == WorldSession::Mode::Replay) session_->seek(v);

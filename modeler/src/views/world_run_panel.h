@@ -36,6 +36,7 @@ class WorldRunPanel : public QWidget {
   void openTraceRequested();
   void saveViewRequested();
   void saveFramesRequested();
+  void saveVideoRequested();
 
  private:
   void refresh();

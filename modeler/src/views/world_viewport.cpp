@@ -13,6 +13,7 @@
 #include "somod/runtime/perceiver.h"
 #include "views/camera_drag.h"
 #include "views/preview_overlay.h"
+#include "views/world_gizmo.h"
 
 namespace somod::modeler {
 
@@ -20,10 +21,11 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr int kClickSlop = 4;         ///< pixels a press may move and still be a click
-constexpr double kEyeRadius = 0.035;  ///< metres, the eyes as balls (Figure 5)
-constexpr double kEyeForward = 0.09;  ///< metres the eye balls stand out of the head
-constexpr double kConeLength = 1.2;   ///< metres of view cone drawn
+constexpr int kClickSlop = 4;             ///< pixels a press may move and still be a click
+constexpr double kEyeRadius = 0.035;      ///< metres, the eyes as balls (Figure 5)
+constexpr double kEyeForward = 0.09;      ///< metres the eye balls stand out of the head
+constexpr double kConeLength = 1.2;       ///< metres of view cone drawn
+constexpr std::size_t kHandMeshes = 512;  ///< hand postures kept tessellated
 const QVector3D kSelectedTint(0.18f, 0.16f, 0.02f);
 const Eigen::Vector3f kPerceivedWhole(1.0f, 0.85f, 0.2f);
 const Eigen::Vector3f kPerceivedPart(1.0f, 0.45f, 0.15f);
@@ -135,6 +137,13 @@ void WorldViewport::resizeGL(int w, int h) {
 void WorldViewport::setFrame(std::shared_ptr<const RunFrame> frame) {
   const bool first = !frame_ && frame;
   frame_ = std::move(frame);
+  // A frame compiled from the dragged world replaces the drag's preview (not while dragging).
+  // When that compile fails the window shows the last good frame again: the preview stays,
+  // so the item is drawn where the document has it while Diagnostics says what is wrong.
+  if (!drag_ && frame_ != previewBase_) {
+    preview_.reset();
+    previewBase_.reset();
+  }
   if (first && !framed_) frameAll();
   update();
 }
@@ -147,10 +156,29 @@ void WorldViewport::frameAll() {
   update();
 }
 
+void WorldViewport::setEditable(bool editable) {
+  if (editable == editable_) return;
+  editable_ = editable;
+  if (!editable_ && drag_) finishDrag();
+  hover_ = GizmoHandle::None;
+  update();
+}
+
+std::optional<GizmoSpec> WorldViewport::gizmo() const {
+  if (!editable_ || !frame_) return std::nullopt;
+  return worldGizmoFor(document_->world(), document_->currentItem());
+}
+
+void WorldViewport::finishDrag() {
+  drag_.reset();
+  dragHandle_ = GizmoHandle::None;
+  emit dragFinished();
+}
+
 WorldItem WorldViewport::pickAt(QPoint pixel) {
   if (!frame_) return {};
   camera_.setViewport(size());
-  const WorldItem item = pickWorldItem(*frame_, camera_.rayAt(pixel));
+  const WorldItem item = pickWorldItem(*shownFrame(), camera_.rayAt(pixel));
   document_->setCurrentItem(item);
   return item;
 }
@@ -164,22 +192,24 @@ void WorldViewport::paintGL() {
   const runtime::Aabb box = frame_ ? frame_->model->bounds : runtime::Aabb{};
   const double extent = box.empty() ? 4.0 : std::max(2.0, box.size().head<2>().norm());
   Lines lines = floorGrid(std::ceil(extent), 0.5);
-  if (frame_) {
-    drawInstances();
-    drawPlaces(lines);
-    drawAgents(lines);
+  if (const RunFrame* shown = shownFrame()) {
+    drawInstances(*shown);
+    drawPlaces(*shown, lines);
+    drawAgents(*shown, lines);
     gpu_.sweep(*renderer_);
   }
   renderer_->drawLines(lines);
+  if (std::optional<GizmoSpec> spec = gizmo())
+    renderer_->drawLines(gizmoLines(*spec, camera_, drag_ ? dragHandle_ : hover_), true);
   lastFrameMs_ = clock.nsecsElapsed() / 1e6;
 }
 
-void WorldViewport::drawInstances() {
-  const runtime::Model& model = *frame_->model;
+void WorldViewport::drawInstances(const RunFrame& frame) {
+  const runtime::Model& model = *frame.model;
   const WorldItem current = document_->currentItem();
-  for (std::size_t i = 0; i < model.instances.size() && i < frame_->state.instances.size(); ++i) {
+  for (std::size_t i = 0; i < model.instances.size() && i < frame.state.instances.size(); ++i) {
     const runtime::ObjectModel& om = model.objects[std::size_t(model.instances[i].object)];
-    const runtime::InstanceState& is = frame_->state.instances[i];
+    const runtime::InstanceState& is = frame.state.instances[i];
     const bool selected = current.kind == WorldItem::Kind::Instance && current.index == int(i);
     for (std::size_t p = 0; p < om.parts.size() && p < is.partWorld.size(); ++p) {
       const std::shared_ptr<const runtime::Mesh>& mesh = om.parts[p].mesh;
@@ -190,18 +220,18 @@ void WorldViewport::drawInstances() {
   }
 }
 
-void WorldViewport::drawPlaces(Lines& lines) {
+void WorldViewport::drawPlaces(const RunFrame& frame, Lines& lines) {
   const Eigen::Vector3f colour(0.3f, 0.75f, 0.4f);
-  for (const formats::Place& p : frame_->model->places) {
+  for (const formats::Place& p : frame.model->places) {
     const Vector3d c(p.position.x(), p.position.y(), 0.01);
     lines.strip(arcPoints(c, Vector3d::UnitZ(), Vector3d::UnitX(), 0.2, 0.0, 2 * M_PI, 32), colour);
     lines.add(c, c + 0.3 * Vector3d(std::cos(p.heading), std::sin(p.heading), 0.0), colour);
   }
 }
 
-void WorldViewport::drawAgents(Lines& lines) {
-  const runtime::Model& model = *frame_->model;
-  const runtime::State& state = frame_->state;
+void WorldViewport::drawAgents(const RunFrame& frame, Lines& lines) {
+  const runtime::Model& model = *frame.model;
+  const runtime::State& state = frame.state;
   const WorldItem current = document_->currentItem();
   // Unit shapes scaled into place: one upload each, however many agents there are.
   const int cylinder = gpu_.idOf(*renderer_, unitCylinder_);
@@ -226,6 +256,13 @@ void WorldViewport::drawAgents(Lines& lines) {
                                    : p.role == FigurePiece::Role::Palm ? palm
                                                                        : held;
       draw(p.shape == FigurePiece::Shape::Cylinder, p.pose, p.radius, p.length, m);
+    }
+    // The hands with their fingers as the run has them now (the posture being taken).
+    for (std::size_t k = 0; k < figure.arms.size(); ++k) {
+      if (!hasHand(figure, k)) continue;
+      const bool holding = k < figure.holding.size() && figure.holding[k];
+      renderer_->drawMesh(gpu_.idOf(*renderer_, handMeshFor(figure.fingers[k])),
+                          toQt(figure.palms[k]), holding ? held : palm);
     }
     // The eyes as balls and their view cones (the paper's Figure 5).
     const runtime::EyePoses eyes = runtime::eyePoses(model, state, int(i));
@@ -256,23 +293,79 @@ void WorldViewport::drawAgents(Lines& lines) {
   }
 }
 
+const std::shared_ptr<const runtime::Mesh>& WorldViewport::handMeshFor(
+    const std::vector<double>& fingers) {
+  // Postures a hundredth of a radian apart look the same: one mesh (and upload) for them.
+  std::vector<int> key;
+  key.reserve(fingers.size());
+  for (double a : fingers) key.push_back(int(std::lround(a * 100.0)));
+  auto found = hands_.find(key);
+  if (found != hands_.end()) return found->second;
+  if (hands_.size() >= kHandMeshes) hands_.clear();  // fingers in motion: start afresh
+  std::vector<double> rounded;
+  for (int k : key) rounded.push_back(k / 100.0);
+  return hands_.emplace(key, std::make_shared<const runtime::Mesh>(handMesh(rounded)))
+      .first->second;
+}
+
 void WorldViewport::mousePressEvent(QMouseEvent* event) {
   pressPos_ = lastPos_ = event->pos();
   button_ = event->button();
   moved_ = false;
+  if (button_ != Qt::LeftButton || (event->modifiers() & Qt::ShiftModifier)) return;
+  const std::optional<GizmoSpec> spec = gizmo();
+  if (!spec) return;
+  const GizmoHandle handle = hitGizmo(*spec, camera_, event->pos());
+  if (handle == GizmoHandle::None) return;
+  emit dragStarted();  // the window brings the frame up to date with the document first
+  dragHandle_ = handle;
+  dragSpec_ = *spec;
+  dragStartValue_ = handleValue(*spec, handle, camera_, event->pos());
+  drag_.emplace(document_, document_->currentItem(), isRotation(handle));
 }
 
 void WorldViewport::mouseMoveEvent(QMouseEvent* event) {
   const QPoint delta = event->pos() - lastPos_;
   lastPos_ = event->pos();
   if ((event->pos() - pressPos_).manhattanLength() > kClickSlop) moved_ = true;
-  if (button_ == Qt::NoButton) return;
+  if (drag_) {
+    // Against the gizmo as it was at the press, so the drag is absolute.
+    double d = handleValue(dragSpec_, dragHandle_, camera_, event->pos()) - dragStartValue_;
+    if (isRotation(dragHandle_)) d = std::remainder(d, 2 * M_PI);
+    if (event->modifiers() & Qt::ControlModifier)  // snap: 1 cm or 15 degrees
+      d = isRotation(dragHandle_) ? std::round(d / (M_PI / 12)) * (M_PI / 12)
+                                  : std::round(d * 100) / 100;
+    formats::WorldSpec dragged = worldDragged(drag_->start(), drag_->item(), dragHandle_, d);
+    if (frame_) {
+      preview_ = std::make_shared<const RunFrame>(
+          movedInFrame(*frame_, drag_->item(), itemMotion(drag_->start(), dragged, drag_->item())));
+      previewBase_ = frame_;
+    }
+    drag_->update(std::move(dragged));
+    update();
+    return;
+  }
+  if (button_ == Qt::NoButton) {
+    const std::optional<GizmoSpec> spec = gizmo();
+    const GizmoHandle h = spec ? hitGizmo(*spec, camera_, event->pos()) : GizmoHandle::None;
+    if (h != hover_) {
+      hover_ = h;
+      update();
+    }
+    return;
+  }
   if (dragCamera(camera_, button_, event->modifiers(), delta)) update();
 }
 
 void WorldViewport::mouseReleaseEvent(QMouseEvent* event) {
-  if (!moved_ && event->button() == Qt::LeftButton) pickAt(event->pos());
+  // The edits were made while dragging, as one undo step; the window compiles the result.
+  if (drag_) {
+    finishDrag();
+  } else if (!moved_ && event->button() == Qt::LeftButton) {
+    pickAt(event->pos());
+  }
   button_ = Qt::NoButton;
+  update();
 }
 
 void WorldViewport::wheelEvent(QWheelEvent* event) {

@@ -7,12 +7,16 @@
 
 #include <QOpenGLWidget>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <unordered_map>
+#include <vector>
 
+#include "commands/world_edits.h"
 #include "document/world_document.h"
 #include "preview/run_frame.h"
+#include "views/gizmo.h"
 #include "views/gl_renderer.h"
 #include "views/orbit_camera.h"
 
@@ -28,7 +32,10 @@ void addViewCone(Lines& lines, const Eigen::Vector3d& eye, const Eigen::Vector3d
                  const Eigen::Vector3d& up, double fieldOfView, double length,
                  const Eigen::Vector3f& colour);
 
-/// A QOpenGLWidget over a world document and the frame being shown.
+/// A QOpenGLWidget over a world document and the frame being shown. While editing, the
+/// selected instance or agent has a gizmo: left drag on a handle moves or turns it (Ctrl
+/// snaps to 1 cm or 15 degrees), one undo step per drag, previewed until the world is
+/// compiled again. Left drag elsewhere orbits, middle or shift+left pans, a click picks.
 class WorldViewport : public QOpenGLWidget {
   Q_OBJECT
  public:
@@ -39,6 +46,9 @@ class WorldViewport : public QOpenGLWidget {
   /// The frame drawn (null: only the floor).
   void setFrame(std::shared_ptr<const RunFrame> frame);
   const std::shared_ptr<const RunFrame>& frame() const { return frame_; }
+  /// What is drawn: the frame, or during and after a gizmo drag (until the dragged world
+  /// compiles) the frame with the dragged item where the document has it now.
+  const RunFrame* shownFrame() const { return preview_ ? preview_.get() : frame_.get(); }
   /// The camera.
   OrbitCamera& camera() { return camera_; }
   /// Aims the camera at the whole world.
@@ -50,6 +60,17 @@ class WorldViewport : public QOpenGLWidget {
   double lastFrameMilliseconds() const { return lastFrameMs_; }
   /// Why the viewport cannot draw, or empty.
   const QString& glProblem() const { return glProblem_; }
+  /// Whether the selection shows its gizmo (while editing, not running or replaying).
+  void setEditable(bool editable);
+  bool editable() const { return editable_; }
+  /// The gizmo of the selection as it is drawn now, or nullopt.
+  std::optional<GizmoSpec> gizmo() const;
+
+ signals:
+  /// A gizmo drag starts (the frame should show the document as it is) or has ended (the
+  /// world should be compiled again).
+  void dragStarted();
+  void dragFinished();
 
  protected:
   void initializeGL() override;
@@ -61,10 +82,13 @@ class WorldViewport : public QOpenGLWidget {
   void wheelEvent(QWheelEvent* event) override;
 
  private:
-  void drawInstances();
-  void drawAgents(Lines& lines);
-  void drawPlaces(Lines& lines);
+  void drawInstances(const RunFrame& frame);
+  void drawAgents(const RunFrame& frame, Lines& lines);
+  void drawPlaces(const RunFrame& frame, Lines& lines);
+  void finishDrag();
   void cleanupGl();
+  /// The hand mesh of a finger posture (radians), tessellated once.
+  const std::shared_ptr<const runtime::Mesh>& handMeshFor(const std::vector<double>& fingers);
 
   WorldDocument* document_;
   std::shared_ptr<const RunFrame> frame_;
@@ -73,6 +97,7 @@ class WorldViewport : public QOpenGLWidget {
   GpuMeshes gpu_;
   std::shared_ptr<const runtime::Mesh> unitCylinder_;  ///< radius 1, length 1, along z
   std::shared_ptr<const runtime::Mesh> unitSphere_;    ///< radius 1
+  std::map<std::vector<int>, std::shared_ptr<const runtime::Mesh>> hands_;
   QString glProblem_;
   bool framed_ = false;
   long long frames_ = 0;
@@ -80,6 +105,14 @@ class WorldViewport : public QOpenGLWidget {
   QPoint pressPos_, lastPos_;
   Qt::MouseButton button_ = Qt::NoButton;
   bool moved_ = false;
+  bool editable_ = true;
+  GizmoHandle hover_ = GizmoHandle::None;
+  GizmoHandle dragHandle_ = GizmoHandle::None;
+  GizmoSpec dragSpec_;
+  double dragStartValue_ = 0.0;
+  std::optional<WorldDrag> drag_;
+  std::shared_ptr<const RunFrame> preview_;      ///< the frame with the dragged item moved
+  std::shared_ptr<const RunFrame> previewBase_;  ///< the frame it was made from
 };
 
 }  // namespace somod::modeler

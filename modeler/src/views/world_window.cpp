@@ -1,20 +1,15 @@
 #include "views/world_window.h"
 
 #include <QCloseEvent>
-#include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
-#include <QElapsedTimer>
 #include <QFileDialog>
-#include <QImageWriter>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QUndoView>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdint>
 
 #include "commands/world_edits.h"
 #include "preview/world_compile.h"
@@ -86,6 +81,15 @@ WorldWindow::WorldWindow(std::unique_ptr<WorldDocument> document, bool interacti
       mission_->setWorldNames(worldClasses(*session_->model()), behaviours);
     }
   });
+  // Gizmo drags: the frame shows the document before one starts; the world is compiled as
+  // soon as one ends (the viewport previews the dragged item until then).
+  connect(viewport_, &WorldViewport::dragStarted, this, [this] {
+    if (session_->compilePending()) session_->compileNow();
+  });
+  connect(viewport_, &WorldViewport::dragFinished, session_, &WorldSession::compileNow);
+  connect(session_, &WorldSession::modeChanged, this, [this](WorldSession::Mode mode) {
+    viewport_->setEditable(mode == WorldSession::Mode::Edit);
+  });
   connect(tree_, &WorldTree::addObjectRequested, this, &WorldWindow::placeObjectDialog);
   connect(tree_, &WorldTree::addAgentRequested, this, [this](const QString& preset) {
     addAgent(document_.get(), preset.toStdString(), Eigen::Vector3d::Zero());
@@ -101,6 +105,12 @@ WorldWindow::WorldWindow(std::unique_ptr<WorldDocument> document, bool interacti
         QFileDialog::getSaveFileName(this, tr("Save the view"), "view.png", tr("PNG (*.png)"));
     QString why;
     if (!path.isEmpty() && !saveView(path, &why)) showError(tr("Save the view"), why);
+  });
+  connect(run_, &WorldRunPanel::saveVideoRequested, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save a video of the run"), "run.avi", tr("Motion JPEG (*.avi);;MPEG-4 (*.mp4)"));
+    QString why;
+    if (!path.isEmpty() && saveVideo(path, 25.0, &why) < 0) showError(tr("Save video"), why);
   });
   connect(run_, &WorldRunPanel::saveFramesRequested, this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Save frames into"));
@@ -159,6 +169,8 @@ void WorldWindow::createMenus() {
                   QKeySequence(tr("Ctrl+E")));
   file->addAction(tr("Export &frames…"), run_, &WorldRunPanel::saveFramesRequested,
                   QKeySequence(tr("Ctrl+Shift+E")));
+  file->addAction(tr("Export &video…"), run_, &WorldRunPanel::saveVideoRequested,
+                  QKeySequence(tr("Ctrl+Shift+V")));
   file->addSeparator();
   file->addAction(tr("&Close"), this, &QWidget::close, QKeySequence::Close);
 
@@ -233,66 +245,6 @@ bool WorldWindow::saveAs(const QString& path) {
     lines << QString::fromStdString(formats::formatDiagnostic(x));
   showError(tr("Save world"), lines.join('\n'));
   return false;
-}
-
-bool WorldWindow::grabTo(const QString& path, QString* why) {
-  const QImage image = viewport_->grabFramebuffer();
-  QImageWriter writer(path, "png");
-  if (image.isNull() || !writer.write(image)) {
-    if (why)
-      *why = tr("cannot write %1: %2")
-                 .arg(path, image.isNull() ? tr("nothing drawn") : writer.errorString());
-    return false;
-  }
-  return true;
-}
-
-bool WorldWindow::saveView(const QString& path, QString* why) {
-  viewport_->setFrame(session_->frame());
-  return grabTo(path, why);
-}
-
-int WorldWindow::saveFrames(const QString& dir, double seconds, QString* why) {
-  if (!QDir().mkpath(dir)) {
-    if (why) *why = tr("cannot make the folder %1").arg(dir);
-    return -1;
-  }
-  auto name = [&](int n) {
-    return QDir(dir).filePath(QStringLiteral("frame_%1.png").arg(n, 5, 10, QLatin1Char('0')));
-  };
-  int written = 0;
-  if (session_->mode() == WorldSession::Mode::Replay) {
-    const TraceReplay* replay = session_->replay();
-    const double dt = session_->model()->timeStep;
-    const int every = std::max(1, int(std::lround(seconds / dt)));
-    for (int i = 0; i < replay->frameCount(); i += every) {
-      session_->seek(i);
-      if (!saveView(name(written), why)) return -1;
-      ++written;
-    }
-    return written;
-  }
-  if (!session_->startRun()) {
-    if (why) *why = tr("the world does not compile (see Diagnostics)");
-    return -1;
-  }
-  const int every = std::max(1, int(std::lround(seconds / session_->model()->timeStep)));
-  std::int64_t next = 0;
-  const auto limit = std::int64_t(std::ceil(600.0 / session_->model()->timeStep));
-  QElapsedTimer clock;
-  clock.start();
-  // Step the worker `every` ticks at a time and wait for each frame; the GUI stays live.
-  while (clock.elapsed() < 600000) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    const std::shared_ptr<const RunFrame> f = session_->runner()->frame();
-    if (!f || f->state.tick < next) continue;
-    if (!saveView(name(written), why)) return -1;
-    ++written;
-    if (session_->runner()->ended() || f->state.tick >= limit) break;
-    next = f->state.tick + every;
-    session_->step(every);
-  }
-  return written;
 }
 
 bool WorldWindow::openTrace(const QString& path, formats::Diagnostics* diagnostics) {

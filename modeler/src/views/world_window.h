@@ -5,6 +5,7 @@
 
 #include <QMainWindow>
 
+#include <functional>
 #include <memory>
 
 #include "document/world_document.h"
@@ -55,6 +56,9 @@ class WorldWindow : public QMainWindow {
   /// live run from tick 0 to its end, one frame every seconds of run time. The number
   /// written, or -1 with why.
   int saveFrames(const QString& dir, double seconds, QString* why = nullptr);
+  /// Writes the same as a video (VideoExport: .avi Motion JPEG, .mp4 MPEG-4) at about fps
+  /// frames a second of run time, playing at run speed. The frames, or -1 with why.
+  int saveVideo(const QString& path, double fps, QString* why = nullptr);
   /// Opens a trace of this world for replay; false with the diagnostics shown.
   bool openTrace(const QString& path, formats::Diagnostics* diagnostics = nullptr);
 
@@ -69,6 +73,9 @@ class WorldWindow : public QMainWindow {
   void updateTitle();
   void showError(const QString& title, const QString& text);
   bool grabTo(const QString& path, QString* why);
+  /// Shows the run frame by frame (every replay frame seconds apart, or the live run from
+  /// tick 0 to its end) and calls shoot after each; the frames shot, or -1 with why.
+  int walkRun(double seconds, const std::function<bool(QString*)>& shoot, QString* why);
 
   std::unique_ptr<WorldDocument> document_;
   bool interactive_;
