@@ -52,6 +52,8 @@ def test_errors_have_codes_and_the_connection_goes_on(server):
         (b"{\"type\": \"teleport\", \"seq\": 5}\n", "unknown-type"),
         (b"{\"seq\": 6}\n", "bad-message"),
         (b"{\"type\": \"x\", \"s\": \"\xff\xfe\"}\n", "invalid-json"),
+        # Found by the protocol fuzzer: a number too large for a double was an "internal" error.
+        (b"{\"type\": \"ping\", \"seq\": 3333e3333}\n", "invalid-json"),
         (b"[" * 5000 + b"]" * 5000 + b"\n", "bad-frame"),
         (json.dumps(query()).encode() + b"\n", "not-declared"),
         (b"{\"type\": \"declare\", \"world\": {\"file\": \"/nonexistent.world.json\"}}\n", "declare-failed"),

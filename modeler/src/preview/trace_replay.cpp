@@ -237,6 +237,9 @@ std::unique_ptr<TraceReplay> TraceReplay::load(const QString& path,
                   "not JSON: " + (why == std::string::npos ? what : what.substr(why + 2)));
     } catch (const TraceError& e) {
       return fail(lineNumber, e.column, e.what());
+    } catch (const Json::out_of_range& e) {
+      if (e.id != 406) return fail(lineNumber, 1, std::string("a record is damaged: ") + e.what());
+      return fail(lineNumber, 1, std::string("not JSON: a number too large: ") + e.what());
     } catch (const Json::exception& e) {
       return fail(lineNumber, 1, std::string("a record member has the wrong type: ") + e.what());
     }

@@ -64,7 +64,9 @@ Reply Session::handle(const std::string& frame) {
     Json request;
     try {
       request = Json::parse(frame);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {
+      // parse_error, and out_of_range for a number too large for a double ("1e999"), found by
+      // the protocol fuzzer: it used to be answered as an "internal" error.
       throw ServiceError("invalid-json", std::string("the frame is not JSON: ") + e.what());
     }
     if (!request.is_object()) throw ServiceError("bad-frame", "a frame must be a JSON object");
