@@ -132,4 +132,13 @@ double handleValue(const GizmoSpec& spec, GizmoHandle handle, const OrbitCamera&
   return std::atan2(v.dot(y), v.dot(x));
 }
 
+double dragAmount(const GizmoSpec& spec, GizmoHandle handle, const OrbitCamera& camera,
+                  QPointF mouse, double startValue, bool snap) {
+  double d = handleValue(spec, handle, camera, mouse) - startValue;
+  if (isRotation(handle)) d = std::remainder(d, 2 * M_PI);
+  if (snap)
+    d = isRotation(handle) ? std::round(d / (M_PI / 12)) * (M_PI / 12) : std::round(d * 100) / 100;
+  return d;
+}
+
 }  // namespace somod::modeler

@@ -38,4 +38,10 @@ Lines gizmoLines(const GizmoSpec& spec, const OrbitCamera& camera, GizmoHandle a
 double handleValue(const GizmoSpec& spec, GizmoHandle handle, const OrbitCamera& camera,
                    QPointF mouse);
 
+/// How far a drag of handle has gone: handleValue() at mouse less startValue (its value at
+/// the press, so that the drag is absolute), an angle kept in (-pi, pi]; snapped to 1 cm or
+/// 15 degrees when snap is set (Ctrl held).
+double dragAmount(const GizmoSpec& spec, GizmoHandle handle, const OrbitCamera& camera,
+                  QPointF mouse, double startValue, bool snap);
+
 }  // namespace somod::modeler

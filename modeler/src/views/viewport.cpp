@@ -103,12 +103,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   if ((event->pos() - pressPos_).manhattanLength() > kClickSlop) moved_ = true;
   const ItemRef current = scene_->document()->currentItem();
   if (drag_) {
-    // Values are taken against the gizmo as it was at the press, so the drag is absolute.
-    double d = handleValue(dragSpec_, dragHandle_, camera_, event->pos()) - dragStartValue_;
-    if (isRotation(dragHandle_)) d = std::remainder(d, 2 * M_PI);
-    if (event->modifiers() & Qt::ControlModifier)  // snap: 1 cm or 15 degrees
-      d = isRotation(dragHandle_) ? std::round(d / (M_PI / 12)) * (M_PI / 12)
-                                  : std::round(d * 100) / 100;
+    const double d = dragAmount(dragSpec_, dragHandle_, camera_, event->pos(), dragStartValue_,
+                                event->modifiers() & Qt::ControlModifier);
     drag_->update(scene_->dragged(current, drag_->start(), dragHandle_, d));
     return;
   }

@@ -329,12 +329,8 @@ void WorldViewport::mouseMoveEvent(QMouseEvent* event) {
   lastPos_ = event->pos();
   if ((event->pos() - pressPos_).manhattanLength() > kClickSlop) moved_ = true;
   if (drag_) {
-    // Against the gizmo as it was at the press, so the drag is absolute.
-    double d = handleValue(dragSpec_, dragHandle_, camera_, event->pos()) - dragStartValue_;
-    if (isRotation(dragHandle_)) d = std::remainder(d, 2 * M_PI);
-    if (event->modifiers() & Qt::ControlModifier)  // snap: 1 cm or 15 degrees
-      d = isRotation(dragHandle_) ? std::round(d / (M_PI / 12)) * (M_PI / 12)
-                                  : std::round(d * 100) / 100;
+    const double d = dragAmount(dragSpec_, dragHandle_, camera_, event->pos(), dragStartValue_,
+                                event->modifiers() & Qt::ControlModifier);
     formats::WorldSpec dragged = worldDragged(drag_->start(), drag_->item(), dragHandle_, d);
     if (frame_) {
       preview_ = std::make_shared<const RunFrame>(
