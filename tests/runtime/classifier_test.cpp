@@ -210,6 +210,11 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-2.yml")
           .find("line 2: expected '---'"),
       std::string::npos);
+  // A third hang: a second document after a tag OpenCV does not write.
+  EXPECT_NE(
+      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-3.yml")
+          .find("line 3: the YAML tag '!1;'"),
+      std::string::npos);
   // A matrix claiming more numbers than the file has bytes is refused before OpenCV
   // allocates it.
   std::ifstream knnIn(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/knn-patch-2d.yml",

@@ -150,12 +150,37 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
 
 namespace {
 
+/// The first YAML tag ("!...") of a line outside quotes that is not !!opencv-matrix, or
+/// empty.
+std::string strayTag(const std::string& line) {
+  char quote = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quote != 0) {
+      if (c == '\\' && quote == '"')
+        ++i;
+      else if (c == quote)
+        quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '!' && line.compare(i, 15, "!!opencv-matrix") != 0) {
+      return line.substr(i, line.find_first_of(" \t", i) - i);
+    } else if (c == '!') {
+      i += 14;
+    }
+  }
+  return "";
+}
+
 /// What in a model file OpenCV's YAML reader cannot be trusted with, or empty.
 ///
 /// The model_loader fuzzer found inputs that never return from cv::FileStorage (OpenCV 4.6): a
 /// "---" marker with content after it on its line, and control bytes inside a top-level
 /// sequence. So only what somod train writes goes to OpenCV: "%YAML:1.0", then "---" alone,
 /// then text (no control bytes but tab, CR and LF), and no other "---" line with content.
+///
+/// A third hang came from a second document after tags OpenCV does not write ("!1;"): only
+/// one document, no directive after the header, and no tag but !!opencv-matrix.
 ///
 /// It also found that cv::read() allocates a matrix's rows x cols before it reads a number
 /// of it, and reads a size that is not a number ("cols: $98") as anything at all: 8 GiB for
@@ -176,6 +201,11 @@ std::string unsafeYaml(const std::string& path) {
     if (number == 2 && line != "---") return "line 2: expected '---'";
     if (line.rfind("---", 0) == 0 && line.find_first_not_of(" \t", 3) != std::string::npos)
       return at("'---' must stand alone on its line");
+    if (number > 2 && (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0))
+      return at("a second YAML document; a model is one");
+    if (number > 1 && line.rfind('%', 0) == 0) return at("a YAML directive after the header");
+    if (const std::string tag = strayTag(line); !tag.empty())
+      return at("the YAML tag '" + tag + "' (a model has only !!opencv-matrix)");
     for (const char c : line)
       if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
         return at("a control byte in a text file");
