@@ -3,6 +3,7 @@
 // damaged or mismatched model files are refused with a reason.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -159,6 +160,39 @@ TEST(Classifier, OneModelPredictsFromManyThreadsAsFromOne) {
     });
   for (std::thread& th : threads) th.join();
   for (int m : mismatches) EXPECT_EQ(m, 0);
+}
+
+// predict() runs its own forward pass over the MLP's weights (OpenCV's predict() on one row
+// is slow to set up): its scores must be OpenCV's, for a model trained here and for the
+// shipped model read from its file.
+void expectOpenCVScores(const PerceptionModel& model, const std::vector<TrainingView>& views) {
+  ASSERT_FALSE(views.empty());
+  for (const TrainingView& v : views) {
+    std::vector<float> ours, library;
+    ASSERT_TRUE(model.compareScores(v.features, ours, library));
+    ASSERT_EQ(ours.size(), model.classes().size());
+    ASSERT_EQ(ours.size(), library.size());
+    for (std::size_t c = 0; c < ours.size(); ++c) EXPECT_NEAR(ours[c], library[c], 1e-5);
+    EXPECT_EQ(std::max_element(ours.begin(), ours.end()) - ours.begin(),
+              std::max_element(library.begin(), library.end()) - library.begin());
+  }
+}
+
+TEST(Classifier, TheMlpForwardPassGivesOpenCVsScores) {
+  const Trained t("mlp");
+  ASSERT_TRUE(t.model);
+  expectOpenCVScores(*t.model, unseen(t, 20));
+  formats::Diagnostics d;
+  const auto shipped =
+      PerceptionModel::load(std::string(SOMOD_RESOURCE_DIR) + "/models/default-1d.yml", d);
+  ASSERT_TRUE(shipped);
+  TrainingOptions options;
+  options.pipeline = shipped->pipeline();
+  expectOpenCVScores(*shipped, renderViews(t.objects, options, 10, 992));
+  // Kinds without scores of their own say so.
+  const Trained knn("knn");
+  std::vector<float> ours, library;
+  EXPECT_FALSE(knn.model->compareScores(unseen(knn, 1).front().features, ours, library));
 }
 
 std::string loadError(const fs::path& file) {

@@ -1,5 +1,6 @@
 // One look: both overview retinas, disparity, candidate regions, the region in focus.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <numeric>
@@ -20,15 +21,18 @@ constexpr int kDepthSide = 4;  // pixels on each side of a depth step
 
 // Median of the valid depths in columns [from, to) of the row starting at rowStart; NaN
 // when fewer than three are valid.
+// At most kDepthSide columns: the values sit on the stack (this runs for every object pixel).
 double sideMedian(const std::vector<float>& depth, int rowStart, int from, int to) {
-  std::vector<float> v;
-  for (int x = from; x < to; ++x) {
+  std::array<float, kDepthSide> v{};
+  std::size_t n = 0;
+  for (int x = from; x < to && n < v.size(); ++x) {
     const float d = depth[static_cast<std::size_t>(rowStart + x)];
-    if (!std::isnan(d)) v.push_back(d);
+    if (!std::isnan(d)) v[n++] = d;
   }
-  if (v.size() < 3) return std::numeric_limits<double>::quiet_NaN();
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
+  if (n < 3) return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                   v.begin() + static_cast<std::ptrdiff_t>(n));
+  return v[n / 2];
 }
 
 // Smoothed grey levels (a [1 2 1]/4 kernel along rows).
@@ -267,8 +271,8 @@ Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, co
                                                       (obs.region.x0 + obs.region.x1) / 2);
   obs.truthInstance = out.left.instance[centre];
   obs.truthPart = out.left.part[centre];
-  const std::unique_ptr<FeatureExtractor> extractor = makeExtractor(settings.extractor);
-  if (extractor) extractor->extract(obs.region, obs.fovea, obs.features);
+  const FeatureExtractor* extractor = detail::sharedExtractor(settings.extractor);
+  if (extractor != nullptr) extractor->extract(obs.region, obs.fovea, obs.features);
   out.observation = std::move(obs);
   return out;
 }

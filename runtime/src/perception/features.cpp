@@ -14,6 +14,7 @@
 #include <map>
 
 #include "face_cues.h"
+#include "foveal.h"
 #include "somod/runtime/features.h"
 
 namespace somod::runtime {
@@ -337,6 +338,22 @@ std::unique_ptr<FeatureExtractor> makeExtractor(const std::string& name) {
   const auto it = registry().find(name);
   return it == registry().end() ? nullptr : it->second();
 }
+
+namespace detail {
+
+const FeatureExtractor* sharedExtractor(const std::string& name) {
+  // One of each, made on first use (extract() is const and thread-safe): a look need not
+  // build an extractor and its manifest strings every time.
+  static const std::map<std::string, std::unique_ptr<FeatureExtractor>> shared = [] {
+    std::map<std::string, std::unique_ptr<FeatureExtractor>> out;
+    for (const auto& [n, make] : registry()) out.emplace(n, make());
+    return out;
+  }();
+  const auto it = shared.find(name);
+  return it == shared.end() ? nullptr : it->second.get();
+}
+
+}  // namespace detail
 
 std::vector<ExtractorManifest> extractorManifests() {
   std::vector<ExtractorManifest> out;

@@ -1,6 +1,7 @@
 // Internal: the saccade to a region and the foveal view of it.
 #pragma once
 
+#include "somod/runtime/features.h"
 #include "somod/runtime/perception.h"
 
 namespace somod::runtime::detail {
@@ -8,6 +9,9 @@ namespace somod::runtime::detail {
 /// A frame at `origin` whose x axis points along `direction`, y to the left (horizontal)
 /// and z up: an eye looking that way without roll.
 Iso3 lookingAlong(const Vec3& origin, const Vec3& direction);
+
+/// The registered extractor of that name, made once and shared (null for an unknown name).
+const FeatureExtractor* sharedExtractor(const std::string& name);
 
 /// Verges on the region and scans it: for 1D retinas a fast vertical scan of strips, first
 /// coarse over ±scanHalfHeight at the region's depth to find its extent, then fine across

@@ -70,6 +70,12 @@ class SOMOD_RUNTIME_EXPORT PerceptionModel {
   std::vector<Prediction> predictBatch(const std::vector<float>& features, int count,
                                        double minimum = 0.0) const;
 
+  /// The class scores of one feature vector two ways, the way predict() computes them and
+  /// the way the classifier's library (OpenCV) does, so that a test can check that they
+  /// agree; false for kinds that do not compute scores of their own.
+  bool compareScores(const std::vector<float>& features, std::vector<float>& ours,
+                     std::vector<float>& library) const;
+
   const std::vector<std::string>& classes() const { return classes_; }
   const PipelineSettings& pipeline() const { return pipeline_; }
   const std::string& kind() const { return kind_; }

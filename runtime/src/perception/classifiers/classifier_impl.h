@@ -9,6 +9,10 @@
 
 #include "somod/runtime/classifier.h"
 
+namespace cv::ml {
+class ANN_MLP;
+}
+
 namespace somod::runtime {
 
 /// One classifier kind. Samples are normalised features, one per row (CV_32F).
@@ -28,10 +32,37 @@ class Classifier {
     for (int r = 0; r < samples.rows; ++r)
       out[static_cast<std::size_t>(r)] = predict(samples.row(r));
   }
+  /// Class scores of one sample computed by the classifier and by its library, when they
+  /// differ in how (see PerceptionModel::compareScores); false otherwise.
+  virtual bool compareScores(const cv::Mat& sample, std::vector<float>& ours,
+                             std::vector<float>& library) const {
+    (void)sample;
+    (void)ours;
+    (void)library;
+    return false;
+  }
   /// Writes itself under the current FileStorage node.
   virtual void write(cv::FileStorage& fs) const = 0;
   /// Reads itself from a node; returns an error message or "" (sizes are checked).
   virtual std::string read(const cv::FileNode& node, int features, int classes) = 0;
+};
+
+/// The forward pass of a trained OpenCV multi-layer perceptron with the symmetric sigmoid
+/// (alpha, beta its parameters): input scaling, each layer, output scaling, in doubles, with
+/// no allocation once a thread has run it.
+class MlpForward {
+ public:
+  MlpForward() = default;
+  MlpForward(const cv::ml::ANN_MLP& net, double alpha, double beta);
+  /// The output layer's scores for one input of sizes()[0] values.
+  void scores(const float* input, std::vector<float>& out) const;
+
+ private:
+  std::vector<int> sizes_;
+  std::vector<double> inputScale_;            // (a, b) per input
+  std::vector<std::vector<double>> weights_;  // per layer, (inputs + 1) x outputs, bias last
+  std::vector<double> outputScale_;           // (a, b) per output
+  double alpha_ = 1.0, beta_ = 1.0;
 };
 
 /// A new, untrained classifier of a kind, or null for an unknown kind.

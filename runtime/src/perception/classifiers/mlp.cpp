@@ -1,8 +1,11 @@
 // The multi-layer perceptron trained by back-propagation (the paper's BPNN), on OpenCV's
-// ANN_MLP. Resilient propagation is an option.
+// ANN_MLP. Resilient propagation is an option. Predictions run a forward pass of their own
+// over the trained weights: ANN_MLP::predict() on one row costs several microseconds of
+// set-up (buffers, matrix headers, a general matrix product), more than the arithmetic.
 #include <opencv2/ml.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "classifier_impl.h"
 
@@ -32,21 +35,29 @@ class Mlp : public Classifier {
       targets.at<float>(i, labels[static_cast<std::size_t>(i)]) = 1.0f;
     if (!net_->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, targets)))
       return "the network did not train";
+    forward_ = MlpForward(*net_, 1.0, 1.0);
     return "";
   }
 
   Prediction predict(const cv::Mat& sample) const override {
-    cv::Mat out;
-    net_->predict(sample, out);
-    return fromScores(out.ptr<float>(0), out.cols, 4.0);
+    thread_local std::vector<float> scores;
+    forward_.scores(sample.ptr<float>(0), scores);
+    return fromScores(scores.data(), static_cast<int>(scores.size()), 4.0);
   }
 
   void predictRows(const cv::Mat& samples, std::vector<Prediction>& out) const override {
-    cv::Mat scores;
-    net_->predict(samples, scores);
     out.resize(static_cast<std::size_t>(samples.rows));
     for (int r = 0; r < samples.rows; ++r)
-      out[static_cast<std::size_t>(r)] = fromScores(scores.ptr<float>(r), scores.cols, 4.0);
+      out[static_cast<std::size_t>(r)] = predict(samples.row(r));
+  }
+
+  bool compareScores(const cv::Mat& sample, std::vector<float>& ours,
+                     std::vector<float>& library) const override {
+    forward_.scores(sample.ptr<float>(0), ours);
+    cv::Mat scores;
+    net_->predict(sample, scores);
+    library.assign(scores.ptr<float>(0), scores.ptr<float>(0) + scores.cols);
+    return true;
   }
 
   void write(cv::FileStorage& fs) const override { net_->write(fs); }
@@ -66,6 +77,11 @@ class Mlp : public Classifier {
              std::to_string(layers.at<int>(static_cast<int>(layers.total()) - 1)) +
              " classes, but the model says " + std::to_string(features) + " and " +
              std::to_string(classes);
+    const cv::FileNode alpha = node["f_param1"], beta = node["f_param2"];
+    if (static_cast<std::string>(node["activation_function"]) != "SIGMOID_SYM" || !alpha.isReal() ||
+        !beta.isReal())
+      return "the network in the file is not a symmetric-sigmoid perceptron";
+    forward_ = MlpForward(*net_, static_cast<double>(alpha), static_cast<double>(beta));
     return "";
   }
 
@@ -105,9 +121,69 @@ class Mlp : public Classifier {
   }
 
   cv::Ptr<cv::ml::ANN_MLP> net_;
+  MlpForward forward_;
 };
 
 }  // namespace
+
+MlpForward::MlpForward(const cv::ml::ANN_MLP& net, double alpha, double beta)
+    : alpha_(alpha), beta_(beta) {
+  const cv::Mat sizes = net.getLayerSizes();
+  const int layers = static_cast<int>(sizes.total());
+  for (int l = 0; l < layers; ++l) sizes_.push_back(sizes.at<int>(l));
+  // OpenCV keeps the input scale (a, b per input: x * a + b) as "layer" 0, the weights of
+  // layer l, (inputs + 1) x outputs with the bias last, as layer l, and the output scale
+  // after the last.
+  const auto values = [](const cv::Mat& m) {
+    cv::Mat d;
+    m.convertTo(d, CV_64F);
+    d = d.reshape(1, 1).clone();
+    return std::vector<double>(d.ptr<double>(0), d.ptr<double>(0) + d.total());
+  };
+  inputScale_ = values(net.getWeights(0));
+  for (int l = 1; l < layers; ++l) weights_.push_back(values(net.getWeights(l)));
+  outputScale_ = values(net.getWeights(layers));
+}
+
+void MlpForward::scores(const float* x, std::vector<float>& out) const {
+  thread_local std::vector<double> a, b;
+  if (sizes_.size() < 2) {
+    out.clear();
+    return;
+  }
+  const auto n0 = static_cast<std::size_t>(sizes_[0]);
+  a.resize(n0);
+  for (std::size_t j = 0; j < n0; ++j)
+    a[j] = static_cast<double>(x[j]) * inputScale_[2 * j] + inputScale_[2 * j + 1];
+  for (std::size_t l = 1; l < sizes_.size(); ++l) {
+    const auto in = static_cast<std::size_t>(sizes_[l - 1]),
+               outs = static_cast<std::size_t>(sizes_[l]);
+    b.assign(outs, 0.0);
+    // Row by row of the weights, each sum in the order of the inputs; the inner loop is
+    // vectorised across outputs (each output's sum keeps its order, so the result is the
+    // same as one output at a time).
+    const double* __restrict w = weights_[l - 1].data();
+    const double* __restrict from = a.data();
+    double* __restrict sum = b.data();
+    for (std::size_t j = 0; j < in; ++j) {
+      const double v = from[j];
+      const double* __restrict row = w + j * outs;
+#pragma omp simd
+      for (std::size_t k = 0; k < outs; ++k) sum[k] += v * row[k];
+    }
+    // The symmetric sigmoid as OpenCV computes it: beta (1 - e) / (1 + e), e = exp(-alpha s).
+    const double* bias = w + in * outs;
+    for (std::size_t k = 0; k < outs; ++k) {
+      const double e = std::exp((sum[k] + bias[k]) * -alpha_);
+      sum[k] = std::isinf(e) ? -beta_ : beta_ * (1.0 - e) / (1.0 + e);
+    }
+    std::swap(a, b);
+  }
+  const std::size_t last = static_cast<std::size_t>(sizes_.back());
+  out.resize(last);
+  for (std::size_t k = 0; k < last; ++k)
+    out[k] = static_cast<float>(a[k] * outputScale_[2 * k] + outputScale_[2 * k + 1]);
+}
 
 std::unique_ptr<Classifier> makeMlp() {
   return std::make_unique<Mlp>();

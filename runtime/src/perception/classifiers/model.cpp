@@ -93,13 +93,25 @@ std::unique_ptr<PerceptionModel> PerceptionModel::train(
 Prediction PerceptionModel::predict(const std::vector<float>& features, double minimum) const {
   Prediction p;
   if (!classifier_ || features.size() != mean_.size()) return p;
-  cv::Mat row(1, static_cast<int>(features.size()), CV_32F);
+  // The normalised row in a buffer of this thread: no allocation per prediction.
+  thread_local std::vector<float> normalised;
+  normalised.resize(features.size());
   for (std::size_t f = 0; f < features.size(); ++f)
-    row.at<float>(0, static_cast<int>(f)) = (features[f] - mean_[f]) * scale_[f];
-  p = classifier_->predict(row);
+    normalised[f] = (features[f] - mean_[f]) * scale_[f];
+  p = classifier_->predict(
+      cv::Mat(1, static_cast<int>(normalised.size()), CV_32F, normalised.data()));
   if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || p.confidence < minimum)
     p.label = -1;
   return p;
+}
+
+bool PerceptionModel::compareScores(const std::vector<float>& features, std::vector<float>& ours,
+                                    std::vector<float>& library) const {
+  if (!classifier_ || features.size() != mean_.size()) return false;
+  cv::Mat row(1, static_cast<int>(features.size()), CV_32F);
+  for (std::size_t f = 0; f < features.size(); ++f)
+    row.at<float>(0, static_cast<int>(f)) = (features[f] - mean_[f]) * scale_[f];
+  return classifier_->compareScores(row, ours, library);
 }
 
 std::vector<Prediction> PerceptionModel::predictBatch(const std::vector<float>& features, int count,
