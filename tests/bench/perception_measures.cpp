@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
     nlohmann::json out;
     if (wanted("parts")) {
       out["door_handle"] =
-          partDetection("door.world.json", "door", {"handle"}, Vec3(-1, 0, 0), looks, 0.6, 2.5);
+          partDetection("door.world.json", "door", {"handle"}, Vec3(0, -1, 0), looks, 0.6, 2.5);
       out["chair_legs"] =
           partDetection("chair.world.json", "chair", {"leg_fl", "leg_fr", "leg_bl", "leg_br"},
                         Vec3(-1, -0.5, 0), looks, 0.8, 3.0);

@@ -215,3 +215,47 @@ TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
 
 }  // namespace
 }  // namespace somod::runtime
+
+namespace somod::runtime {
+namespace {
+
+// Looks at the door's handle from in front of the door: the handle is as bright as the leaf
+// and only a few centimetres before it, so the strip does not cut it off by level or depth;
+// its shading (a lit side, a shaded side) stands out of the leaf as an inset, whose edges
+// close it off in the foveal view. It is reported as the handle, a part of the door, where
+// it is; the strip's inset is not the handle's ground truth (perception never reads it).
+TEST(PartDetection, ADoorsHandleIsSeenAsAPartOfTheDoor) {
+  const CompileResult r =
+      compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/door.world.json");
+  ASSERT_TRUE(r.ok());
+  formats::Diagnostics d;
+  const auto perceivers = makePerceivers(*r.model, "retina", d);
+  ASSERT_TRUE(perceivers);
+  const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
+  State state = makeState(*r.model);
+  const int door = r.model->findInstance("door");
+  const ObjectModel& om = r.model->objects[static_cast<std::size_t>(
+      r.model->instances[static_cast<std::size_t>(door)].object)];
+  const int handle = om.findPart("handle");
+  ASSERT_GE(handle, 0);
+  const Vec3 centre = om.parts[static_cast<std::size_t>(handle)]
+                          .bounds
+                          .transformed(state.instances[static_cast<std::size_t>(door)]
+                                           .partWorld[static_cast<std::size_t>(handle)])
+                          .center();
+  int found = 0, looks = 0;
+  for (int k = 0; k < 20; ++k, ++looks) {
+    const double angle = -M_PI / 2 + 0.07 * (k - 10);  // in front of the leaf, radians
+    const double range = 0.7 + 0.08 * k;               // metres
+    test::aim(*r.model, state, centre + range * Vec3(std::cos(angle), std::sin(angle), 0), centre);
+    Rng rng = Rng::stream(5, looks, 1);
+    const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
+    if (g.percept && !g.percept->whole && g.percept->instance == door &&
+        g.percept->part == handle && (g.percept->position - centre).norm() < 0.1)
+      ++found;
+  }
+  EXPECT_GE(found, 14) << "of " << looks << " looks at the handle";
+}
+
+}  // namespace
+}  // namespace somod::runtime

@@ -18,6 +18,11 @@ constexpr int kWindow = 7;     // pixels of the block matcher
 constexpr int kMinRegion = 2;  // pixels: narrower runs are noise
 constexpr int kMinArea = 5;    // pixels of a region in a 2D image
 constexpr int kDepthSide = 4;  // pixels on each side of a depth step
+// Insets (1D): pixels whose grey level differs by more than kInsetContrast from the median of
+// the face kInsetNear to kInsetFar pixels on either side, at most kInsetWidest of them in a
+// row, with at least kInsetNear plain pixels of the region on both sides.
+constexpr double kInsetContrast = 0.09;  // grey level, 4.5 noise deviations of the agents
+constexpr int kInsetNear = 4, kInsetFar = 10, kInsetWidest = 6;
 
 // Median of the valid depths in columns [from, to) of the row starting at rowStart; NaN
 // when fewer than three are valid.
@@ -105,6 +110,38 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
       d += std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);
   }
   return d;
+}
+
+// The insets of one region of a strip: column ranges [a, b) that stand out from the face
+// around them (a door's handle on its leaf is as bright as the leaf on average, but one side
+// of a round bar catches the light and the other is in shade). Runs of nearby outstanding
+// pixels (gaps of one) are one inset.
+std::vector<std::pair<int, int>> insets(const RetinaImage& img, const Region& r) {
+  std::vector<std::pair<int, int>> out;
+  if (img.height != 1 || r.x1 - r.x0 < 2 * kInsetNear + 6) return out;
+  std::array<float, 2 * (kInsetFar - kInsetNear)> face{};
+  int a = -1, last = -1;
+  const auto close = [&] {
+    if (a >= 0 && last + 1 - a <= kInsetWidest && a - r.x0 >= kInsetNear &&
+        r.x1 - (last + 1) >= kInsetNear)
+      out.emplace_back(a, last + 1);
+    a = -1;
+  };
+  for (int x = r.x0 + kInsetNear; x < r.x1 - kInsetNear; ++x) {
+    std::size_t n = 0;
+    for (int d = kInsetNear; d < kInsetFar; ++d)
+      for (int side : {x - d, x + d})
+        if (side >= r.x0 && side < r.x1) face[n++] = img.at(side);
+    if (n < 6) continue;
+    std::nth_element(face.begin(), face.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                     face.begin() + static_cast<std::ptrdiff_t>(n));
+    if (std::abs(img.at(x) - face[n / 2]) <= kInsetContrast) continue;
+    if (a >= 0 && x > last + 2) close();
+    if (a < 0) a = x;
+    last = x;
+  }
+  close();
+  return out;
 }
 
 std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
@@ -208,6 +245,39 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
     }
     out.push_back(reg);
   }
+  // Insets come after the regions, with their own stereo position. They are looked for in
+  // each whole run of object pixels, across the cuts between regions (a handle's own edges
+  // often cut the leaf's run there).
+  std::vector<Region> spans;
+  if (img.height == 1)
+    for (int x = 0, start = -1; x <= img.width; ++x) {
+      const bool object = x < img.width && smooth[static_cast<std::size_t>(x)] > s.threshold;
+      if (object && start < 0) start = x;
+      if (!object && start >= 0) {
+        Region span;
+        span.x0 = start;
+        span.x1 = x;
+        spans.push_back(span);
+        start = -1;
+      }
+    }
+  for (const Region& span : spans)
+    for (const auto& [a, b] : insets(img, span)) {
+      Region in;
+      in.x0 = a;
+      in.x1 = b;
+      const double d = regionDisparity(img, right, in, std::max(4, img.width / 4));
+      if (std::isnan(d)) continue;
+      const double xc = 0.5 * (a + b);
+      in.disparity = d;
+      in.position = g.point(xc, 0.5, d);
+      in.depth = (in.position - g.left.translation()).norm();
+      in.error = 0.5 * (g.point(xc, 0.5, d + 0.5) - g.point(xc, 0.5, d - 0.5)).norm();
+      if (in.depth > 1e3 || !in.position.allFinite()) continue;
+      in.besideObject = true;
+      in.inset = true;
+      out.push_back(in);
+    }
   return out;
 }
 
@@ -233,6 +303,7 @@ int attendNearestCentre(const std::vector<Region>& regions, int width, int heigh
   int best = -1;
   double bestDistance = 1e18;
   for (std::size_t i = 0; i < regions.size(); ++i) {
+    if (regions[i].inset) continue;  // whole regions only (training views show whole objects)
     const double dx = 0.5 * (regions[i].x0 + regions[i].x1) - 0.5 * width;
     const double dy = 0.5 * (regions[i].y0 + regions[i].y1) - 0.5 * height;
     if (dx * dx + dy * dy < bestDistance) {

@@ -78,6 +78,72 @@ std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineS
   return mask;
 }
 
+// The component holding the centre column that stops at grey-level edges: for an inset (a
+// handle on a leaf of the same brightness), whose outline is an edge, not the background.
+// Edge pixels: a Sobel gradient (per pixel) above kInsetEdge, well above the noise's and a
+// round bar's shading, below a silhouette's step; the component takes in the edge pixels
+// along its border.
+constexpr double kInsetEdge = 0.04;  // grey level per pixel
+std::vector<unsigned char> insetComponent(const RetinaImage& p, const PipelineSettings& s) {
+  const int w = p.width, h = p.height;
+  std::vector<unsigned char> mask(p.intensity.size(), 0);
+  const std::vector<unsigned char> object = objectPixels(p, s.threshold);
+  std::vector<unsigned char> edge(p.intensity.size(), 0);
+  const auto at = [&](int x, int y) {
+    return p.at(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1));
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double gx = (at(x + 1, y - 1) + 2 * at(x + 1, y) + at(x + 1, y + 1) - at(x - 1, y - 1) -
+                         2 * at(x - 1, y) - at(x - 1, y + 1)) /
+                        8.0;
+      const double gy = (at(x - 1, y + 1) + 2 * at(x, y + 1) + at(x + 1, y + 1) - at(x - 1, y - 1) -
+                         2 * at(x, y - 1) - at(x + 1, y - 1)) /
+                        8.0;
+      edge[static_cast<std::size_t>(y * w + x)] = std::abs(gx) + std::abs(gy) > kInsetEdge;
+    }
+  const auto open = [&](int i) {
+    return object[static_cast<std::size_t>(i)] && !edge[static_cast<std::size_t>(i)];
+  };
+  int seed = -1;
+  for (int d = 0; d <= h && seed < 0; ++d)
+    for (int y : {h / 2 - d, h / 2 + d})
+      if (y >= 0 && y < h && open(y * w + w / 2)) {
+        seed = y * w + w / 2;
+        break;
+      }
+  if (seed < 0) return mask;
+  std::vector<int> stack{seed};
+  mask[static_cast<std::size_t>(seed)] = 1;
+  std::vector<int> border;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const int x = i % w, y = i / w;
+    const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nx[k] < 0 || ny[k] < 0 || nx[k] >= w || ny[k] >= h) continue;
+      const int j = ny[k] * w + nx[k];
+      if (mask[static_cast<std::size_t>(j)] || !object[static_cast<std::size_t>(j)]) continue;
+      if (edge[static_cast<std::size_t>(j)]) {
+        border.push_back(j);
+        continue;
+      }
+      mask[static_cast<std::size_t>(j)] = 1;
+      stack.push_back(j);
+    }
+  }
+  for (int j : border) mask[static_cast<std::size_t>(j)] = 1;
+  return mask;
+}
+
+bool touchesSides(const std::vector<unsigned char>& mask, int w, int h) {
+  for (int y = 0; y < h; ++y)
+    if (mask[static_cast<std::size_t>(y * w)] || mask[static_cast<std::size_t>(y * w + w - 1)])
+      return true;
+  return false;
+}
+
 // Whether the strip's row of the mask (the row nearest the middle that holds the centre
 // column) is a narrow piece of a shape at least kPieceRatio times wider above it.
 constexpr double kPieceRatio = 2.0;
@@ -135,8 +201,16 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
   // Widen the view while the region runs off its sides, and heighten it while it runs off
   // its top or bottom (the overview may have seen only part of a large object).
   constexpr double kWidest = 1.4;  // radians
+  // An inset's outline is its grey-level edge; when the edges do not close it off from
+  // the face around it, it is looked at as any region.
+  bool inset = region.inset;
   for (int widen = 0; widen < 4; ++widen) {
     renderer.render(scene, eye, coarse, range, noise, &rng, first);
+    if (inset) {
+      mask = insetComponent(first, settings);
+      if (!touchesSides(mask, first.width, first.height)) break;
+      inset = false;
+    }
     mask = centreComponent(first, settings);
     bool sides = false, ends = false;
     for (int y = 0; y < first.height; ++y)
@@ -206,7 +280,8 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     fine.height = settings.fovealRows;
     fine.verticalFieldOfView = std::max(upper - lower, 0.005);
     renderer.render(scene, eye, fine, range, noise, &rng, f.patch);
-    f.mask = centreComponent(f.patch, settings);
+    f.mask = inset ? insetComponent(f.patch, settings) : centreComponent(f.patch, settings);
+    f.inset = inset;
     f.eye = eye;
     coarse = fine;
   }

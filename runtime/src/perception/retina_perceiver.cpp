@@ -79,7 +79,7 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
     p.distance = obs.region.depth;
     p.whole = !(obs.region.besideObject || obs.fovea.attachedAbove || obs.fovea.pieceOfLarger);
     p.seenAt = p.classifiedAt = state.time;
-    associate(model, state, a, p, obs.fovea.pieceOfLarger);
+    associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset);
     g.percept = p;
   }
   return g;

@@ -140,6 +140,7 @@ struct Hit {
 /// The per-render buffers of one thread.
 struct RenderScratch {
   std::vector<Vec3> dirs;
+  std::vector<double> across;  // the tangent of each column's angle
   std::vector<std::size_t> index;
   std::vector<Hit> hits;
   std::vector<RTCRayHit> rays;
@@ -194,15 +195,21 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
   std::vector<std::size_t>& index = scratch.index;
   dirs.resize(static_cast<std::size_t>(count));
   index.resize(static_cast<std::size_t>(count));
-  // pixelDirection() with the focal lengths worked out once, not per pixel.
+  // pixelDirection() with the focal lengths worked out once, and each column's and row's
+  // tangent once, not per pixel (the same arithmetic, so the same directions).
   const double f = spec.focal(), fv = spec.verticalFocal();
-  for (int y = y0, k = 0; y < y1; ++y)
+  std::vector<double>& across = scratch.across;
+  across.resize(static_cast<std::size_t>(x1 - x0));
+  for (int x = x0; x < x1; ++x)
+    across[static_cast<std::size_t>(x - x0)] = (0.5 * spec.width - (x + 0.5)) / f;
+  for (int y = y0, k = 0; y < y1; ++y) {
+    const double up = (0.5 * spec.height - (y + 0.5)) / fv;
     for (int x = x0; x < x1; ++x, ++k) {
       dirs[static_cast<std::size_t>(k)] =
-          R * Vec3(1.0, (0.5 * spec.width - (x + 0.5)) / f, (0.5 * spec.height - (y + 0.5)) / fv)
-                  .normalized();
+          R * Vec3(1.0, across[static_cast<std::size_t>(x - x0)], up).normalized();
       index[static_cast<std::size_t>(k)] = static_cast<std::size_t>(y * spec.width + x);
     }
+  }
   std::vector<Hit>& hits = scratch.hits;
   hits.assign(static_cast<std::size_t>(count), Hit{});
   auto setRay = [&](RTCRay& ray, const Vec3& d) {

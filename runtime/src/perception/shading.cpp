@@ -14,7 +14,11 @@ double phong(const std::vector<formats::Light>& lights, double ambient, const fo
     const double diffuse = n.dot(l);
     if (diffuse <= 0) return;
     const Vec3 r = 2.0 * diffuse * n - l;
-    const double specular = std::pow(std::max(0.0, r.dot(toViewer)), m.shininess);
+    // pow(0, s) is 0 for a positive exponent: no highlight to work out when the reflection
+    // turns away from the viewer (half the pixels; pow is the costliest step of shading).
+    const double towards = r.dot(toViewer);
+    const double specular =
+        towards <= 0 && m.shininess > 0 ? 0.0 : std::pow(std::max(0.0, towards), m.shininess);
     rgb += intensity *
            (m.diffuse * diffuse * colour.cwiseProduct(m.color) + m.specular * specular * colour);
   };

@@ -40,6 +40,9 @@ struct Region {
   Vec3 position = Vec3::Zero();  ///< triangulated world point of the centre
   double error = 0.0;            ///< metres: the position's change for half a pixel of disparity
   bool besideObject = false;     ///< object pixels at a similar depth on its left or right
+  /// A few pixels of a 1D region that stand out from the face around them (a handle on a
+  /// door leaf): a candidate part, listed besides the region that holds it.
+  bool inset = false;
 };
 
 /// The region in focus after the saccade: both eyes verged on it, a foveal view of it (for
@@ -54,6 +57,9 @@ struct Foveal {
   /// The strip crossed a narrow piece of a shape much wider above it (a chair's leg under
   /// its seat): what is classified is the whole shape, what was looked at is a part of it.
   bool pieceOfLarger = false;
+  /// The region was an inset and its grey-level edges closed it off: what is classified is
+  /// the inset alone, a part of what holds it.
+  bool inset = false;
   Iso3 eye = Iso3::Identity();  ///< the left eye after the saccade
 };
 
@@ -78,7 +84,7 @@ struct Look {
 /// Chooses which region to attend (its index), or -1 for none.
 using AttentionPolicy = std::function<int(const std::vector<Region>&)>;
 
-/// The default policy: the region nearest the centre of the retina.
+/// The default policy: the region nearest the centre of the retina, insets left out.
 SOMOD_RUNTIME_EXPORT int attendNearestCentre(const std::vector<Region>& regions, int width,
                                              int height);
 
