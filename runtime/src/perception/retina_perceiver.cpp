@@ -135,10 +135,14 @@ void RetinaPerceiver::associate(const Model& model, const State& state, const Ag
     if (d < limit && d < best) {
       best = d;
       p.instance = instance;
-      p.whole = !piece;
+      // A piece of an object of one part is that object.
+      p.whole =
+          !piece || model.objects[static_cast<std::size_t>(
+                                      model.instances[static_cast<std::size_t>(instance)].object)]
+                            .parts.size() == 1;
     }
   }
-  if (p.instance >= 0 && !piece) return;
+  if (p.instance >= 0 && p.whole) return;
   if (p.instance >= 0) {
     // A piece of the instance the class fetched: the part of it nearest the piece.
     const InstanceState& is = state.instances[static_cast<std::size_t>(p.instance)];
@@ -160,9 +164,11 @@ void RetinaPerceiver::associate(const Model& model, const State& state, const Ag
     const InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
     const ObjectModel& om = model.objects[static_cast<std::size_t>(
         model.instances[static_cast<std::size_t>(instance)].object)];
+    // Within the margin, or within the position's own error (stereo on a few pixels).
+    const double margin = std::max(kPartMargin, 2.0 * p.error);
     Aabb inflated = is.bounds;
-    inflated.add(is.bounds.min - Vec3::Constant(kPartMargin));
-    inflated.add(is.bounds.max + Vec3::Constant(kPartMargin));
+    inflated.add(is.bounds.min - Vec3::Constant(margin));
+    inflated.add(is.bounds.max + Vec3::Constant(margin));
     if ((p.position.array() < inflated.min.array()).any() ||
         (p.position.array() > inflated.max.array()).any())
       continue;
