@@ -1,10 +1,13 @@
 // Retinas against analytic expectations: silhouettes, Phong intensities, noise, disparity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "somod/runtime/compile.h"
 #include "somod/runtime/perception.h"
+#include "somod/runtime/random.h"
 #include "somod/runtime/retina.h"
 
 namespace somod::runtime {
@@ -127,6 +130,76 @@ TEST(Retina, DisparityHasTheSignAndSizeOfStereoGeometry) {
       triangulate(Vec3(0, baseline / 2, 0), pixelDirection(spec, centre + 0.5, 0.5),
                   Vec3(0, -baseline / 2, 0), pixelDirection(spec, centre + 0.5 - median, 0.5));
   EXPECT_NEAR(p.x(), depth - 0.04, 0.05) << "triangulated to the cylinder's front";
+}
+
+// The block matcher as first written, one shift at a time with every bound checked: the
+// matcher sums all shifts of a pixel at once where no bound can be crossed, and must give
+// exactly these disparities.
+std::vector<float> referenceDisparity(const std::vector<float>& left,
+                                      const std::vector<float>& right, int window, int maxShift,
+                                      double threshold) {
+  const int width = static_cast<int>(left.size()), half = window / 2;
+  std::vector<float> out(left.size(), std::numeric_limits<float>::quiet_NaN());
+  std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
+  for (int x = 0; x < width; ++x) {
+    if (left[static_cast<std::size_t>(x)] <= threshold) continue;
+    int best = -1;
+    for (int s = -maxShift; s <= maxShift; ++s) {
+      double sad = 0;
+      int n = 0;
+      for (int k = -half; k <= half; ++k) {
+        const int xl = x + k, xr = x + k - s;
+        if (xl < 0 || xl >= width || xr < 0 || xr >= width) continue;
+        sad += std::abs(left[static_cast<std::size_t>(xl)] - right[static_cast<std::size_t>(xr)]);
+        ++n;
+      }
+      const double c = n > half ? sad / n : std::numeric_limits<double>::infinity();
+      cost[static_cast<std::size_t>(s + maxShift)] = c;
+      if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s + maxShift;
+    }
+    if (best <= 0 || best >= 2 * maxShift || !std::isfinite(cost[static_cast<std::size_t>(best)]))
+      continue;
+    const double a = cost[static_cast<std::size_t>(best - 1)],
+                 b = cost[static_cast<std::size_t>(best)],
+                 c = cost[static_cast<std::size_t>(best + 1)];
+    const double curvature = a - 2 * b + c;
+    if (!(curvature > 1e-6)) continue;
+    double rival = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 2 * maxShift; ++k)
+      if (std::abs(k - best) >= 2) rival = std::min(rival, cost[static_cast<std::size_t>(k)]);
+    if (!(b < 0.8 * rival)) continue;
+    out[static_cast<std::size_t>(x)] =
+        static_cast<float>(best - maxShift + 0.5 * (a - c) / curvature);
+  }
+  return out;
+}
+
+TEST(Retina, DisparityIsExactlyTheOneShiftAtATimeMatchers) {
+  Rng rng(17);
+  int matched = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    // A textured strip and the same shifted by a few pixels, with noise.
+    const int width = 128, shift = static_cast<int>(rng.next() % 9) - 4;
+    std::vector<float> base(width + 16), left(width), right(width);
+    for (float& v : base) v = static_cast<float>(0.2 + 0.6 * rng.uniform());
+    for (int x = 0; x < width; ++x) {
+      left[static_cast<std::size_t>(x)] = base[static_cast<std::size_t>(x + 8)];
+      right[static_cast<std::size_t>(x)] =
+          base[static_cast<std::size_t>(x + 8 + shift)] + static_cast<float>(0.02 * rng.normal());
+    }
+    const std::vector<float> ours = stripDisparity(left.data(), right.data(), width, 7, 32, 0.05);
+    const std::vector<float> reference = referenceDisparity(left, right, 7, 32, 0.05);
+    ASSERT_EQ(ours.size(), reference.size());
+    for (std::size_t x = 0; x < ours.size(); ++x) {
+      if (std::isnan(reference[x])) {
+        EXPECT_TRUE(std::isnan(ours[x])) << "trial " << trial << ", x " << x;
+      } else {
+        EXPECT_EQ(ours[x], reference[x]) << "trial " << trial << ", x " << x;
+        ++matched;
+      }
+    }
+  }
+  EXPECT_GT(matched, 1000) << "most pixels of textured strips match";
 }
 
 TEST(Retina, RaysInPacketsStreamsAndOneByOneAgree) {

@@ -261,11 +261,12 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
         start = -1;
       }
     }
-  // A region as narrow as an inset with the same run going on on both sides (a handle its
-  // own edges cut out of the leaf's run) is an inset too.
+  // A region about as narrow as an inset (its cut edges add a pixel or two on each side)
+  // with the same run going on on both sides (a handle its own edges cut out of the leaf's
+  // run) is an inset too.
   for (Region& reg : out)
     for (const Region& span : spans)
-      if (reg.x1 - reg.x0 <= kInsetWidest && reg.x0 - span.x0 >= kInsetNear &&
+      if (reg.x1 - reg.x0 <= kInsetWidest + 3 && reg.x0 - span.x0 >= kInsetNear &&
           span.x1 - reg.x1 >= kInsetNear) {
         reg.besideObject = true;
         reg.inset = true;

@@ -2,7 +2,9 @@
 // part where the state puts it; rays one by one, in packets of eight, or as a stream.
 #include <embree3/rtcore.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 
@@ -137,6 +139,14 @@ struct Hit {
   float u = 0, v = 0;
 };
 
+/// The unit directions, in the eye's frame, of the pixels of a window of a retina.
+struct EyeRays {
+  int width = 0, height = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  double fieldOfView = 0, verticalFieldOfView = 0;
+  std::vector<Vec3> local;
+  std::uint64_t used = 0;  // when last used, for evicting the oldest
+};
+
 /// The per-render buffers of one thread.
 struct RenderScratch {
   std::vector<Vec3> dirs;
@@ -144,7 +154,52 @@ struct RenderScratch {
   std::vector<std::size_t> index;
   std::vector<Hit> hits;
   std::vector<RTCRayHit> rays;
+  // The eye-frame directions of the last few retinas rendered: an agent's overview retinas
+  // are the same every tick (the foveal views change with what is in focus).
+  std::array<EyeRays, 4> eyes;
+  std::uint64_t renders = 0;
 };
+
+// pixelDirection() for every pixel of the window, with the focal lengths worked out once and
+// each column's tangent once (the same arithmetic, so the same directions), kept for the
+// next render of the same retina.
+const std::vector<Vec3>& eyeDirections(RenderScratch& scratch, const RetinaSpec& spec, int x0,
+                                       int x1, int y0, int y1) {
+  ++scratch.renders;
+  EyeRays* oldest = &scratch.eyes[0];
+  for (EyeRays& e : scratch.eyes) {
+    if (e.width == spec.width && e.height == spec.height && e.x0 == x0 && e.x1 == x1 &&
+        e.y0 == y0 && e.y1 == y1 && e.fieldOfView == spec.fieldOfView &&
+        e.verticalFieldOfView == spec.verticalFieldOfView && !e.local.empty()) {
+      e.used = scratch.renders;
+      return e.local;
+    }
+    if (e.used < oldest->used) oldest = &e;
+  }
+  EyeRays& e = *oldest;
+  e.width = spec.width;
+  e.height = spec.height;
+  e.x0 = x0;
+  e.x1 = x1;
+  e.y0 = y0;
+  e.y1 = y1;
+  e.fieldOfView = spec.fieldOfView;
+  e.verticalFieldOfView = spec.verticalFieldOfView;
+  e.used = scratch.renders;
+  const double f = spec.focal(), fv = spec.verticalFocal();
+  std::vector<double>& across = scratch.across;
+  across.resize(static_cast<std::size_t>(x1 - x0));
+  for (int x = x0; x < x1; ++x)
+    across[static_cast<std::size_t>(x - x0)] = (0.5 * spec.width - (x + 0.5)) / f;
+  e.local.resize(static_cast<std::size_t>((x1 - x0) * (y1 - y0)));
+  for (int y = y0, k = 0; y < y1; ++y) {
+    const double up = (0.5 * spec.height - (y + 0.5)) / fv;
+    for (int x = x0; x < x1; ++x, ++k)
+      e.local[static_cast<std::size_t>(k)] =
+          Vec3(1.0, across[static_cast<std::size_t>(x - x0)], up).normalized();
+  }
+  return e.local;
+}
 
 void shadePixel(const Model& model, const RetinaRenderer::Scene& scene, const Vec3& origin,
                 const Vec3& dir, const Hit& h, double noise, Rng* rng, RetinaImage& out,
@@ -195,21 +250,12 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
   std::vector<std::size_t>& index = scratch.index;
   dirs.resize(static_cast<std::size_t>(count));
   index.resize(static_cast<std::size_t>(count));
-  // pixelDirection() with the focal lengths worked out once, and each column's and row's
-  // tangent once, not per pixel (the same arithmetic, so the same directions).
-  const double f = spec.focal(), fv = spec.verticalFocal();
-  std::vector<double>& across = scratch.across;
-  across.resize(static_cast<std::size_t>(x1 - x0));
-  for (int x = x0; x < x1; ++x)
-    across[static_cast<std::size_t>(x - x0)] = (0.5 * spec.width - (x + 0.5)) / f;
-  for (int y = y0, k = 0; y < y1; ++y) {
-    const double up = (0.5 * spec.height - (y + 0.5)) / fv;
+  const std::vector<Vec3>& local = eyeDirections(scratch, spec, x0, x1, y0, y1);
+  for (int y = y0, k = 0; y < y1; ++y)
     for (int x = x0; x < x1; ++x, ++k) {
-      dirs[static_cast<std::size_t>(k)] =
-          R * Vec3(1.0, across[static_cast<std::size_t>(x - x0)], up).normalized();
+      dirs[static_cast<std::size_t>(k)] = R * local[static_cast<std::size_t>(k)];
       index[static_cast<std::size_t>(k)] = static_cast<std::size_t>(y * spec.width + x);
     }
-  }
   std::vector<Hit>& hits = scratch.hits;
   hits.assign(static_cast<std::size_t>(count), Hit{});
   auto setRay = [&](RTCRay& ray, const Vec3& d) {

@@ -12,21 +12,41 @@ std::vector<float> stripDisparity(const float* left, const float* right, int wid
   std::vector<float> out(static_cast<std::size_t>(width), nan);
   const int half = window / 2;
   std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
+  const int shifts = 2 * maxShift + 1;
   for (int x = 0; x < width; ++x) {
     if (left[x] <= threshold) continue;
     int best = -1;
-    for (int s = -maxShift; s <= maxShift; ++s) {
-      double sad = 0;
-      int n = 0;
+    if (x - half - maxShift >= 0 && x + half + maxShift < width) {
+      // Every pixel of every shift's window is inside both strips: the sums are formed for
+      // all shifts at once, each still adding its window's differences in the same order as
+      // below (so the same costs), without the bounds checks.
+      for (int s = 0; s < shifts; ++s) cost[static_cast<std::size_t>(s)] = 0.0;
+      double* const c = cost.data();
       for (int k = -half; k <= half; ++k) {
-        const int xl = x + k, xr = x + k - s;
-        if (xl < 0 || xl >= width || xr < 0 || xr >= width) continue;
-        sad += std::abs(left[xl] - right[xr]);
-        ++n;
+        const float l = left[x + k];
+        const float* const r = right + (x + k + maxShift);  // r[-s'] is right[x + k - s]
+#pragma omp simd
+        for (int s = 0; s < shifts; ++s) c[s] += std::abs(l - r[-s]);
       }
-      const double c = n > half ? sad / n : std::numeric_limits<double>::infinity();
-      cost[static_cast<std::size_t>(s + maxShift)] = c;
-      if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s + maxShift;
+      const int n = 2 * half + 1;
+#pragma omp simd
+      for (int s = 0; s < shifts; ++s) c[s] = c[s] / n;
+      for (int s = 0; s < shifts; ++s)
+        if (best < 0 || c[s] < c[best]) best = s;
+    } else {
+      for (int s = -maxShift; s <= maxShift; ++s) {
+        double sad = 0;
+        int n = 0;
+        for (int k = -half; k <= half; ++k) {
+          const int xl = x + k, xr = x + k - s;
+          if (xl < 0 || xl >= width || xr < 0 || xr >= width) continue;
+          sad += std::abs(left[xl] - right[xr]);
+          ++n;
+        }
+        const double c = n > half ? sad / n : std::numeric_limits<double>::infinity();
+        cost[static_cast<std::size_t>(s + maxShift)] = c;
+        if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s + maxShift;
+      }
     }
     if (best <= 0 || best >= 2 * maxShift || !std::isfinite(cost[static_cast<std::size_t>(best)]))
       continue;
