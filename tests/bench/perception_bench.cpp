@@ -107,6 +107,33 @@ void BM_PerceptionStep1D(benchmark::State& bench) {
 }
 BENCHMARK(BM_PerceptionStep1D)->Unit(benchmark::kMicrosecond);
 
+// The same step with the agent's head turned a little differently each time (eight turns of
+// up to 0.02 rad, in turn): the foveal views change from look to look as in a run, so the
+// renderer's per-thread ray directions help the overview strips only.
+void BM_PerceptionStep1DVaried(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  formats::Diagnostics d;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      PerceptionModel::load(perceptionModelFile(*g.model, 0), d);
+  if (!classifier) return bench.SkipWithError("no 1d model");
+  const RetinaPerceiver perceiver(*g.model, classifier);
+  std::vector<State> states(8, g.state);
+  for (std::size_t k = 0; k < states.size(); ++k)
+    states[k].agents[0].pan += 0.005 * (static_cast<double>(k) - 3.5);  // radians
+  std::size_t k = 0;
+  int recognised = 0;
+  for (auto _ : bench) {
+    Rng rng(7);
+    const RetinaPerceiver::Glance glance =
+        perceiver.glance(*g.model, states[k++ % states.size()], 0, rng, {});
+    recognised += glance.percept && glance.percept->classIndex >= 0 ? 1 : 0;
+    benchmark::DoNotOptimize(glance.prediction.confidence);
+  }
+  bench.counters["recognised"] = benchmark::Counter(recognised, benchmark::Counter::kAvgIterations);
+  bench.SetLabel("two 128 px strips, " + classifier->kind() + ", eight head turns");
+}
+BENCHMARK(BM_PerceptionStep1DVaried)->Unit(benchmark::kMicrosecond);
+
 // The look of a tick where nothing needs attending (every region in view was classified
 // recently): both strips, disparity and regions, no saccade.
 void BM_OverviewStep1D(benchmark::State& bench) {
