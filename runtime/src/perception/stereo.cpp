@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 
+#include "perception/omp_simd.h"
 #include "somod/runtime/perception.h"
 
 namespace somod::runtime {
@@ -25,11 +26,15 @@ std::vector<float> stripDisparity(const float* left, const float* right, int wid
       for (int k = -half; k <= half; ++k) {
         const float l = left[x + k];
         const float* const r = right + (x + k + maxShift);  // r[-s'] is right[x + k - s]
+#if SOMOD_OMP_SIMD
 #pragma omp simd
+#endif
         for (int s = 0; s < shifts; ++s) c[s] += std::abs(l - r[-s]);
       }
       const int n = 2 * half + 1;
+#if SOMOD_OMP_SIMD
 #pragma omp simd
+#endif
       for (int s = 0; s < shifts; ++s) c[s] = c[s] / n;
       for (int s = 0; s < shifts; ++s)
         if (best < 0 || c[s] < c[best]) best = s;

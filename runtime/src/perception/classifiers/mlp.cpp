@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "classifier_impl.h"
+#include "perception/omp_simd.h"
 
 namespace somod::runtime {
 
@@ -168,7 +169,9 @@ void MlpForward::scores(const float* x, std::vector<float>& out) const {
     for (std::size_t j = 0; j < in; ++j) {
       const double v = from[j];
       const double* __restrict row = w + j * outs;
+#if SOMOD_OMP_SIMD
 #pragma omp simd
+#endif
       for (std::size_t k = 0; k < outs; ++k) sum[k] += v * row[k];
     }
     // The symmetric sigmoid as OpenCV computes it: beta (1 - e) / (1 + e), e = exp(-alpha s).
