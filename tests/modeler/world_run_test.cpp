@@ -342,20 +342,23 @@ class WorldRunTest : public QObject {
     QCOMPARE(window->session()->model()->agents.size(), std::size_t(100));
     window->session()->play();
     QVERIFY(waitUntil([&] { return window->session()->frame()->state.tick > 20; }, 60000));
-    double total = 0.0;
+    double total = 0.0, painting = 0.0;
     const int frames = 20;
     for (int i = 0; i < frames; ++i) {
       QElapsedTimer frame;
       frame.start();
       window->viewport()->repaint();
-      total += frame.nsecsElapsed() / 1e6;
       QCoreApplication::processEvents();
+      total += frame.nsecsElapsed() / 1e6;
+      painting += window->viewport()->lastFrameMilliseconds();  // paintGL's own time
     }
     window->session()->pause();
     QVERIFY(window->viewport()->framesDrawn() >= frames);
-    qInfo("100 agents: %.1f ms a frame (%dx%d), %.3f ms a tick", total / frames,
-          window->viewport()->width(), window->viewport()->height(),
-          window->session()->runner()->millisecondsPerTick());
+    qInfo(
+        "100 agents: %.1f ms a frame with the events after it, %.1f ms in paintGL (%dx%d), "
+        "%.3f ms a tick",
+        total / frames, painting / frames, window->viewport()->width(),
+        window->viewport()->height(), window->session()->runner()->millisecondsPerTick());
     QVERIFY(window->saveView(outputPath("world-crowd-viewport.png")));
   }
 };
