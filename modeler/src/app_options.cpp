@@ -252,7 +252,7 @@ int runModeler(QApplication& app) {
     w.tick = parser.value(tick);
     w.frames = parser.value(frameDir);
     w.video = parser.value(video);
-    w.fps = parser.value(fps);
+    if (!number("--fps", parser.value(fps), 0.1, 240, &w.fps)) return 2;
     w.measure = parser.value(measure);
     return runWorldWindow(app, w);
   }

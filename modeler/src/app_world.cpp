@@ -158,14 +158,8 @@ int runWorldWindow(QApplication& app, const WorldCommandLine& o) {
   }
   if (!o.measure.isEmpty()) return measure(*window, std::max(1, o.measure.toInt()));
   if (!o.video.isEmpty()) {
-    bool ok = false;
-    const double fps = o.fps.toDouble(&ok);
-    if (!ok || !(fps >= 0.1 && fps <= 240.0)) {
-      fail(QStringLiteral("--fps wants frames per second from 0.1 to 240, not '%1'").arg(o.fps));
-      return 2;
-    }
     QString why;
-    const int n = window->saveVideo(o.video, fps, &why);
+    const int n = window->saveVideo(o.video, o.fps, &why);
     if (n < 0) {
       fail(why);
       return 2;

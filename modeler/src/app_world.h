@@ -23,7 +23,7 @@ struct WorldCommandLine {
   QString tick;     ///< show this tick of the replay
   QString frames;   ///< write a frame sequence here, then exit
   QString video;    ///< write a video of the run (or replay) here, then exit
-  QString fps;      ///< frames per second of the video
+  double fps = 25;  ///< frames per second of the video
   QString measure;  ///< frames to measure the viewport over while the run plays
 };
 

@@ -270,7 +270,7 @@ class WorldEditTest : public QObject {
                                                 dir.filePath("door.avi"), "--fps", "fast"});
     QVERIFY(p.waitForFinished(60000));
     QCOMPARE(p.exitCode(), 2);
-    QVERIFY(p.readAllStandardError().contains("--fps wants frames per second"));
+    QVERIFY(p.readAllStandardError().contains("--fps wants a number from 0.1 to 240, not 'fast'"));
   }
 };
 
