@@ -57,3 +57,11 @@ if(TARGET somod::runtime)
   target_include_directories(plot PRIVATE ${OpenCV_INCLUDE_DIRS})
   somod_warnings(plot)
 endif()
+
+# The world viewport with a crowd, in a real window: needs a display (scripts/bench and
+# scripts/test give it Xvfb).
+if(TARGET somod::modeler)
+  somod_bench(viewport_bench somod::modeler viewport_bench.cpp
+    SMOKE --benchmark_min_time=0.001 --benchmark_filter=BM_ViewportFrame/1/)
+  target_include_directories(viewport_bench PRIVATE ${SOMOD_SOURCE_DIR}/tests/modeler)
+endif()

@@ -215,6 +215,16 @@ class WorldEditTest : public QObject {
     // The figure's meshes carry the hands: the palms mesh is the hand, not a ball.
     const FigureMeshes meshes = figureMeshes(closed);
     QVERIFY(meshes.palms.vertices.size() >= handMesh(closed.fingers[0]).vertices.size());
+    // The world viewport culls the hands' back faces: each triangle must be wound
+    // counter-clockwise seen from outside, as its normals point.
+    for (const AgentFigure* f : {&open, &closed}) {
+      const runtime::Mesh hand = handMesh(f->fingers[0]);
+      for (const auto& t : hand.triangles) {
+        const Eigen::Vector3f face = (hand.vertices[t[1]] - hand.vertices[t[0]])
+                                         .cross(hand.vertices[t[2]] - hand.vertices[t[0]]);
+        QVERIFY(face.dot(hand.normals[t[0]]) > 0.0f);
+      }
+    }
   }
 
   void runsExportAsVideo() {

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app_world.h"
+#include "crowd_world.h"
 #include "modeler_test_util.h"
 #include "preview/world_compile.h"
 #include "preview/world_session.h"
@@ -82,26 +83,6 @@ bool hasContent(const QImage& image) {
   for (int y = 0; y < image.height(); y += 7)
     for (int x = 0; x < image.width(); x += 7) differ += image.pixel(x, y) != first;
   return differ > 50;
-}
-
-/// A world of n agents (oracle eyes) around the grasp counter, each looking for the cone.
-QString crowdWorld(const QString& dir, int n) {
-  std::ifstream in((dir + "/worlds/grasp.world.json").toStdString());
-  Json w = Json::parse(in);
-  Json agent = w["agents"][0];
-  agent["perception"]["perceiver"] = "oracle";
-  agent["mission"] = "crowd.mission";
-  w["agents"] = Json::array();
-  for (int i = 0; i < n; ++i) {
-    Json a = agent;
-    a["name"] = "agent" + std::to_string(i);
-    a["pose"]["translation"] = {-8.0 + (i % 10) * 0.8, -4.0 + (i / 10) * 0.8, 0.0};
-    w["agents"].push_back(a);
-  }
-  std::ofstream(dir.toStdString() + "/worlds/crowd.mission")
-      << "mission crowd\n\ntask look\n  find cone within 6.0\n  wait 20.0\nend\n";
-  std::ofstream(dir.toStdString() + "/worlds/crowd.world.json") << w.dump(2);
-  return dir + "/worlds/crowd.world.json";
 }
 
 }  // namespace
@@ -330,11 +311,15 @@ class WorldRunTest : public QObject {
     opened->close();
   }
 
+  // How fast is scripts/bench's (tests/bench/viewport_bench.cpp); this checks the behaviour
+  // that speed rests on: the run's frames reach the viewport without being asked for, and
+  // the agents are drawn instanced, in fewer draw calls than there are agents.
   void hundredAgentsKeepTheViewportDrawing() {
     QTemporaryDir dir;
     QVERIFY(test::copySamples(dir.path()));
     formats::Diagnostics d;
-    std::unique_ptr<WorldWindow> window = WorldWindow::open(crowdWorld(dir.path(), 100), d, false);
+    std::unique_ptr<WorldWindow> window =
+        WorldWindow::open(test::crowdWorld(dir.path(), 100), d, false);
     QVERIFY2(window != nullptr, qPrintable(test::joined(d)));
     window->resize(1500, 950);
     window->show();
@@ -342,23 +327,14 @@ class WorldRunTest : public QObject {
     QCOMPARE(window->session()->model()->agents.size(), std::size_t(100));
     window->session()->play();
     QVERIFY(waitUntil([&] { return window->session()->frame()->state.tick > 20; }, 60000));
-    double total = 0.0, painting = 0.0;
-    const int frames = 20;
-    for (int i = 0; i < frames; ++i) {
-      QElapsedTimer frame;
-      frame.start();
-      window->viewport()->repaint();
-      QCoreApplication::processEvents();
-      total += frame.nsecsElapsed() / 1e6;
-      painting += window->viewport()->lastFrameMilliseconds();  // paintGL's own time
-    }
+    const long long drawn = window->viewport()->framesDrawn();
+    const std::int64_t tick = window->session()->frame()->state.tick;
+    QVERIFY(waitUntil([&] { return window->viewport()->framesDrawn() >= drawn + 10; }, 60000));
+    QVERIFY(window->session()->frame()->state.tick > tick);
     window->session()->pause();
-    QVERIFY(window->viewport()->framesDrawn() >= frames);
-    qInfo(
-        "100 agents: %.1f ms a frame with the events after it, %.1f ms in paintGL (%dx%d), "
-        "%.3f ms a tick",
-        total / frames, painting / frames, window->viewport()->width(),
-        window->viewport()->height(), window->session()->runner()->millisecondsPerTick());
+    const int calls = window->viewport()->lastDrawCalls();
+    qInfo("100 agents drawn in %d draw calls", calls);
+    QVERIFY2(calls > 0 && calls < 100, qPrintable(QString::number(calls)));
     QVERIFY(window->saveView(outputPath("world-crowd-viewport.png")));
   }
 };

@@ -7,6 +7,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 #include "preview/look_picture.h"
@@ -19,6 +20,11 @@ namespace {
 
 QString q(const std::string& s) {
   return QString::fromStdString(s);
+}
+
+/// Sets a cell's text only when it differs (a run's frames mostly change nothing).
+void setCell(QTreeWidgetItem* item, int column, const QString& text) {
+  if (item->text(column) != text) item->setText(column, text);
 }
 
 QString stepText(const runtime::StepModel& s) {
@@ -197,31 +203,44 @@ void AgentInspector::refresh() {
         percepts_->setItem(row, c, new QTableWidgetItem(cells[c]));
     }
   }
-  // The objects' variables, and who uses which behaviour.
-  objects_->clear();
-  if (!frame_) return;
+  // The objects' variables, and who uses which behaviour: updated in place, so that a run's
+  // frames keep the user's scrolling and folding (and cost no new items).
+  if (!frame_) {
+    objects_->clear();
+    return;
+  }
   const runtime::Model& model = *frame_->model;
-  for (std::size_t i = 0; i < model.instances.size() && i < frame_->state.instances.size(); ++i) {
-    const runtime::ObjectModel& om = objectOf(model, int(i));
-    const runtime::InstanceState& is = frame_->state.instances[i];
+  const int count = int(std::min(model.instances.size(), frame_->state.instances.size()));
+  const bool fresh = objects_->topLevelItemCount() != count;
+  if (fresh) objects_->clear();
+  for (int i = 0; i < count; ++i) {
+    const runtime::ObjectModel& om = objectOf(model, i);
+    const runtime::InstanceState& is = frame_->state.instances[std::size_t(i)];
     QStringList users;
     for (std::size_t b = 0; b < is.behaviourUsers.size() && b < om.behaviours.size(); ++b)
       for (int user : is.behaviourUsers[b])
         users << QStringLiteral("%1 (%2)").arg(q(model.agents.at(std::size_t(user)).name),
                                                q(om.behaviours[b].name));
-    auto* top = new QTreeWidgetItem(objects_, {q(model.instances[i].name), users.join(", ")});
-    for (std::size_t v = 0; v < om.variables.size() && v < is.variables.size(); ++v) {
-      auto* row = new QTreeWidgetItem(
-          top, {q(om.variables[v].name), q(formats::valueToText(is.variables[v]))});
-      if (v < model.instances[i].initialVariables.size() &&
-          !(is.variables[v] == model.instances[i].initialVariables[v])) {
-        QFont bold = row->font(1);
-        bold.setBold(true);
-        row->setFont(1, bold);
+    QTreeWidgetItem* top = fresh ? new QTreeWidgetItem(objects_) : objects_->topLevelItem(i);
+    setCell(top, 0, q(model.instances[std::size_t(i)].name));
+    setCell(top, 1, users.join(", "));
+    const int variables = int(std::min(om.variables.size(), is.variables.size()));
+    if (top->childCount() != variables) qDeleteAll(top->takeChildren());
+    for (int v = 0; v < variables; ++v) {
+      QTreeWidgetItem* row = v < top->childCount() ? top->child(v) : new QTreeWidgetItem(top);
+      setCell(row, 0, q(om.variables[std::size_t(v)].name));
+      setCell(row, 1, q(formats::valueToText(is.variables[std::size_t(v)])));
+      const auto& initial = model.instances[std::size_t(i)].initialVariables;
+      const bool changed = std::size_t(v) < initial.size() &&
+                           !(is.variables[std::size_t(v)] == initial[std::size_t(v)]);
+      if (row->font(1).bold() != changed) {
+        QFont font = row->font(1);
+        font.setBold(changed);
+        row->setFont(1, font);
       }
     }
   }
-  objects_->expandAll();
+  if (fresh) objects_->expandAll();
 }
 
 }  // namespace somod::modeler

@@ -5,77 +5,16 @@
 
 #include <vector>
 
+#include "views/gl_shaders.h"
+
 namespace somod::modeler {
-
-namespace {
-
-const char* kPhongVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-uniform mat4 model;
-uniform mat4 viewProjection;
-uniform mat3 normalMatrix;
-out vec3 worldPosition;
-out vec3 worldNormal;
-void main() {
-  vec4 p = model * vec4(position, 1.0);
-  worldPosition = p.xyz;
-  worldNormal = normalMatrix * normal;
-  gl_Position = viewProjection * p;
-}
-)";
-
-// Phong with the parts' own coefficients: a headlight plus a fixed key light from above.
-const char* kPhongFragment = R"(#version 330 core
-in vec3 worldPosition;
-in vec3 worldNormal;
-uniform vec3 color;
-uniform vec3 tint;
-uniform float ka;
-uniform float kd;
-uniform float ks;
-uniform float shininess;
-uniform vec3 eye;
-out vec4 fragColor;
-vec3 light(vec3 n, vec3 v, vec3 l, float strength) {
-  float d = max(dot(n, l), 0.0);
-  vec3 r = reflect(-l, n);
-  float s = d > 0.0 ? pow(max(dot(r, v), 0.0), shininess) : 0.0;
-  return strength * (kd * d * color + ks * s * vec3(1.0));
-}
-void main() {
-  vec3 v = normalize(eye - worldPosition);
-  vec3 n = normalize(worldNormal);
-  if (dot(n, v) < 0.0) n = -n;
-  vec3 c = ka * color + light(n, v, v, 0.65) + light(n, v, normalize(vec3(0.3, 0.5, 1.0)), 0.55);
-  fragColor = vec4(c + tint, 1.0);
-}
-)";
-
-const char* kLineVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 color;
-uniform mat4 viewProjection;
-out vec3 lineColor;
-void main() {
-  lineColor = color;
-  gl_Position = viewProjection * vec4(position, 1.0);
-}
-)";
-
-const char* kLineFragment = R"(#version 330 core
-in vec3 lineColor;
-out vec4 fragColor;
-void main() { fragColor = vec4(lineColor, 1.0); }
-)";
-
-}  // namespace
 
 struct GlRenderer::GpuMesh {
   QOpenGLVertexArrayObject vao;
   QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
   int count = 0;
+  bool closed = false;
 };
 
 GlRenderer::GlRenderer() = default;
@@ -89,19 +28,27 @@ bool GlRenderer::initialize(QString* log) {
   ok = ok && lines_.addShaderFromSourceCode(QOpenGLShader::Vertex, kLineVertex) &&
        lines_.addShaderFromSourceCode(QOpenGLShader::Fragment, kLineFragment) && lines_.link();
   if (!ok && log != nullptr) *log = phong_.log() + lines_.log();
+  meshViewProjection_ = phong_.uniformLocation("viewProjection");
+  meshEye_ = phong_.uniformLocation("eye");
+  lineViewProjection_ = lines_.uniformLocation("viewProjection");
   lineVao_.create();
   lineBuffer_.create();
+  instances_.create();
+  instances_.setUsagePattern(QOpenGLBuffer::StreamDraw);
   return ok;
 }
 
 void GlRenderer::release() {
+  pending_.clear();
   meshes_.clear();
+  instances_.destroy();
   lineBuffer_.destroy();
   lineVao_.destroy();
 }
 
-std::unique_ptr<GlRenderer::GpuMesh> GlRenderer::create(const runtime::Mesh& mesh) {
+std::unique_ptr<GlRenderer::GpuMesh> GlRenderer::create(const runtime::Mesh& mesh, bool closed) {
   auto gpu = std::make_unique<GpuMesh>();
+  gpu->closed = closed;
   std::vector<float> interleaved;
   interleaved.reserve(mesh.vertices.size() * 6);
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
@@ -123,18 +70,33 @@ std::unique_ptr<GlRenderer::GpuMesh> GlRenderer::create(const runtime::Mesh& mes
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                         reinterpret_cast<void*>(3 * sizeof(float)));
+  // The per-instance attributes come from the one instance buffer, refilled before each draw.
+  instances_.bind();
+  const GLsizei stride = kInstanceFloats * sizeof(float);
+  auto perInstance = [&](GLuint location, int size, int offset) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(std::size_t(offset) * sizeof(float)));
+    glVertexAttribDivisor(location, 1);
+  };
+  for (int c = 0; c < 4; ++c) perInstance(kModel + c, 4, 4 * c);
+  for (int c = 0; c < 3; ++c) perInstance(kNormalMatrix + c, 3, 16 + 3 * c);
+  perInstance(kColor, 3, 25);
+  perInstance(kTint, 3, 28);
+  perInstance(kCoefficients, 4, 31);
   gpu->vao.release();
   gpu->count = int(mesh.triangles.size() * 3);
   return gpu;
 }
 
-int GlRenderer::upload(const runtime::Mesh& mesh) {
+int GlRenderer::upload(const runtime::Mesh& mesh, bool closed) {
   const int id = nextId_++;
-  meshes_[id] = create(mesh);
+  meshes_[id] = create(mesh, closed);
   return id;
 }
 
 void GlRenderer::forget(int id) {
+  pending_.erase(id);
   meshes_.erase(id);
 }
 
@@ -143,47 +105,63 @@ void GlRenderer::setCamera(const QMatrix4x4& view, const QMatrix4x4& projection,
   view_ = view;
   projection_ = projection;
   eye_ = eye;
+  drawCalls_ = 0;
+  triangles_ = 0;
 }
 
-void GlRenderer::bindMaterial(const QMatrix4x4& model, const formats::Material& m,
-                              const QVector3D& tint) {
+void GlRenderer::appendInstance(std::vector<float>& out, const QMatrix4x4& model,
+                                const formats::Material& m, const QVector3D& tint) {
+  const float* columns = model.constData();
+  out.insert(out.end(), columns, columns + 16);
+  const QMatrix3x3 normal = model.normalMatrix();
+  out.insert(out.end(), normal.constData(), normal.constData() + 9);
+  out.insert(out.end(), {float(m.color.x()), float(m.color.y()), float(m.color.z()), tint.x(),
+                         tint.y(), tint.z(), float(m.ambient), float(m.diffuse), float(m.specular),
+                         float(std::max(m.shininess, 1.0))});
+}
+
+void GlRenderer::drawInstances(GpuMesh& mesh, const std::vector<float>& instances) {
+  const int count = int(instances.size()) / kInstanceFloats;
+  if (count == 0) return;
   phong_.bind();
-  phong_.setUniformValue("model", model);
-  phong_.setUniformValue("viewProjection", projection_ * view_);
-  phong_.setUniformValue("normalMatrix", model.normalMatrix());
-  phong_.setUniformValue("color",
-                         QVector3D(float(m.color.x()), float(m.color.y()), float(m.color.z())));
-  phong_.setUniformValue("tint", tint);
-  phong_.setUniformValue("ka", float(m.ambient));
-  phong_.setUniformValue("kd", float(m.diffuse));
-  phong_.setUniformValue("ks", float(m.specular));
-  phong_.setUniformValue("shininess", float(std::max(m.shininess, 1.0)));
-  phong_.setUniformValue("eye", eye_);
-}
-
-void GlRenderer::drawGpu(GpuMesh& mesh) {
+  phong_.setUniformValue(meshViewProjection_, projection_ * view_);
+  phong_.setUniformValue(meshEye_, eye_);
+  instances_.bind();
+  instances_.allocate(instances.data(), int(instances.size() * sizeof(float)));
   mesh.vao.bind();
-  glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
+  if (mesh.closed) glEnable(GL_CULL_FACE);
+  glDrawElementsInstanced(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr, count);
+  if (mesh.closed) glDisable(GL_CULL_FACE);
   mesh.vao.release();
+  ++drawCalls_;
+  triangles_ += (long long)(mesh.count / 3) * count;
 }
 
 void GlRenderer::drawMesh(int id, const QMatrix4x4& model, const formats::Material& material,
                           const QVector3D& tint) {
-  auto it = meshes_.find(id);
-  if (it == meshes_.end()) return;
-  bindMaterial(model, material, tint);
-  drawGpu(*it->second);
+  if (meshes_.count(id) == 0) return;
+  appendInstance(pending_[id], model, material, tint);
+}
+
+void GlRenderer::flush() {
+  for (auto& [id, instances] : pending_) {
+    auto it = meshes_.find(id);
+    if (it != meshes_.end()) drawInstances(*it->second, instances);
+  }
+  pending_.clear();
 }
 
 void GlRenderer::drawTransient(const runtime::Mesh& mesh, const QMatrix4x4& model,
                                const formats::Material& material, const QVector3D& tint) {
   if (mesh.triangles.empty()) return;
-  std::unique_ptr<GpuMesh> gpu = create(mesh);
-  bindMaterial(model, material, tint);
-  drawGpu(*gpu);
+  std::unique_ptr<GpuMesh> gpu = create(mesh, false);
+  std::vector<float> one;
+  appendInstance(one, model, material, tint);
+  drawInstances(*gpu, one);
 }
 
 void GlRenderer::drawLines(const Lines& lines, bool onTop) {
+  flush();  // meshes first: lines drawn on top must come after them
   if (lines.points.empty()) return;
   std::vector<float> data;
   data.reserve(lines.points.size() * 6);
@@ -194,7 +172,7 @@ void GlRenderer::drawLines(const Lines& lines, bool onTop) {
   }
   if (onTop) glDisable(GL_DEPTH_TEST);
   lines_.bind();
-  lines_.setUniformValue("viewProjection", projection_ * view_);
+  lines_.setUniformValue(lineViewProjection_, projection_ * view_);
   lineVao_.bind();
   lineBuffer_.bind();
   lineBuffer_.allocate(data.data(), int(data.size() * sizeof(float)));
@@ -205,13 +183,15 @@ void GlRenderer::drawLines(const Lines& lines, bool onTop) {
                         reinterpret_cast<void*>(3 * sizeof(float)));
   glDrawArrays(GL_LINES, 0, GLsizei(lines.points.size()));
   lineVao_.release();
+  ++drawCalls_;
   if (onTop) glEnable(GL_DEPTH_TEST);
 }
 
-int GpuMeshes::idOf(GlRenderer& renderer, const std::shared_ptr<const runtime::Mesh>& mesh) {
+int GpuMeshes::idOf(GlRenderer& renderer, const std::shared_ptr<const runtime::Mesh>& mesh,
+                    bool closed) {
   auto it = meshes_.find(mesh.get());
   if (it == meshes_.end())
-    it = meshes_.emplace(mesh.get(), std::make_pair(mesh, renderer.upload(*mesh))).first;
+    it = meshes_.emplace(mesh.get(), std::make_pair(mesh, renderer.upload(*mesh, closed))).first;
   used_.insert(mesh.get());
   return it->second.second;
 }

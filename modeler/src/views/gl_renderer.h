@@ -1,5 +1,8 @@
 // OpenGL 3.3 core drawing for the viewport: Phong-shaded meshes and coloured lines. Owns
 // the GPU buffers of uploaded meshes; must be used with the viewport's context current.
+// Uploaded meshes are drawn instanced: drawMesh() queues a copy, and flush() (or the next
+// drawLines()) draws every queued copy of a mesh in one call, so a hundred agents built of
+// the same few shapes cost a few draw calls, not thousands.
 #pragma once
 
 #include <QMatrix4x4>
@@ -10,9 +13,11 @@
 #include <QOpenGLWidget>
 #include <QSurfaceFormat>
 
+#include <map>
 #include <memory>
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 #include "somod/formats/common.h"
 #include "somod/runtime/geometry.h"
@@ -35,34 +40,48 @@ class GlRenderer : protected QOpenGLExtraFunctions {
   /// Frees every buffer (call with the context current).
   void release();
 
-  /// Uploads a mesh; the id stays valid until forget(id).
-  int upload(const runtime::Mesh& mesh);
+  /// Uploads a mesh; the id stays valid until forget(id). A closed mesh (counter-clockwise
+  /// seen from outside, as runtime::tessellate makes them) is drawn with its back faces
+  /// culled: half the triangles for a software rasteriser to set up.
+  int upload(const runtime::Mesh& mesh, bool closed = false);
   /// Frees an uploaded mesh.
   void forget(int id);
 
-  /// Sets camera matrices and the eye (metres) for the frame.
+  /// Sets camera matrices and the eye (metres) for the frame; starts the draw-call count.
   void setCamera(const QMatrix4x4& view, const QMatrix4x4& projection, const QVector3D& eye);
-  /// Draws an uploaded mesh with a Phong material; tint is added to the colour (selection).
+  /// Queues a copy of an uploaded mesh with a Phong material; tint is added to the colour
+  /// (selection). It is drawn by the next flush() or drawLines().
   void drawMesh(int id, const QMatrix4x4& model, const formats::Material& material,
                 const QVector3D& tint = {});
   /// Uploads and draws a mesh that lives for this call only (small glyphs).
   void drawTransient(const runtime::Mesh& mesh, const QMatrix4x4& model,
                      const formats::Material& material, const QVector3D& tint = {});
-  /// Draws line segments; with onTop they ignore depth (gizmos).
+  /// Draws the queued meshes, one instanced call per mesh.
+  void flush();
+  /// Flushes the meshes, then draws line segments; with onTop they ignore depth (gizmos).
   void drawLines(const Lines& lines, bool onTop = false);
+  /// Draw calls made since setCamera() (the frame's cost on a software rasteriser).
+  int drawCalls() const { return drawCalls_; }
+  /// Triangles drawn since setCamera().
+  long long triangles() const { return triangles_; }
 
  private:
   struct GpuMesh;
-  void bindMaterial(const QMatrix4x4& model, const formats::Material& material,
-                    const QVector3D& tint);
-  void drawGpu(GpuMesh& mesh);
-  std::unique_ptr<GpuMesh> create(const runtime::Mesh& mesh);
+  static void appendInstance(std::vector<float>& out, const QMatrix4x4& model,
+                             const formats::Material& material, const QVector3D& tint);
+  void drawInstances(GpuMesh& mesh, const std::vector<float>& instances);
+  std::unique_ptr<GpuMesh> create(const runtime::Mesh& mesh, bool closed);
 
   QOpenGLShaderProgram phong_;
   QOpenGLShaderProgram lines_;
   QOpenGLVertexArrayObject lineVao_;
   QOpenGLBuffer lineBuffer_{QOpenGLBuffer::VertexBuffer};
+  QOpenGLBuffer instances_{QOpenGLBuffer::VertexBuffer};  ///< per-instance attributes
   std::unordered_map<int, std::unique_ptr<GpuMesh>> meshes_;
+  std::map<int, std::vector<float>> pending_;  ///< queued instances by mesh id
+  int meshViewProjection_ = -1, meshEye_ = -1, lineViewProjection_ = -1;
+  int drawCalls_ = 0;
+  long long triangles_ = 0;
   int nextId_ = 1;
   QMatrix4x4 view_, projection_;
   QVector3D eye_;
@@ -72,8 +91,10 @@ class GlRenderer : protected QOpenGLExtraFunctions {
 /// frame did not ask for (parts that went away).
 class GpuMeshes {
  public:
-  /// The id of mesh on renderer, uploaded the first time; marks it used this frame.
-  int idOf(GlRenderer& renderer, const std::shared_ptr<const runtime::Mesh>& mesh);
+  /// The id of mesh on renderer, uploaded the first time (closed as for upload()); marks it
+  /// used this frame.
+  int idOf(GlRenderer& renderer, const std::shared_ptr<const runtime::Mesh>& mesh,
+           bool closed = false);
   /// Frees the meshes not asked for since the last sweep.
   void sweep(GlRenderer& renderer);
   /// Forgets every mesh (the renderer is going away with its buffers).

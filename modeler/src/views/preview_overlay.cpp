@@ -45,7 +45,7 @@ void addBall(std::vector<FigurePiece>& out, const Vector3d& centre, double radiu
 
 }  // namespace
 
-std::vector<FigurePiece> figurePieces(const AgentFigure& f) {
+std::vector<FigurePiece> figurePieces(const AgentFigure& f, bool coarse) {
   std::vector<FigurePiece> out;
   // Trunk up to the shoulders, narrower than the footprint; a nose on the head shows the gaze.
   const double trunk = std::max(0.2, f.shoulderHeight);
@@ -66,9 +66,9 @@ std::vector<FigurePiece> figurePieces(const AgentFigure& f) {
     if (!p.empty()) addRod(out, f.base * Vector3d(0, 0, trunk), p.front(), kLimb);
     for (std::size_t k = 1; k < p.size(); ++k) {
       addRod(out, p[k - 1], p[k], kLimb);
-      if (k + 1 < p.size()) addBall(out, p[k], kLimb * 1.2);
+      if (k + 1 < p.size() && !coarse) addBall(out, p[k], kLimb * 1.2);
     }
-    if (p.empty() || hasHand(f, i)) continue;
+    if (p.empty() || (hasHand(f, i) && !coarse)) continue;
     const bool held = i < f.holding.size() && f.holding[i];
     addBall(out, p.back(), kPalm, held ? FigurePiece::Role::HeldPalm : FigurePiece::Role::Palm);
   }

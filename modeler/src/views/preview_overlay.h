@@ -58,8 +58,9 @@ struct FigurePiece {
 };
 
 /// The pieces of a figure (a capsule-like trunk, a sphere head with a nose, rods and joint
-/// balls for the arms, palms as balls where the figure has no hands), object frame.
-std::vector<FigurePiece> figurePieces(const AgentFigure& figure);
+/// balls for the arms, palms as balls where the figure has no hands), object frame. A
+/// coarse figure, for one a few pixels tall, has no joint balls and palms instead of hands.
+std::vector<FigurePiece> figurePieces(const AgentFigure& figure, bool coarse = false);
 
 /// True when arm's hand is drawn with its fingers (the figure has its palm frame).
 bool hasHand(const AgentFigure& figure, std::size_t arm);

@@ -36,6 +36,7 @@ void Viewport::paintGL() {
   renderer_->drawLines(lines);
   if (std::optional<GizmoSpec> spec = scene_->gizmoFor(scene_->document()->currentItem()))
     renderer_->drawLines(gizmoLines(*spec, camera_, drag_ ? dragHandle_ : hover_), true);
+  renderer_->flush();
 }
 
 void Viewport::drawParts() {

@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QSettings>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -26,16 +27,23 @@ constexpr double kEyeRadius = 0.035;      ///< metres, the eyes as balls (Figure
 constexpr double kEyeForward = 0.09;      ///< metres the eye balls stand out of the head
 constexpr double kConeLength = 1.2;       ///< metres of view cone drawn
 constexpr std::size_t kHandMeshes = 512;  ///< hand postures kept tessellated
+constexpr std::size_t kCrowdAgents = 10;  ///< agents past which multisampling is off
 const QVector3D kSelectedTint(0.18f, 0.16f, 0.02f);
 const Eigen::Vector3f kPerceivedWhole(1.0f, 0.85f, 0.2f);
 const Eigen::Vector3f kPerceivedPart(1.0f, 0.45f, 0.15f);
 
-std::shared_ptr<const runtime::Mesh> unitMesh(formats::PrimitiveKind kind) {
+constexpr std::array<int, 3> kDetailSegments = {16, 8, 6};
+constexpr std::array<double, 2> kDetailPixels = {150.0, 60.0};  ///< figure heights, pixels
+
+std::array<std::shared_ptr<const runtime::Mesh>, 3> unitMeshes(formats::PrimitiveKind kind) {
   formats::Geometry g;
   g.primitive = kind;
   g.radius = 1.0;
   g.height = 1.0;
-  return std::make_shared<const runtime::Mesh>(runtime::tessellate(g, 16));
+  std::array<std::shared_ptr<const runtime::Mesh>, 3> out;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = std::make_shared<const runtime::Mesh>(runtime::tessellate(g, kDetailSegments[i]));
+  return out;
 }
 
 /// Ray against an axis-aligned box; the distance to the entry point or nullopt.
@@ -108,9 +116,14 @@ WorldItem pickWorldItem(const RunFrame& frame, const Ray& ray) {
 WorldViewport::WorldViewport(WorldDocument* document, QWidget* parent)
     : QOpenGLWidget(parent),
       document_(document),
-      unitCylinder_(unitMesh(formats::PrimitiveKind::Cylinder)),
-      unitSphere_(unitMesh(formats::PrimitiveKind::Sphere)) {
-  setFormat(viewportFormat(4));
+      unitCylinder_(unitMeshes(formats::PrimitiveKind::Cylinder)),
+      unitSphere_(unitMeshes(formats::PrimitiveKind::Sphere)) {
+  // Multisampling quadruples what a software rasteriser (Mesa's llvmpipe) pays per pixel:
+  // off for crowds unless the "viewport/samples" setting says otherwise.
+  const QVariant setting = QSettings().value("viewport/samples");
+  setFormat(viewportFormat(setting.isValid()                                ? setting.toInt()
+                           : document->world().agents.size() > kCrowdAgents ? 0
+                                                                            : 4));
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
   connect(document, &WorldDocument::currentItemChanged, this, [this] { update(); });
@@ -201,6 +214,9 @@ void WorldViewport::paintGL() {
   renderer_->drawLines(lines);
   if (std::optional<GizmoSpec> spec = gizmo())
     renderer_->drawLines(gizmoLines(*spec, camera_, drag_ ? dragHandle_ : hover_), true);
+  renderer_->flush();
+  lastDrawCalls_ = renderer_->drawCalls();
+  lastTriangles_ = renderer_->triangles();
   lastFrameMs_ = clock.nsecsElapsed() / 1e6;
 }
 
@@ -233,15 +249,22 @@ void WorldViewport::drawAgents(const RunFrame& frame, Lines& lines) {
   const runtime::Model& model = *frame.model;
   const runtime::State& state = frame.state;
   const WorldItem current = document_->currentItem();
-  // Unit shapes scaled into place: one upload each, however many agents there are.
-  const int cylinder = gpu_.idOf(*renderer_, unitCylinder_);
-  const int sphere = gpu_.idOf(*renderer_, unitSphere_);
+  // Unit shapes scaled into place: one upload each, however many agents there are, and
+  // coarser ones for figures that are small on the screen.
+  std::array<int, 3> cylinders{}, spheres{};
+  for (std::size_t i = 0; i < cylinders.size(); ++i) {
+    cylinders[i] = gpu_.idOf(*renderer_, unitCylinder_[i], true);
+    spheres[i] = gpu_.idOf(*renderer_, unitSphere_[i], true);
+  }
+  std::size_t detail = 0;
   auto draw = [&](bool rod, const Eigen::Isometry3d& pose, double radius, double length,
                   const formats::Material& material) {
     QMatrix4x4 m = toQt(pose);
     m.scale(float(radius), float(radius), float(rod ? length : radius));
-    renderer_->drawMesh(rod ? cylinder : sphere, m, material);
+    renderer_->drawMesh(rod ? cylinders[detail] : spheres[detail], m, material);
   };
+  const Vector3d eye = camera_.eye();
+  const double metresPerPixel = camera_.pixelSize() / std::max(camera_.distance(), 1e-6);
   const formats::Material body = glyphMaterial(0.55, 0.62, 0.78);
   const formats::Material bodySelected = glyphMaterial(0.75, 0.8, 0.95);
   const formats::Material palm = glyphMaterial(0.95, 0.8, 0.65);
@@ -250,7 +273,12 @@ void WorldViewport::drawAgents(const RunFrame& frame, Lines& lines) {
   for (std::size_t i = 0; i < model.agents.size() && i < state.agents.size(); ++i) {
     const bool selected = current.kind == WorldItem::Kind::Agent && current.index == int(i);
     const AgentFigure figure = agentFigure(model, state, int(i));
-    for (const FigurePiece& p : figurePieces(figure)) {
+    const double height = model.agents[i].body.spec.height;
+    const Vector3d middle(state.agents[i].x, state.agents[i].y, state.agents[i].z + 0.5 * height);
+    const double pixels = height / (metresPerPixel * std::max((middle - eye).norm(), 1e-6));
+    detail = pixels >= kDetailPixels[0] ? 0 : pixels >= kDetailPixels[1] ? 1 : 2;
+    const bool coarse = detail == 2;  // no fingers nor joint balls a few pixels wide
+    for (const FigurePiece& p : figurePieces(figure, coarse)) {
       const formats::Material& m = p.role == FigurePiece::Role::Body
                                        ? (selected ? bodySelected : body)
                                    : p.role == FigurePiece::Role::Palm ? palm
@@ -259,9 +287,9 @@ void WorldViewport::drawAgents(const RunFrame& frame, Lines& lines) {
     }
     // The hands with their fingers as the run has them now (the posture being taken).
     for (std::size_t k = 0; k < figure.arms.size(); ++k) {
-      if (!hasHand(figure, k)) continue;
+      if (coarse || !hasHand(figure, k)) continue;
       const bool holding = k < figure.holding.size() && figure.holding[k];
-      renderer_->drawMesh(gpu_.idOf(*renderer_, handMeshFor(figure.fingers[k])),
+      renderer_->drawMesh(gpu_.idOf(*renderer_, handMeshFor(figure.fingers[k]), true),
                           toQt(figure.palms[k]), holding ? held : palm);
     }
     // The eyes as balls and their view cones (the paper's Figure 5).

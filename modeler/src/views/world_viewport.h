@@ -7,6 +7,7 @@
 
 #include <QOpenGLWidget>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -58,6 +59,10 @@ class WorldViewport : public QOpenGLWidget {
   /// Frames drawn so far, and the wall-clock milliseconds the last one took.
   long long framesDrawn() const { return frames_; }
   double lastFrameMilliseconds() const { return lastFrameMs_; }
+  /// Draw calls the last frame took (meshes are drawn instanced, one call per shape).
+  int lastDrawCalls() const { return lastDrawCalls_; }
+  /// Triangles the last frame drew.
+  long long lastTriangles() const { return lastTriangles_; }
   /// Why the viewport cannot draw, or empty.
   const QString& glProblem() const { return glProblem_; }
   /// Whether the selection shows its gizmo (while editing, not running or replaying).
@@ -95,13 +100,17 @@ class WorldViewport : public QOpenGLWidget {
   OrbitCamera camera_;
   std::unique_ptr<GlRenderer> renderer_;
   GpuMeshes gpu_;
-  std::shared_ptr<const runtime::Mesh> unitCylinder_;  ///< radius 1, length 1, along z
-  std::shared_ptr<const runtime::Mesh> unitSphere_;    ///< radius 1
+  /// Unit shapes at three levels of detail (16, 8 and 6 segments), for figures near, far
+  /// and very far: a software rasteriser pays for every triangle, however small.
+  std::array<std::shared_ptr<const runtime::Mesh>, 3> unitCylinder_;  ///< radius 1, length 1
+  std::array<std::shared_ptr<const runtime::Mesh>, 3> unitSphere_;    ///< radius 1
   std::map<std::vector<int>, std::shared_ptr<const runtime::Mesh>> hands_;
   QString glProblem_;
   bool framed_ = false;
   long long frames_ = 0;
   double lastFrameMs_ = 0.0;
+  int lastDrawCalls_ = 0;
+  long long lastTriangles_ = 0;
   QPoint pressPos_, lastPos_;
   Qt::MouseButton button_ = Qt::NoButton;
   bool moved_ = false;
