@@ -93,15 +93,15 @@ def comparisons(table):
         peer = find(table, r"^BM_InProcessLook/%d/" % clients)
         pair("service: remote vs in-process, %d clients (queries/s)" % clients,
              ours[0] if ours else None, peer[0] if peer else None, rate("qps"))
-    for r in find(table, r"^BM_Retina/\d+/\d+/\d+/1$"):
+    for r in find(table, r"^BM_Retina/\d+/\d+/\d+/0$"):
         base = r["name"].rsplit("/", 1)[0]
-        single = find(table, "^" + re.escape(base) + "/0")
-        stream = find(table, "^" + re.escape(base) + "/2")
         size = "%sx%s px, %s objects" % tuple(base.split("/")[1:4])
-        pair("rays: packets of 8 vs one by one, %s (Mrays/s)" % size, r,
-             single[0] if single else None, rate("Mrays/s"))
-        pair("rays: stream vs one by one, %s (Mrays/s)" % size, stream[0] if stream else None,
-             single[0] if single else None, rate("Mrays/s"))
+        # RayMode: 0 single, 3 packets of 4, 1 of 8, 4 of 16, 2 one stream.
+        for mode, what in ((3, "packets of 4"), (1, "packets of 8"), (4, "packets of 16"),
+                           (2, "stream")):
+            ours = find(table, "^" + re.escape(base) + "/%d$" % mode)
+            pair("rays: %s vs one by one, %s (Mrays/s)" % (what, size),
+                 ours[0] if ours else None, r, rate("Mrays/s"))
     for r in find(table, r"^BM_EmbreeDepth/"):
         peer = find(table, "^BM_GlDepth/" + re.escape(r["name"].split("/", 1)[1]))
         objects, px = r["name"].split("/")[1:3]

@@ -71,14 +71,12 @@ void BM_Rays(benchmark::State& bench) {
   const double rays = static_cast<double>(spec.width) * spec.height;
   bench.counters["Mrays"] =
       benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
-  bench.SetLabel(mode == RayMode::Single    ? "one by one"
-                 : mode == RayMode::Packet8 ? "packets of 8"
-                                            : "stream");
+  bench.SetLabel(rayModeName(mode));
 }
 BENCHMARK(BM_Rays)
-    ->ArgsProduct({{128}, {1}, {0, 1, 2}})
-    ->ArgsProduct({{64}, {64}, {0, 1, 2}})
-    ->ArgsProduct({{256}, {256}, {0, 1, 2}});
+    ->ArgsProduct({{128}, {1}, {0, 3, 1, 4, 2}})
+    ->ArgsProduct({{64}, {64}, {0, 3, 1, 4, 2}})
+    ->ArgsProduct({{256}, {256}, {0, 3, 1, 4, 2}});
 
 // The whole perception step of one agent with an object in view and nothing remembered
 // (so the saccade, foveal scan, features and classifier always run).

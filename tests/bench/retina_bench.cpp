@@ -1,7 +1,7 @@
 // Retina rendering by Embree query mode: 1D strips of 64, 128 and 256 px and 2D images of
-// 64x64, 128x128 and 256x256 px, rays one by one, in packets of 8 (rtcIntersect8) or as one
-// stream (rtcIntersect1M), in scenes of 10, 100 and 1,000 near objects (bench_worlds.h).
-// Shading (Phong) and noise are included, as perception renders them.
+// 64x64, 128x128 and 256x256 px, rays one by one, in packets of 4, 8 or 16
+// (rtcIntersect4/8/16) or as one stream (rtcIntersect1M), in scenes of 10, 100 and 1,000 near
+// objects (bench_worlds.h). Shading (Phong) and noise are included, as perception renders them.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -36,10 +36,6 @@ const Clutter& clutter(int objects) {
   return *c;
 }
 
-const char* modeName(RayMode mode) {
-  return mode == RayMode::Single ? "single" : mode == RayMode::Packet8 ? "packet8" : "stream";
-}
-
 // Args: width, height (1 for a strip), objects, ray mode.
 void BM_Retina(benchmark::State& bench) {
   const Clutter& c = clutter(static_cast<int>(bench.range(2)));
@@ -61,15 +57,15 @@ void BM_Retina(benchmark::State& bench) {
       benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   bench.counters["hit_share"] = static_cast<double>(hit) / rays;
   bench.SetLabel(std::to_string(spec.width) + "x" + std::to_string(spec.height) + " px, " +
-                 std::to_string(bench.range(2)) + " objects, " + modeName(mode));
+                 std::to_string(bench.range(2)) + " objects, " + rayModeName(mode));
 }
 BENCHMARK(BM_Retina)
-    ->ArgsProduct({{64, 128, 256}, {1}, {10, 100, 1000}, {0, 1, 2}})
+    ->ArgsProduct({{64, 128, 256}, {1}, {10, 100, 1000}, {0, 3, 1, 4, 2}})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Retina)
-    ->ArgsProduct({{64}, {64}, {10, 100, 1000}, {0, 1, 2}})
-    ->ArgsProduct({{128}, {128}, {10, 100, 1000}, {0, 1, 2}})
-    ->ArgsProduct({{256}, {256}, {10, 100, 1000}, {0, 1, 2}})
+    ->ArgsProduct({{64}, {64}, {10, 100, 1000}, {0, 3, 1, 4, 2}})
+    ->ArgsProduct({{128}, {128}, {10, 100, 1000}, {0, 3, 1, 4, 2}})
+    ->ArgsProduct({{256}, {256}, {10, 100, 1000}, {0, 3, 1, 4, 2}})
     ->Unit(benchmark::kMicrosecond);
 
 // Building the scene of a look (instancing the near objects where the state puts them),

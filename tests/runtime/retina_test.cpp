@@ -210,12 +210,14 @@ TEST(Retina, RaysInPacketsStreamsAndOneByOneAgree) {
   RetinaSpec spec;
   spec.width = 37;  // not a multiple of the packet size
   spec.height = 11;
-  RetinaImage a, b, c;
+  RetinaImage a;
   renderer.render(*scene, eyeAt(Vec3::Zero()), spec, 10.0, 0.0, nullptr, a, RayMode::Single);
-  renderer.render(*scene, eyeAt(Vec3::Zero()), spec, 10.0, 0.0, nullptr, b, RayMode::Packet8);
-  renderer.render(*scene, eyeAt(Vec3::Zero()), spec, 10.0, 0.0, nullptr, c, RayMode::Stream);
-  EXPECT_EQ(a.intensity, b.intensity);
-  EXPECT_EQ(a.intensity, c.intensity);
+  for (RayMode mode : {RayMode::Packet4, RayMode::Packet8, RayMode::Packet16, RayMode::Stream}) {
+    RetinaImage b;
+    renderer.render(*scene, eyeAt(Vec3::Zero()), spec, 10.0, 0.0, nullptr, b, mode);
+    EXPECT_EQ(a.intensity, b.intensity) << rayModeName(mode);
+    EXPECT_EQ(a.depth, b.depth) << rayModeName(mode);
+  }
   int hit = 0;
   for (int i : a.instance) hit += i == 0 ? 1 : 0;
   EXPECT_GT(hit, 10);

@@ -51,6 +51,22 @@ double RetinaSpec::verticalFocal() const {
   return verticalFieldOfView > 0 ? 0.5 * height / std::tan(0.5 * verticalFieldOfView) : focal();
 }
 
+const char* rayModeName(RayMode mode) {
+  switch (mode) {
+    case RayMode::Single:
+      return "single";
+    case RayMode::Packet4:
+      return "packet4";
+    case RayMode::Packet8:
+      return "packet8";
+    case RayMode::Packet16:
+      return "packet16";
+    case RayMode::Stream:
+      return "stream";
+  }
+  return "unknown";
+}
+
 void RetinaImage::resize(int w, int h) {
   width = w;
   height = h;
@@ -232,6 +248,51 @@ void RetinaRenderer::render(const Scene& scene, const Iso3& eye, const RetinaSpe
   renderWindow(scene, eye, spec, 0, spec.width, 0, spec.height, range, noise, rng, out, mode);
 }
 
+namespace {
+
+/// Traces dirs from origin in packets of N rays (rtcIntersect4, 8 or 16), the last one
+/// padded with invalid lanes; one hit per direction.
+template <int N, class RayHitN>
+void tracePackets(void (*intersect)(const int*, RTCScene, RTCIntersectContext*, RayHitN*),
+                  RTCScene handle, RTCIntersectContext& context, const Vec3& origin, double range,
+                  const std::vector<Vec3>& dirs, std::vector<Hit>& hits) {
+  const int count = static_cast<int>(dirs.size());
+  for (int base = 0; base < count; base += N) {
+    RayHitN packet;
+    alignas(64) int valid[N];
+    for (int l = 0; l < N; ++l) {
+      const int k = base + l;
+      valid[l] = k < count ? -1 : 0;
+      const Vec3 d = k < count ? dirs[static_cast<std::size_t>(k)] : Vec3::UnitX();
+      packet.ray.org_x[l] = static_cast<float>(origin.x());
+      packet.ray.org_y[l] = static_cast<float>(origin.y());
+      packet.ray.org_z[l] = static_cast<float>(origin.z());
+      packet.ray.dir_x[l] = static_cast<float>(d.x());
+      packet.ray.dir_y[l] = static_cast<float>(d.y());
+      packet.ray.dir_z[l] = static_cast<float>(d.z());
+      packet.ray.tnear[l] = 0.0f;
+      packet.ray.tfar[l] = static_cast<float>(range);
+      packet.ray.mask[l] = 0xFFFFFFFFu;
+      packet.ray.flags[l] = 0;
+      packet.ray.time[l] = 0.0f;
+      packet.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
+    }
+    intersect(valid, handle, &context, &packet);
+    for (int l = 0; l < N && base + l < count; ++l) {
+      Hit& h = hits[static_cast<std::size_t>(base + l)];
+      h.hit = packet.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
+      h.t = packet.ray.tfar[l];
+      h.inst = packet.hit.instID[0][l];
+      h.prim = packet.hit.primID[l];
+      h.u = packet.hit.u[l];
+      h.v = packet.hit.v[l];
+    }
+  }
+}
+
+}  // namespace
+
 void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const RetinaSpec& spec,
                                   int x0, int x1, int y0, int y1, double range, double noise,
                                   Rng* rng, RetinaImage& out, RayMode mode) const {
@@ -271,39 +332,12 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
     ray.flags = 0;
     ray.time = 0.0f;
   };
-  if (mode == RayMode::Packet8) {
-    for (int base = 0; base < count; base += 8) {
-      RTCRayHit8 packet;
-      alignas(32) int valid[8];
-      for (int l = 0; l < 8; ++l) {
-        const int k = base + l;
-        valid[l] = k < count ? -1 : 0;
-        const Vec3 d = k < count ? dirs[static_cast<std::size_t>(k)] : Vec3::UnitX();
-        packet.ray.org_x[l] = static_cast<float>(origin.x());
-        packet.ray.org_y[l] = static_cast<float>(origin.y());
-        packet.ray.org_z[l] = static_cast<float>(origin.z());
-        packet.ray.dir_x[l] = static_cast<float>(d.x());
-        packet.ray.dir_y[l] = static_cast<float>(d.y());
-        packet.ray.dir_z[l] = static_cast<float>(d.z());
-        packet.ray.tnear[l] = 0.0f;
-        packet.ray.tfar[l] = static_cast<float>(range);
-        packet.ray.mask[l] = 0xFFFFFFFFu;
-        packet.ray.flags[l] = 0;
-        packet.ray.time[l] = 0.0f;
-        packet.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
-        packet.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
-      }
-      rtcIntersect8(valid, scene.handle, &context, &packet);
-      for (int l = 0; l < 8 && base + l < count; ++l) {
-        Hit& h = hits[static_cast<std::size_t>(base + l)];
-        h.hit = packet.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
-        h.t = packet.ray.tfar[l];
-        h.inst = packet.hit.instID[0][l];
-        h.prim = packet.hit.primID[l];
-        h.u = packet.hit.u[l];
-        h.v = packet.hit.v[l];
-      }
-    }
+  if (mode == RayMode::Packet4) {
+    tracePackets<4, RTCRayHit4>(rtcIntersect4, scene.handle, context, origin, range, dirs, hits);
+  } else if (mode == RayMode::Packet8) {
+    tracePackets<8, RTCRayHit8>(rtcIntersect8, scene.handle, context, origin, range, dirs, hits);
+  } else if (mode == RayMode::Packet16) {
+    tracePackets<16, RTCRayHit16>(rtcIntersect16, scene.handle, context, origin, range, dirs, hits);
   } else {
     std::vector<RTCRayHit>& rays = scratch.rays;
     rays.resize(static_cast<std::size_t>(count));

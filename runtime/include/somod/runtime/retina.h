@@ -13,8 +13,12 @@
 
 namespace somod::runtime {
 
-/// How rays are handed to Embree: one at a time, in packets of eight, or as one stream.
-enum class RayMode { Single, Packet8, Stream };
+/// How rays are handed to Embree: one at a time, in packets of 4, 8 or 16
+/// (rtcIntersect4/8/16), or as one stream (rtcIntersect1M). All give the same pixels.
+enum class RayMode { Single, Packet8, Stream, Packet4, Packet16 };
+
+/// "single", "packet4", "packet8", "packet16" or "stream".
+SOMOD_RUNTIME_EXPORT const char* rayModeName(RayMode mode);
 
 /// The size and field of view of a retina. Pixels are square: the vertical field of view
 /// is fieldOfView * height / width. A 1D retina has height 1: a strip along the eye's
