@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -145,7 +146,13 @@ BENCHMARK(BM_PlayingCrowd)
 }  // namespace somod::modeler
 
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);  // needs a display: scripts/bench gives it one (xvfb-run)
+  // It needs a display with OpenGL: scripts/bench and scripts/test give it Xvfb.
+  if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    std::fprintf(stderr,
+                 "viewport_bench: no display; run it under xvfb-run -a (scripts/bench does)\n");
+    return 2;
+  }
+  QApplication app(argc, argv);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
