@@ -36,7 +36,7 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
                              double minRange, double maxRange) {
   Glances g(world);
   const int instance = g.model->findInstance(object);
-  int asPart = 0, seen = 0, ofInstance = 0, flagRight = 0;
+  int asPart = 0, seen = 0, ofInstance = 0, flagRight = 0, inView = 0, inViewAsPart = 0;
   std::vector<double> errors;
   std::map<std::string, int> classes;
   const auto isListed = [&](int part) {
@@ -53,6 +53,15 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
     test::aim(*g.model, g.state, target + range * Vec3(std::cos(angle), std::sin(angle), 0),
               target);
     const RetinaPerceiver::Glance glance = g.retina().glance(*g.model, g.state, 0, rng, {});
+    // Whether the part is what the eyes' line of sight meets (ground truth of the left
+    // retina's middle pixel), or something in front of it hides it (a chair's seat over
+    // its back legs, seen from above).
+    const RetinaImage& left = glance.look.left;
+    const std::size_t middle =
+        static_cast<std::size_t>((left.height / 2) * left.width + left.width / 2);
+    const bool visible = middle < left.part.size() && left.instance[middle] == instance &&
+                         isListed(left.part[middle]);
+    inView += visible ? 1 : 0;
     if (!glance.percept) continue;
     ++seen;
     const Percept& p = *glance.percept;
@@ -63,6 +72,7 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
     }
     if (!p.whole && p.instance == instance && isListed(p.part)) {
       ++asPart;
+      inViewAsPart += visible ? 1 : 0;
       errors.push_back((p.position - g.partCentre(instance, p.part)).norm());
     }
     ++classes[p.classIndex >= 0 ? g.model->classes[static_cast<std::size_t>(p.classIndex)]
@@ -73,6 +83,9 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
           {"attended", seen},
           {"detected_as_part", asPart},
           {"rate", looks > 0 ? static_cast<double>(asPart) / looks : 0.0},
+          {"in_view", inView},
+          {"in_view_detected_as_part", inViewAsPart},
+          {"rate_in_view", inView > 0 ? static_cast<double>(inViewAsPart) / inView : 0.0},
           {"found_instance", ofInstance},
           {"flag_accuracy", ofInstance > 0 ? static_cast<double>(flagRight) / ofInstance : 0.0},
           {"position_error_median_m", quantile(errors, 0.5)},
@@ -169,10 +182,12 @@ int main(int argc, char** argv) {
       if (!out.contains(key)) continue;
       const auto& p = out[key];
       std::printf(
-          "part detection, %-12s %3d of %3d looks found it as a part (%.1f%%); whole/part flag "
-          "right in %.1f%% of %d looks at the instance; position error median %.3f m, p95 %.3f "
-          "m; classes %s\n",
+          "part detection, %-12s %3d of %3d looks found it as a part (%.1f%%), %d of the %d "
+          "with it in the line of sight (%.1f%%); whole/part flag right in %.1f%% of %d looks at "
+          "the instance; position error median %.3f m, p95 %.3f m; classes %s\n",
           key, p["detected_as_part"].get<int>(), looks, 100.0 * p["rate"].get<double>(),
+          p["in_view_detected_as_part"].get<int>(), p["in_view"].get<int>(),
+          100.0 * p["rate_in_view"].get<double>(),
           100.0 * p["flag_accuracy"].get<double>(), p["found_instance"].get<int>(),
           p["position_error_median_m"].get<double>(), p["position_error_p95_m"].get<double>(),
           p["classes"].dump().c_str());

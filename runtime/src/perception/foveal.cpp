@@ -144,34 +144,114 @@ bool touchesSides(const std::vector<unsigned char>& mask, int w, int h) {
   return false;
 }
 
-// Whether the strip's row of the mask (the row nearest the middle that holds the centre
-// column) is a narrow piece of a shape at least kPieceRatio times wider above it.
-constexpr double kPieceRatio = 2.0;
-bool narrowPieceOfLarger(const std::vector<unsigned char>& mask, int w, int h) {
-  int row = -1;
-  for (int d = 0; d <= h && row < 0; ++d)
-    for (int y : {h / 2 - d, h / 2 + d})
-      if (y >= 0 && y < h && mask[static_cast<std::size_t>(y * w + w / 2)]) {
-        row = y;
-        break;
-      }
-  if (row <= 0) return false;
-  const auto width = [&](int y) {
-    int n = 0;
-    for (int x = 0; x < w; ++x) n += mask[static_cast<std::size_t>(y * w + x)];
-    return n;
+// The piece the strip looked at in the coarse mask: a run of the mask on the strip's own
+// rows (the view is centred on the region: the middle rows), nearest the centre column and
+// within an eighth of the width of it (stereo puts the region's centre a column or two off);
+// else, on the row nearest the middle, the run through the centre column. False when the
+// mask holds neither.
+struct Piece {
+  int row = -1, x0 = 0, x1 = -1;
+  int width() const { return x1 - x0 + 1; }
+};
+bool findPiece(const std::vector<unsigned char>& mask, int w, int h, Piece& piece) {
+  const auto on = [&](int x, int y) { return mask[static_cast<std::size_t>(y * w + x)] != 0; };
+  const auto runAt = [&](int y, int x) {
+    piece.row = y;
+    piece.x0 = piece.x1 = x;
+    while (piece.x0 > 0 && on(piece.x0 - 1, y)) --piece.x0;
+    while (piece.x1 + 1 < w && on(piece.x1 + 1, y)) ++piece.x1;
+    return true;
   };
-  // The piece itself: the run of the strip's row through the centre column (other legs of
-  // the same chair may lie on that row too).
-  int x0 = w / 2, x1 = w / 2;
-  while (x0 > 0 && mask[static_cast<std::size_t>(row * w + x0 - 1)]) --x0;
-  while (x1 + 1 < w && mask[static_cast<std::size_t>(row * w + x1 + 1)]) ++x1;
-  const int strip = x1 - x0 + 1;
-  int above = 0;
-  for (int y = 0; y < row; ++y) above = std::max(above, width(y));
-  return above >= kPieceRatio * strip + 2;
+  for (int y : {h / 2, h / 2 - 1})
+    if (y >= 0 && y < h)
+      for (int d = 0; d <= w / 8; ++d)
+        for (int x : {w / 2 - d, w / 2 + d})
+          if (x >= 0 && x < w && on(x, y)) return runAt(y, x);
+  for (int d = 0; d <= h; ++d)
+    for (int y : {h / 2 - d, h / 2 + d})
+      if (y >= 0 && y < h && on(w / 2, y)) return runAt(y, w / 2);
+  return false;
 }
 
+// Whether the strip's piece of the mask is narrow under a shape at least kPieceRatio times
+// wider above it (a chair's leg under its seat).
+constexpr double kPieceRatio = 2.0;
+bool narrowPieceOfLarger(const std::vector<unsigned char>& mask, int w, int h) {
+  Piece piece;
+  if (!findPiece(mask, w, h, piece) || piece.row <= 0) return false;
+  int above = 0;
+  for (int y = 0; y < piece.row; ++y) {
+    int n = 0;
+    for (int x = 0; x < w; ++x) n += mask[static_cast<std::size_t>(y * w + x)];
+    above = std::max(above, n);
+  }
+  return above >= kPieceRatio * piece.width() + 2;
+}
+
+// The coarse rows of a strip's scan lie a tenth of a metre apart at 3 m: a chair's seat,
+// thin and seen nearly edge-on, can fall between the row of a leg's top and the row above,
+// so that the leg looks like a whole object. When the piece's top is inside the view, this
+// scans kProbeRows rows between the two; a shape there, over the piece's columns, joined to
+// it row by row, at about its depth and at least kPieceRatio times wider, makes the piece
+// a part of it. Only the flag changes: what is classified is the same foveal view.
+constexpr int kProbeRows = 6;
+bool wideShapeAbove(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
+                    const Iso3& eye, const RetinaSpec& coarse, const RetinaImage& first,
+                    const std::vector<unsigned char>& mask, double depth, double range,
+                    double noise, Rng& rng, const PipelineSettings& settings) {
+  const int w = first.width, h = first.height;
+  Piece piece;
+  if (!findPiece(mask, w, h, piece)) return false;
+  const int row = piece.row, x0 = piece.x0, x1 = piece.x1, strip = piece.width();
+  if (kPieceRatio * strip + 2 > w) return false;  // nothing in view could be that much wider
+  int top = row;
+  for (int y = row - 1; y >= 0; --y) {
+    bool any = false;
+    for (int x = x0; x <= x1; ++x) any |= mask[static_cast<std::size_t>(y * w + x)] != 0;
+    if (!any) break;
+    top = y;
+  }
+  if (top == 0) return false;  // the piece runs off the view: the widening saw what is above
+  // Pixel centres of the probe from the centre of row `top` to that of row `top - 1`.
+  const double fv = coarse.verticalFocal();
+  const double lower = std::atan((0.5 * h - (top + 0.5)) / fv),
+               upper = std::atan((0.5 * h - (top - 0.5)) / fv);
+  RetinaSpec probe = coarse;
+  probe.height = kProbeRows;
+  probe.verticalFieldOfView = (upper - lower) * kProbeRows / (kProbeRows - 1);
+  const Iso3 probeEye = lookingAlong(
+      eye.translation(), eye.linear() * Vec3(1.0, 0.0, std::tan(0.5 * (lower + upper))));
+  RetinaImage seen;
+  renderer.render(scene, probeEye, probe, range, noise, &rng, seen);
+  const std::vector<unsigned char> object = objectPixels(seen, settings.threshold);
+  const double tolerance = 0.3 + 0.1 * depth;  // metres: a seat's front edge over its leg
+  int lo = x0, hi = x1;                        // the columns joined to the piece so far
+  for (int y = kProbeRows - 1; y >= 0; --y) {  // from the piece's top upwards
+    const auto inShape = [&](int x) {
+      const std::size_t i = static_cast<std::size_t>(y * w + x);
+      return object[i] && std::abs(seen.depth[i] - depth) < tolerance;
+    };
+    int best0 = -1, best1 = -2;
+    for (int x = 0; x < w;) {
+      if (!inShape(x)) {
+        ++x;
+        continue;
+      }
+      int e = x;
+      while (e + 1 < w && inShape(e + 1)) ++e;
+      if (e >= lo && x <= hi && e - x > best1 - best0) {
+        best0 = x;
+        best1 = e;
+      }
+      x = e + 1;
+    }
+    if (best0 < 0) return false;  // the piece ends here, under nothing
+    if (best1 - best0 + 1 >= kPieceRatio * strip + 2) return true;
+    lo = best0;
+    hi = best1;
+  }
+  return false;
+}
 }  // namespace
 
 Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
@@ -226,6 +306,9 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     if (taller) coarse.verticalFieldOfView = std::min(2.0 * coarse.verticalFieldOfView, kWidest);
   }
   f.pieceOfLarger = overview.height == 1 && narrowPieceOfLarger(mask, first.width, first.height);
+  if (overview.height == 1 && !f.pieceOfLarger)
+    f.pieceOfLarger = wideShapeAbove(renderer, scene, eye, coarse, first, mask, depth, range, noise,
+                                     rng, settings);
   int top = first.height, bottom = -1;
   for (int y = 0; y < first.height; ++y)
     for (int x = 0; x < first.width; ++x)
