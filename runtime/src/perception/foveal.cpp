@@ -306,9 +306,6 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     if (taller) coarse.verticalFieldOfView = std::min(2.0 * coarse.verticalFieldOfView, kWidest);
   }
   f.pieceOfLarger = overview.height == 1 && narrowPieceOfLarger(mask, first.width, first.height);
-  if (overview.height == 1 && !f.pieceOfLarger)
-    f.pieceOfLarger = wideShapeAbove(renderer, scene, eye, coarse, first, mask, depth, range, noise,
-                                     rng, settings);
   int top = first.height, bottom = -1;
   for (int y = 0; y < first.height; ++y)
     for (int x = 0; x < first.width; ++x)
@@ -357,6 +354,7 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
         (0.5 * coarse.width - std::min(right + 1 + kFineMargin, 1.0 * coarse.width)) / f0;
     const Vec3 mid =
         eye.linear() * Vec3(1.0, 0.5 * (leftTan + rightTan), std::tan(0.5 * (upper + lower)));
+    const Iso3 coarseEye = eye;
     eye = lookingAlong(leftEye.translation(), mid);
     RetinaSpec fine = coarse;
     fine.fieldOfView = std::max(2.0 * std::atan(0.5 * (leftTan - rightTan)), 0.005);
@@ -366,6 +364,10 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     f.mask = inset ? insetComponent(f.patch, settings) : centreComponent(f.patch, settings);
     f.inset = inset;
     f.eye = eye;
+    // After the fine scan, so that the fovea's noise is the same with or without the probe.
+    if (!f.pieceOfLarger)
+      f.pieceOfLarger = wideShapeAbove(renderer, scene, coarseEye, coarse, first, mask, depth,
+                                       range, noise, rng, settings);
     coarse = fine;
   }
   f.metresPerColumn = depth * coarse.fieldOfView / coarse.width;
