@@ -198,9 +198,9 @@ TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
         om.parts[p]
             .bounds.transformed(state.instances[static_cast<std::size_t>(chair)].partWorld[p])
             .center();
-    for (int k = 0; k < 5; ++k, ++looks) {
-      const double angle = -2.6 + 0.25 * k;  // the robot's side of the chair, radians
-      test::aim(*r.model, state, leg + (1.2 + 0.3 * k) * Vec3(std::cos(angle), std::sin(angle), 0),
+    for (int k = 0; k < 10; ++k, ++looks) {
+      const double angle = -2.6 + 0.12 * k;  // the robot's side of the chair, radians
+      test::aim(*r.model, state, leg + (0.8 + 0.24 * k) * Vec3(std::cos(angle), std::sin(angle), 0),
                 leg);
       Rng rng = Rng::stream(3, looks, 1);
       const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
@@ -209,8 +209,9 @@ TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
         ++legs;
     }
   }
-  EXPECT_EQ(looks, 20);
-  EXPECT_GE(legs, 8) << "of " << looks << " looks at the legs";
+  EXPECT_EQ(looks, 40);
+  EXPECT_GE(legs, 28) << "of " << looks
+                      << " looks at the legs";  // 22 before the probe above a piece
 }
 
 }  // namespace
