@@ -27,7 +27,7 @@ if(TARGET somod::runtime)
   somod_bench(retina_bench somod::runtime retina_bench.cpp
     SMOKE --benchmark_min_time=0.001 --benchmark_filter=BM_Retina/64/1/10/|BM_RetinaScene/10)
   somod_bench(classifier_bench somod::runtime classifier_bench.cpp
-    SMOKE --benchmark_min_time=0.001 --benchmark_filter=BM_Train/3/|BM_PredictBatch/3/)
+    SMOKE --benchmark_min_time=0.001 --benchmark_filter=BM_Train/3/|BM_PredictBatch/3/|BM_TimeToTarget/3/70/)
   somod_bench(service_bench somod::runtime service_bench.cpp
     SMOKE --benchmark_min_time=0.001 --benchmark_filter=/1/real_time$)
 

@@ -1,12 +1,16 @@
 // Classifiers on the five primitives' features (1D strips of 128 px, noise 0.02, views
 // rendered once): training time and the held-out accuracy it reaches, for MLP trained by
 // back-propagation (the paper's BPNN) and by RPROP, the SOM and kNN; predictions per second
-// one at a time and in batches of 256, on 1 and 2 threads; features per retina.
+// one at a time and in batches of 256, on 1 and 2 threads; features per retina; the
+// training time each needs to reach a target accuracy.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "somod/formats/io.h"
 #include "somod/runtime/classifier.h"
@@ -92,6 +96,44 @@ BENCHMARK(BM_Train)
     ->ArgsProduct({{3}, {0}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Time to a target accuracy: epochs doubled from 10 (MLP, SOM; kNN has no epochs and is
+// trained once) until the held-out accuracy reaches the target; the time is the sum of
+// every training on the way, as for someone searching the budget. Args: kind, target (%).
+void BM_TimeToTarget(benchmark::State& bench) {
+  const Views& v = views();
+  const Kind& kind = kKinds[bench.range(0)];
+  const double target = static_cast<double>(bench.range(1)) / 100.0;
+  const bool epochs = std::string(kind.classifier) != "knn";
+  double seconds = 0.0, best = 0.0;
+  int reached = 0;
+  for (auto _ : bench) {
+    seconds = best = 0.0;
+    reached = 0;
+    for (int n = 10; n <= 2560; n *= 2) {
+      const auto start = std::chrono::steady_clock::now();
+      const std::unique_ptr<PerceptionModel> model = v.fit(kind, epochs ? n : 0);
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      best = std::max(best, evaluate(*model, v.classes, v.test).accuracy);
+      if (best >= target) {
+        reached = epochs ? n : 1;
+        break;
+      }
+      if (!epochs) break;
+    }
+  }
+  bench.counters["target"] = target;
+  bench.counters["reached"] = reached > 0 ? 1.0 : 0.0;
+  bench.counters["epochs"] = reached;
+  bench.counters["seconds_to_target"] = reached > 0 ? seconds : 0.0;
+  bench.counters["best_accuracy"] = best;
+  bench.SetLabel(std::string(kind.name) + (reached > 0 ? ", reached" : ", not reached"));
+}
+BENCHMARK(BM_TimeToTarget)
+    ->ArgsProduct({{0, 1, 2, 3}, {70, 90}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
 const PerceptionModel& trained(int kind) {
