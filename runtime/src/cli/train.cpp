@@ -27,6 +27,7 @@ struct Options {
   double noise = 0.02;
   std::uint64_t seed = 1;
   int hidden = 40;
+  int epochs = 0;  // 0: the classifier's default
   bool rprop = false;
   std::string extractor = "shape_profile";
   double stretch = 1.6;
@@ -88,6 +89,7 @@ int run(const Options& o) {
   t.noise = o.noise;
   t.seed = o.seed;
   t.classifierOptions.hidden = o.hidden;
+  if (o.epochs > 0) t.classifierOptions.iterations = o.epochs;
   t.classifierOptions.rprop = o.rprop;
   t.classifierOptions.seed = o.seed;
   t.pipeline.retina.fieldOfView = o.fov;
@@ -179,6 +181,10 @@ void addTrain(CLI::App& app, int* exitCode) {
       ->check(CLI::Range(0.0, 0.5));
   cmd->add_option("--seed", o->seed, "Seed of the views and the training");
   cmd->add_option("--hidden", o->hidden, "Hidden units of the MLP")->check(CLI::Range(2, 1000));
+  cmd->add_option("--epochs", o->epochs,
+                  "Training epochs of the MLP (at most; it stops earlier when it converges) or "
+                  "the SOM (default 2000)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_flag("--rprop", o->rprop, "Train the MLP with resilient propagation");
   std::vector<std::string> extractors;
   for (const runtime::ExtractorManifest& m : runtime::extractorManifests())
