@@ -185,8 +185,10 @@ def test_100_clients_at_once_get_the_same_answers(server):
 
 
 def test_memory_stays_bounded_under_a_flood(server):
+    # 360 MB of frames: on a loaded machine (or under a sanitizer) the server takes a while
+    # to read them all, so the flooding clients wait long; the check is memory and life.
     def flood():
-        c = Conn(server.port)
+        c = Conn(server.port, timeout=180)
         c.hello()
         junk = b"{\"type\": \"ping\", \"pad\": \"" + b"x" * (900 * 1024) + b"\"\n"
         for _ in range(20):
@@ -199,7 +201,8 @@ def test_memory_stays_bounded_under_a_flood(server):
     for t in threads:
         t.start()
     for t in threads:
-        t.join(60)
+        t.join(300)
+    assert not any(t.is_alive() for t in threads), "the flood did not get through in 300 s"
     assert server.alive()
     # A sanitizer's allocator keeps freed memory in quarantine: judge memory without one.
     if not os.environ.get("SOMOD_SANITIZER"):

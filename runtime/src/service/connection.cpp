@@ -83,10 +83,14 @@ void Connection::onRead(const asio::error_code& ec, std::size_t n) {
   }
   const Clock::time_point now = Clock::now();
   if (!since_) since_ = now;
+  // Only the bytes just read can hold the first newline: a long frame arriving in 16 KB
+  // reads is scanned once, not once per read (quadratic, and on the one network thread).
+  const std::size_t fresh = partial_.size();
   partial_.append(buffer_.data(), n);
   std::size_t start = 0;
   bool oversize = false;
-  for (std::size_t end; (end = partial_.find('\n', start)) != std::string::npos; start = end + 1) {
+  for (std::size_t end; (end = partial_.find('\n', std::max(start, fresh))) != std::string::npos;
+       start = end + 1) {
     std::size_t length = end - start;
     if (length > 0 && partial_[end - 1] == '\r') --length;
     if (length > shared_.options.maxFrame) {
@@ -126,7 +130,9 @@ void Connection::dispatch(std::string frame) {
   }
   ++inFlight_;
   asio::post(work_, [self = shared_from_this(), frame = std::move(frame)] {
-    Reply reply = self->session_.handle(frame);
+    // Nobody is left to answer (the write of an earlier answer failed): skip the work.
+    Reply reply =
+        self->gone_.load(std::memory_order_relaxed) ? Reply{} : self->session_.handle(frame);
     asio::post(self->shared_.io, [self, reply = std::move(reply)] { self->finished(reply); });
   });
 }
@@ -241,6 +247,7 @@ void Connection::abort(const std::string& why) {
 void Connection::close(const std::string& why) {
   if (closed_) return;
   closed_ = true;
+  gone_.store(true, std::memory_order_relaxed);
   reading_ = false;
   out_.clear();
   timer_.cancel();

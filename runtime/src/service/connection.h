@@ -6,6 +6,7 @@
 
 #include <array>
 #include <asio.hpp>
+#include <atomic>
 #include <chrono>
 #include <deque>
 #include <functional>
@@ -73,6 +74,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
   bool closeWhenSent_ = false;
   bool stopping_ = false;
   bool closed_ = false;
+  /// Set with closed_, read on the pool: requests still queued for a connection that has
+  /// gone are skipped, so that its backlog does not hold up other clients' answers.
+  std::atomic<bool> gone_{false};
   int inFlight_ = 0;
   long requests_ = 0;
   std::string closeReason_ = "closed";
