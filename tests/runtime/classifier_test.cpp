@@ -231,11 +231,25 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   // on this file; it used to end the program.
   const std::string fuzzed =
       std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-length-error.yml";
-  EXPECT_NE(loadError(fuzzed).find("line 1128: a control byte"), std::string::npos);
+  // (Now refused before OpenCV sees it: its line 789 is of no shape OpenCV writes.)
+  EXPECT_NE(loadError(fuzzed).find("line 789: expected 'key: value', '- value' or '-'"),
+            std::string::npos);
   // Also found by it: kNN samples without their responses crashed OpenCV's findNearest().
+  // The fuzzed file has a damaged key (refused by its shape); the same fault in a file of
+  // good shape is caught by the model data check.
   const std::string knn =
       std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-knn-without-responses.yml";
-  EXPECT_NE(loadError(knn).find("1 samples but 0 responses"), std::string::npos);
+  EXPECT_NE(loadError(knn).find("line 96: expected ':' after the key"), std::string::npos);
+  std::ifstream knnGood(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/knn-patch-2d.yml",
+                        std::ios::binary);
+  std::string unanswered((std::istreambuf_iterator<char>(knnGood)),
+                         std::istreambuf_iterator<char>());
+  const std::size_t responses = unanswered.find("responses:");
+  ASSERT_NE(responses, std::string::npos);
+  unanswered.replace(responses, 10, "responsez:");
+  write(scratch("unanswered.yml"), unanswered);
+  EXPECT_NE(loadError(scratch("unanswered.yml")).find("samples but 0 responses"), std::string::npos)
+      << loadError(scratch("unanswered.yml"));
   // And a file on which OpenCV's YAML reader never returns: refused before it is parsed.
   const std::string hang =
       std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang.yml";
@@ -249,6 +263,18 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-3.yml")
           .find("line 3: the YAML tag '!1;'"),
       std::string::npos);
+  // A fourth: lines of shapes OpenCV never writes ("-M--" after a mapping at another
+  // indentation). Only its writer's shapes reach its reader.
+  EXPECT_NE(
+      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-4.yml")
+          .find("line 4: a sequence item must be '- value' or '-'"),
+      std::string::npos);
+  write(scratch("colon.yml"), "%YAML:1.0\n---\nsomod_model:1\n");
+  EXPECT_NE(loadError(scratch("colon.yml")).find("line 3: expected one space after 'key:'"),
+            std::string::npos);
+  write(scratch("bracket.yml"), "%YAML:1.0\n---\nclasses: [ a ] ]\n");
+  EXPECT_NE(loadError(scratch("bracket.yml")).find("line 3: a closing bracket that closes nothing"),
+            std::string::npos);
   // A matrix claiming more numbers than the file has bytes is refused before OpenCV
   // allocates it.
   std::ifstream knnIn(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/knn-patch-2d.yml",

@@ -199,12 +199,55 @@ std::string strayTag(const std::string& line) {
 /// a 5 kB file. So every matrix size must be a whole number, and rows x cols numbers must fit
 /// in the file's bytes (each number takes at least one); n-dimensional matrices, which somod
 /// never writes, are refused.
+/// Why a line (after the header) is not of a shape OpenCV's YAML writer gives, or empty:
+/// "key:" or "key: value", "-" or "- value", indented by spaces, or a line inside a flow
+/// sequence opened on an earlier line. `flow` carries the brackets still open. OpenCV's
+/// reader has hung on lines of other shapes ("-M--", "cols:58"), so only these reach it.
+std::string badShape(const std::string& line, int& flow) {
+  const std::size_t first = line.find_first_not_of(' ');
+  if (first == std::string::npos) return "";
+  const auto scan = [&](std::size_t from) -> std::string {
+    bool quoted = false;
+    for (std::size_t k = from; k < line.size(); ++k) {
+      const char c = line[k];
+      if (quoted && c == '\\') {
+        ++k;
+      } else if (c == '"') {
+        quoted = !quoted;
+      } else if (!quoted && (c == '[' || c == '{')) {
+        ++flow;
+      } else if (!quoted && (c == ']' || c == '}')) {
+        if (--flow < 0) return "a closing bracket that closes nothing";
+      }
+    }
+    return quoted ? "a quoted string not closed on its line" : "";
+  };
+  if (flow > 0) return scan(first);
+  const auto identifier = [](char c, bool start) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
+           (!start && std::isdigit(static_cast<unsigned char>(c)));
+  };
+  if (line[first] == '-') {
+    if (first + 1 == line.size()) return "";
+    if (line[first + 1] != ' ') return "a sequence item must be '- value' or '-'";
+    return scan(first + 2);
+  }
+  if (!identifier(line[first], true)) return "expected 'key: value', '- value' or '-'";
+  std::size_t k = first;
+  while (k < line.size() && identifier(line[k], false)) ++k;
+  if (k == line.size() || line[k] != ':') return "expected ':' after the key";
+  if (k + 1 == line.size()) return "";
+  if (line[k + 1] != ' ') return "expected one space after 'key:'";
+  return scan(k + 2);
+}
+
 std::string unsafeYaml(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
   const auto bytes = static_cast<unsigned long long>(std::filesystem::file_size(path, ec));
   int number = 0;
   unsigned long long rows = 0;
+  int flow = 0;
   auto at = [&](const std::string& what) { return "line " + std::to_string(number) + ": " + what; };
   for (std::string line; std::getline(in, line);) {
     ++number;
@@ -223,6 +266,8 @@ std::string unsafeYaml(const std::string& path) {
         return at("a control byte in a text file");
     if (line.find("!!opencv-nd-matrix") != std::string::npos)
       return at("an n-dimensional matrix (somod models have none)");
+    if (number > 2)
+      if (const std::string bad = badShape(line, flow); !bad.empty()) return at(bad);
     const std::size_t key = line.find_first_not_of(" \t");
     if (key == std::string::npos) continue;
     const bool isRows = line.compare(key, 5, "rows:") == 0,
