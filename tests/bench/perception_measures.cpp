@@ -187,10 +187,9 @@ int main(int argc, char** argv) {
           "the instance; position error median %.3f m, p95 %.3f m; classes %s\n",
           key, p["detected_as_part"].get<int>(), looks, 100.0 * p["rate"].get<double>(),
           p["in_view_detected_as_part"].get<int>(), p["in_view"].get<int>(),
-          100.0 * p["rate_in_view"].get<double>(),
-          100.0 * p["flag_accuracy"].get<double>(), p["found_instance"].get<int>(),
-          p["position_error_median_m"].get<double>(), p["position_error_p95_m"].get<double>(),
-          p["classes"].dump().c_str());
+          100.0 * p["rate_in_view"].get<double>(), 100.0 * p["flag_accuracy"].get<double>(),
+          p["found_instance"].get<int>(), p["position_error_median_m"].get<double>(),
+          p["position_error_p95_m"].get<double>(), p["classes"].dump().c_str());
     }
     if (out.contains("position")) {
       const auto& p = out["position"];

@@ -264,7 +264,8 @@ void WorldViewport::drawAgents(const RunFrame& frame, Lines& lines) {
     renderer_->drawMesh(rod ? cylinders[detail] : spheres[detail], m, material);
   };
   const Vector3d eye = camera_.eye();
-  const double metresPerPixel = camera_.pixelSize() / std::max(camera_.distance(), 1e-6);
+  // Metres a pixel spans one metre from the eye (radians per pixel, nearly).
+  const double pixelAngle = camera_.pixelSize() / std::max(camera_.distance(), 1e-6);
   const formats::Material body = glyphMaterial(0.55, 0.62, 0.78);
   const formats::Material bodySelected = glyphMaterial(0.75, 0.8, 0.95);
   const formats::Material palm = glyphMaterial(0.95, 0.8, 0.65);
@@ -275,7 +276,7 @@ void WorldViewport::drawAgents(const RunFrame& frame, Lines& lines) {
     const AgentFigure figure = agentFigure(model, state, int(i));
     const double height = model.agents[i].body.spec.height;
     const Vector3d middle(state.agents[i].x, state.agents[i].y, state.agents[i].z + 0.5 * height);
-    const double pixels = height / (metresPerPixel * std::max((middle - eye).norm(), 1e-6));
+    const double pixels = height / (pixelAngle * std::max((middle - eye).norm(), 1e-6));
     detail = pixels >= kDetailPixels[0] ? 0 : pixels >= kDetailPixels[1] ? 1 : 2;
     const bool coarse = detail == 2;  // no fingers nor joint balls a few pixels wide
     for (const FigurePiece& p : figurePieces(figure, coarse)) {

@@ -176,9 +176,8 @@ bool findPiece(const std::vector<unsigned char>& mask, int w, int h, Piece& piec
 // Whether the strip's piece of the mask is narrow under a shape at least kPieceRatio times
 // wider above it (a chair's leg under its seat).
 constexpr double kPieceRatio = 2.0;
-bool narrowPieceOfLarger(const std::vector<unsigned char>& mask, int w, int h) {
-  Piece piece;
-  if (!findPiece(mask, w, h, piece) || piece.row <= 0) return false;
+bool narrowPieceOfLarger(const std::vector<unsigned char>& mask, int w, const Piece& piece) {
+  if (piece.row <= 0) return false;
   int above = 0;
   for (int y = 0; y < piece.row; ++y) {
     int n = 0;
@@ -197,11 +196,9 @@ bool narrowPieceOfLarger(const std::vector<unsigned char>& mask, int w, int h) {
 constexpr int kProbeRows = 6;
 bool wideShapeAbove(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
                     const Iso3& eye, const RetinaSpec& coarse, const RetinaImage& first,
-                    const std::vector<unsigned char>& mask, double depth, double range,
-                    double noise, Rng& rng, const PipelineSettings& settings) {
+                    const std::vector<unsigned char>& mask, const Piece& piece, double depth,
+                    double range, double noise, Rng& rng, const PipelineSettings& settings) {
   const int w = first.width, h = first.height;
-  Piece piece;
-  if (!findPiece(mask, w, h, piece)) return false;
   const int row = piece.row, x0 = piece.x0, x1 = piece.x1, strip = piece.width();
   if (kPieceRatio * strip + 2 > w) return false;  // nothing in view could be that much wider
   int top = row;
@@ -305,7 +302,11 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     if (wider) coarse.fieldOfView = std::min(2.0 * coarse.fieldOfView, kWidest);
     if (taller) coarse.verticalFieldOfView = std::min(2.0 * coarse.verticalFieldOfView, kWidest);
   }
-  f.pieceOfLarger = overview.height == 1 && narrowPieceOfLarger(mask, first.width, first.height);
+  // The strip's piece of the coarse mask (1D retinas): narrow under a wider shape, it is a
+  // part of that shape.
+  Piece piece;
+  const bool hasPiece = overview.height == 1 && findPiece(mask, first.width, first.height, piece);
+  f.pieceOfLarger = hasPiece && narrowPieceOfLarger(mask, first.width, piece);
   int top = first.height, bottom = -1;
   for (int y = 0; y < first.height; ++y)
     for (int x = 0; x < first.width; ++x)
@@ -365,9 +366,9 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     f.inset = inset;
     f.eye = eye;
     // After the fine scan, so that the fovea's noise is the same with or without the probe.
-    if (!f.pieceOfLarger)
-      f.pieceOfLarger = wideShapeAbove(renderer, scene, coarseEye, coarse, first, mask, depth,
-                                       range, noise, rng, settings);
+    if (hasPiece && !f.pieceOfLarger)
+      f.pieceOfLarger = wideShapeAbove(renderer, scene, coarseEye, coarse, first, mask, piece,
+                                       depth, range, noise, rng, settings);
     coarse = fine;
   }
   f.metresPerColumn = depth * coarse.fieldOfView / coarse.width;

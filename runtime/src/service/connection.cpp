@@ -132,7 +132,7 @@ void Connection::dispatch(std::string frame) {
   asio::post(work_, [self = shared_from_this(), frame = std::move(frame)] {
     // Nobody is left to answer (the write of an earlier answer failed): skip the work.
     Reply reply =
-        self->gone_.load(std::memory_order_relaxed) ? Reply{} : self->session_.handle(frame);
+        self->closed_.load(std::memory_order_relaxed) ? Reply{} : self->session_.handle(frame);
     asio::post(self->shared_.io, [self, reply = std::move(reply)] { self->finished(reply); });
   });
 }
@@ -247,7 +247,6 @@ void Connection::abort(const std::string& why) {
 void Connection::close(const std::string& why) {
   if (closed_) return;
   closed_ = true;
-  gone_.store(true, std::memory_order_relaxed);
   reading_ = false;
   out_.clear();
   timer_.cancel();

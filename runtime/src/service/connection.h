@@ -73,10 +73,9 @@ class Connection : public std::enable_shared_from_this<Connection> {
   bool reading_ = true;  ///< false once the peer ended or we stopped listening to it
   bool closeWhenSent_ = false;
   bool stopping_ = false;
-  bool closed_ = false;
-  /// Set with closed_, read on the pool: requests still queued for a connection that has
-  /// gone are skipped, so that its backlog does not hold up other clients' answers.
-  std::atomic<bool> gone_{false};
+  /// Set on the network thread, also read on the pool: requests still queued for a
+  /// connection that has gone are skipped, so its backlog does not delay other clients.
+  std::atomic<bool> closed_{false};
   int inFlight_ = 0;
   long requests_ = 0;
   std::string closeReason_ = "closed";
