@@ -125,20 +125,34 @@ def report(d, images, plot_tool):
             p("\n- %s %s seed %d: %s (%s)" % (r["world"], r["perceiver"], f["seed"], f["cause"],
                                               f["failure"]))
     p("\n## Part detection (section 6.2)\n")
-    p("| target | looks | attended | found as the part | whole/part flag right | "
-      "position error median / p95 (m) | classes given |")
-    p("|---|---|---|---|---|---|---|")
-    for key in ("door_handle", "chair_legs"):
-        if key in m:
-            r = m[key]
-            p("| %s | %d | %d | %d (%.1f%%) | %.1f%% of %d | %.3f / %.3f | %s |" % (
-                key, r["looks"], r["attended"], r["detected_as_part"], 100 * r["rate"],
-                100 * r["flag_accuracy"], r["found_instance"], r["position_error_median_m"],
-                r["position_error_p95_m"], json.dumps(r["classes"])))
-    if "position" in m:
-        r = m["position"]
-        p("\nStereo position, 0.6-3 m: %d of %d located, error/range median %.2f%%, p95 %.2f%%."
-          % (r["located"], r["looks"], 100 * r["median"], 100 * r["p95"]))
+    p("| target | looks (streams) | attended | found as the part | part in the line of sight "
+      "| of those, found | whole/part flag right | position error median / p95 (m) | "
+      "classes given |")
+    p("|---|---|---|---|---|---|---|---|---|")
+    # measures.json: the looks every setting was tried on; measures-other-looks.json (when
+    # there): the same measure on looks from other random streams (--seed).
+    sets = [(m, "default")]
+    other = os.path.join(d, "measures-other-looks.json")
+    if os.path.exists(other):
+        sets.append((json.load(open(other)), "other"))
+    for ms, streams in sets:
+        for key in ("door_handle", "chair_legs"):
+            if key in ms:
+                r = ms[key]
+                p("| %s | %d (%s) | %d | %d (%.1f%%) | %d | %d (%.1f%%) | %.1f%% of %d | "
+                  "%.3f / %.3f | %s |" % (
+                      key, r["looks"], streams, r["attended"], r["detected_as_part"],
+                      100 * r["rate"], r["in_view"], r["in_view_detected_as_part"],
+                      100 * r["rate_in_view"], 100 * r["flag_accuracy"], r["found_instance"],
+                      r["position_error_median_m"], r["position_error_p95_m"],
+                      json.dumps(r["classes"])))
+    for ms, streams in sets:
+        if "position" in ms:
+            r = ms["position"]
+            p("\nStereo position, 0.6-3 m (%s streams): %d of %d located, error/range median "
+              "%.2f%%, p95 %.2f%%, %.1f%% within 5%%." % (
+                  streams, r["located"], r["looks"], 100 * r["median"], 100 * r["p95"],
+                  100 * r["within_5_percent"]))
     for axis, x_label, log_x in (("noise", "retina noise sigma (128 px)", False),
                                  ("width", "retina width, px (noise 0.02)", True)):
         acc = accuracy(d, axis)

@@ -4,10 +4,13 @@
 // far stereo puts objects from where they are. Run by scripts/experiments; prints a table
 // and, with --json, one JSON object.
 //
-//   perception_measures [--placements N] [--looks N] [--only WHAT[,WHAT]] [--json]
+//   perception_measures [--placements N] [--looks N] [--seed K] [--only WHAT[,WHAT]] [--json]
 //   WHAT: parts, position, grasp, chair (all by default)
+//   --seed K draws the looks of parts and position from other random streams (K and K + 1
+//   instead of 99 and 77): the same measure on looks no setting was tuned on.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -33,7 +36,7 @@ double quantile(std::vector<double> v, double q) {
 // part's centre (metres) when it was found as the part.
 nlohmann::json partDetection(const std::string& world, const std::string& object,
                              const std::vector<std::string>& parts, const Vec3& facing, int looks,
-                             double minRange, double maxRange) {
+                             double minRange, double maxRange, std::uint64_t seed) {
   Glances g(world);
   const int instance = g.model->findInstance(object);
   int asPart = 0, seen = 0, ofInstance = 0, flagRight = 0, inView = 0, inViewAsPart = 0;
@@ -45,7 +48,7 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
                      g.object(instance).parts[static_cast<std::size_t>(part)].name) != parts.end();
   };
   for (int k = 0; k < looks; ++k) {
-    Rng rng = Rng::stream(99, k, 1);
+    Rng rng = Rng::stream(seed, k, 1);
     const int part = g.part(instance, parts[static_cast<std::size_t>(k) % parts.size()]);
     const Vec3 target = g.partCentre(instance, part);
     const double range = uniform(rng, minRange, maxRange),
@@ -95,11 +98,11 @@ nlohmann::json partDetection(const std::string& world, const std::string& object
 
 // Looks at the grasp world's primitives from random places 0.6 to 3 m away; error of the
 // stereo position of recognised whole objects relative to their range.
-nlohmann::json positionError(int looks) {
+nlohmann::json positionError(int looks, std::uint64_t seed) {
   Glances g("grasp.world.json");
   std::vector<double> relative;
   for (int k = 0; k < looks; ++k) {
-    Rng rng = Rng::stream(77, k, 1);
+    Rng rng = Rng::stream(seed, k, 1);
     const int instance = 1 + static_cast<int>(rng.next() % 3);  // cone, cylinder, sphere
     const Vec3 target = g.state.instances[static_cast<std::size_t>(instance)].bounds.center();
     const double range = uniform(rng, 0.6, 3.0), angle = M_PI + uniform(rng, -0.9, 0.9);
@@ -138,7 +141,7 @@ bool count(const char* text, int& out) {
 int main(int argc, char** argv) {
   using namespace somod::runtime;
   using namespace somod::runtime::measures;
-  int placements = 100, looks = 200;
+  int placements = 100, looks = 200, seed = -1;
   bool json = false;
   std::string only = "parts,position,grasp,chair";
   for (int i = 1; i < argc; ++i) {
@@ -146,13 +149,15 @@ int main(int argc, char** argv) {
       if (!count(argv[++i], placements)) return 2;
     } else if (!std::strcmp(argv[i], "--looks") && i + 1 < argc) {
       if (!count(argv[++i], looks)) return 2;
+    } else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
+      if (!count(argv[++i], seed)) return 2;
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
     } else if (!std::strcmp(argv[i], "--json")) {
       json = true;
     } else {
       std::fprintf(stderr,
-                   "usage: perception_measures [--placements N] [--looks N] "
+                   "usage: perception_measures [--placements N] [--looks N] [--seed K] "
                    "[--only parts,position,grasp,chair] [--json]\n");
       return 2;
     }
@@ -161,13 +166,13 @@ int main(int argc, char** argv) {
   try {
     nlohmann::json out;
     if (wanted("parts")) {
-      out["door_handle"] =
-          partDetection("door.world.json", "door", {"handle"}, Vec3(0, -1, 0), looks, 0.6, 2.5);
+      out["door_handle"] = partDetection("door.world.json", "door", {"handle"}, Vec3(0, -1, 0),
+                                         looks, 0.6, 2.5, seed < 0 ? 99 : seed);
       out["chair_legs"] =
           partDetection("chair.world.json", "chair", {"leg_fl", "leg_fr", "leg_bl", "leg_br"},
-                        Vec3(-1, -0.5, 0), looks, 0.8, 3.0);
+                        Vec3(-1, -0.5, 0), looks, 0.8, 3.0, seed < 0 ? 99 : seed);
     }
-    if (wanted("position")) out["position"] = positionError(looks);
+    if (wanted("position")) out["position"] = positionError(looks, seed < 0 ? 77 : seed + 1);
     for (const char* perceiver : {"retina", "oracle"}) {
       if (wanted("grasp"))
         out[std::string("grasp_") + perceiver] = graspPlacements(placements, perceiver);

@@ -215,7 +215,7 @@ class WorldRunTest : public QObject {
     WorldSession* session = window->session();
     window->document()->setCurrentItem({WorldItem::Kind::Agent, 0});
     // Play, and the GUI thread keeps answering while the worker runs.
-    window->session()->runner()->setSpeed(8.0);
+    window->session()->runner()->setSpeed(4.0);  // the mission takes about 20 s of run time
     session->play();
     QElapsedTimer clock;
     clock.start();
@@ -267,8 +267,11 @@ class WorldRunTest : public QObject {
     QVERIFY(window->runPanel()->timeline()->isEnabled());
     window->runPanel()->timeline()->setValue(400);
     QCOMPARE(session->frame()->state.tick, std::int64_t(400));
+    // One frame every 5 s of the trace, from its first tick (the run lasts about 20 s).
     const int frames = window->saveFrames(dir.filePath("frames"), 5.0);
-    QVERIFY(frames >= 9);
+    const int every = int(std::lround(5.0 / session->model()->timeStep));
+    QCOMPARE(frames, (session->replay()->frameCount() + every - 1) / every);
+    QVERIFY(frames >= 3);
     QVERIFY(QFileInfo::exists(dir.filePath("frames/frame_00000.png")));
     QVERIFY(hasContent(QImage(dir.filePath(
         QStringLiteral("frames/frame_%1.png").arg(frames - 1, 5, 10, QLatin1Char('0'))))));

@@ -210,8 +210,50 @@ TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
     }
   }
   EXPECT_EQ(looks, 40);
-  EXPECT_GE(legs, 28) << "of " << looks
-                      << " looks at the legs";  // 22 before the probe above a piece
+  EXPECT_GE(legs, 30) << "of " << looks
+                      << " looks at the legs";  // 22 before the probe above a piece, 31 now
+}
+
+// The chair's four legs look alike in both strips: a leg's few dark pixels match another
+// leg's about as well as its own. With the eyes verged on a leg, the leg in focus is placed by
+// stereo at its own depth (within 15%), not at another leg's. 100 looks from the chair's front and
+// left side, 1.5 to 3 m away.
+TEST(PartDetection, StereoPlacesALegAtItsOwnDepthNotAtAnotherLegs) {
+  const CompileResult r =
+      compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/chair.world.json");
+  ASSERT_TRUE(r.ok());
+  formats::Diagnostics d;
+  const auto perceivers = makePerceivers(*r.model, "retina", d);
+  ASSERT_TRUE(perceivers);
+  const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
+  State state = makeState(*r.model);
+  const int chair = r.model->findInstance("chair");
+  const ObjectModel& om = r.model->objects[static_cast<std::size_t>(
+      r.model->instances[static_cast<std::size_t>(chair)].object)];
+  int right = 0, focused = 0, looks = 0;
+  for (std::size_t p = 0; p < om.parts.size(); ++p) {
+    if (om.parts[p].name.rfind("leg", 0) != 0) continue;
+    const Vec3 leg =
+        om.parts[p]
+            .bounds.transformed(state.instances[static_cast<std::size_t>(chair)].partWorld[p])
+            .center();
+    for (int k = 0; k < 25; ++k, ++looks) {
+      const double angle = -M_PI + 0.065 * k;  // the chair's front and left side, radians
+      const double range = 1.5 + 0.06 * k;     // metres
+      test::aim(*r.model, state, leg + range * Vec3(std::cos(angle), std::sin(angle), 0), leg);
+      Rng rng = Rng::stream(11, looks, 1);
+      const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
+      const auto& obs = g.look.observation;
+      if (!obs || obs->truthInstance != chair || obs->truthPart != static_cast<int>(p)) continue;
+      ++focused;
+      const double truth = (leg - eyePoses(*r.model, state, 0).left).norm();
+      if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
+    }
+  }
+  EXPECT_EQ(looks, 100);
+  ASSERT_GE(focused, 20) << "looks that attended the leg aimed at";
+  // 74 of 74 here; 65 when the region's best shift was taken without the wider context.
+  EXPECT_GE(right, focused - 2) << "of " << focused << " looks at a leg";
 }
 
 }  // namespace

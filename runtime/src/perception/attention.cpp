@@ -69,42 +69,68 @@ struct Geometry {
 // Splits each row into runs of object pixels, cut at grey-level edges and depth jumps, then
 // joins overlapping runs of neighbouring rows (2D) into regions.
 // The disparity of a whole region: sum of absolute differences over its bounding box widened
-// by four pixels, for every shift, the best refined by a parabola; 0 (the vergence distance)
-// when no shift is clearly best; NaN when it cannot be matched at all.
+// by kMargin pixels, for every shift, the best refined by a parabola. Thin, plain regions
+// (a chair's four legs) match several shifts about as well, each within the noise: when
+// other local minima cost less than kTie times the best, the candidates are scored again
+// over a window widened by kContext pixels, whose neighbouring shapes (the other legs, in the
+// same order in both eyes) tell them apart, and the best of those is taken if it is clearly
+// best. 0 (the vergence distance) when no shift is; NaN when it cannot be matched at all.
+constexpr int kMargin = 4, kContext = 16;  // pixels
+constexpr double kTie = 3.0;
 double regionDisparity(const RetinaImage& left, const RetinaImage& right, const Region& r,
                        int maxShift) {
-  const int x0 = std::max(0, r.x0 - 4), x1 = std::min(left.width, r.x1 + 4);
-  std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1),
-                           std::numeric_limits<double>::infinity());
-  int best = -1;
-  for (int s = -maxShift; s <= maxShift; ++s) {
-    double sad = 0;
+  const auto sad = [&](int margin, int s) {  // mean absolute difference at shift s, or inf
+    const int x0 = std::max(0, r.x0 - margin), x1 = std::min(left.width, r.x1 + margin);
+    double sum = 0;
     int n = 0;
     for (int y = r.y0; y < r.y1; ++y)
       for (int x = x0; x < x1; ++x) {
         const int xr = x - s;
         if (xr < 0 || xr >= left.width) continue;
-        sad += std::abs(left.at(x, y) - right.at(xr, y));
+        sum += std::abs(left.at(x, y) - right.at(xr, y));
         ++n;
       }
-    if (n < (x1 - x0) * (r.y1 - r.y0) / 2) continue;
-    cost[static_cast<std::size_t>(s + maxShift)] = sad / n;
-    if (best < 0 ||
-        cost[static_cast<std::size_t>(s + maxShift)] < cost[static_cast<std::size_t>(best)])
-      best = s + maxShift;
+    return n < (x1 - x0) * (r.y1 - r.y0) / 2 ? std::numeric_limits<double>::infinity() : sum / n;
+  };
+  std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
+  int best = -1;
+  for (int k = 0; k <= 2 * maxShift; ++k) {
+    cost[static_cast<std::size_t>(k)] = sad(kMargin, k - maxShift);
+    if (std::isfinite(cost[static_cast<std::size_t>(k)]) &&
+        (best < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(best)]))
+      best = k;
   }
   if (best < 0) return std::numeric_limits<double>::quiet_NaN();
+  const auto at = [&](int k) { return cost[static_cast<std::size_t>(k)]; };
+  std::vector<int> ties;  // other local minima about as good as the best
+  for (int k = 0; k <= 2 * maxShift; ++k)
+    if (std::abs(k - best) >= 3 && at(k) < kTie * at(best) && (k == 0 || at(k) <= at(k - 1)) &&
+        (k == 2 * maxShift || at(k) <= at(k + 1)))
+      ties.push_back(k);
   // Not unique (a small, faint region): trust the vergence, which puts the fixated point at
   // disparity zero.
-  double rival = std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= 2 * maxShift; ++k)
-    if (std::abs(k - best) >= 3) rival = std::min(rival, cost[static_cast<std::size_t>(k)]);
-  if (!(cost[static_cast<std::size_t>(best)] < 0.85 * rival)) return 0.0;
+  if (!ties.empty()) {
+    double chosen = sad(kContext, best - maxShift), rival = std::numeric_limits<double>::infinity();
+    for (int k : ties) {
+      const double c = sad(kContext, k - maxShift);
+      if (c < chosen) {
+        rival = chosen;
+        chosen = c;
+        best = k;
+      } else {
+        rival = std::min(rival, c);
+      }
+    }
+    if (!(chosen < 0.85 * rival)) return 0.0;
+  } else {
+    double rival = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 2 * maxShift; ++k)
+      if (std::abs(k - best) >= 3) rival = std::min(rival, at(k));
+    if (!(at(best) < 0.85 * rival)) return 0.0;
+  }
   double d = best - maxShift;
   if (best > 0 && best < 2 * maxShift) {
-    const double a = cost[static_cast<std::size_t>(best - 1)],
-                 b = cost[static_cast<std::size_t>(best)],
-                 c = cost[static_cast<std::size_t>(best + 1)];
+    const double a = at(best - 1), b = at(best), c = at(best + 1);
     const double curvature = a - 2 * b + c;
     if (std::isfinite(curvature) && curvature > 1e-9)
       d += std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);

@@ -27,38 +27,62 @@ constexpr double kFineMargin = 0.75;  // coarse rows or columns of the fine scan
 
 // The component of object pixels holding the patch's centre column (flood fill, 4-connected):
 // the region's silhouette, faces of different shading included.
-// An object pixel: above the threshold, and so is the mean of its 3 x 3 neighbourhood (a lone
-// noise pixel above the threshold is not the object).
+// An object pixel: above the threshold, and so is the mean of its 3 x 3 neighbourhood, or of
+// the three pixels in line with it across or down (a lone noise pixel above the threshold
+// is not the object, a leg one pixel wide is).
 std::vector<unsigned char> objectPixels(const RetinaImage& p, double threshold) {
   std::vector<unsigned char> out(p.intensity.size(), 0);
-  for (int y = 0; y < p.height; ++y)
-    for (int x = 0; x < p.width; ++x) {
+  const int w = p.width, h = p.height;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
       if (p.at(x, y) <= threshold) continue;
-      double sum = 0;
-      int n = 0;
+      double sum = 0, across = 0, down = 0;
+      int n = 0, nAcross = 0, nDown = 0;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
-          if (x + dx >= 0 && y + dy >= 0 && x + dx < p.width && y + dy < p.height) {
-            sum += p.at(x + dx, y + dy);
+          if (x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h) {
+            const double v = p.at(x + dx, y + dy);
+            sum += v;
             ++n;
+            if (dy == 0) {
+              across += v;
+              ++nAcross;
+            }
+            if (dx == 0) {
+              down += v;
+              ++nDown;
+            }
           }
-      out[static_cast<std::size_t>(y * p.width + x)] = sum > threshold * n ? 1 : 0;
+      out[static_cast<std::size_t>(y * w + x)] = sum > threshold * n ||
+                                                         (nAcross == 3 && across > 3 * threshold) ||
+                                                         (nDown == 3 && down > 3 * threshold)
+                                                     ? 1
+                                                     : 0;
     }
   return out;
+}
+
+// Where to start the region's component: the pixel of `on` on the middle rows nearest the
+// centre column and within an eighth of the width of it (the view is centred on the strip's
+// region, and stereo puts the region's centre a column or two off: a thin leg can miss the
+// centre column); else the one of the centre column nearest the middle row. -1 when neither.
+int nearCentre(const std::vector<unsigned char>& on, int w, int h) {
+  const auto at = [&](int x, int y) { return on[static_cast<std::size_t>(y * w + x)] != 0; };
+  for (int y : {h / 2, h / 2 - 1})
+    if (y >= 0 && y < h)
+      for (int d = 0; d <= w / 8; ++d)
+        for (int x : {w / 2 - d, w / 2 + d})
+          if (x >= 0 && x < w && at(x, y)) return y * w + x;
+  for (int d = 0; d <= h; ++d)
+    for (int y : {h / 2 - d, h / 2 + d})
+      if (y >= 0 && y < h && at(w / 2, y)) return y * w + w / 2;
+  return -1;
 }
 
 std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineSettings& s) {
   std::vector<unsigned char> mask(p.intensity.size(), 0);
   const std::vector<unsigned char> object = objectPixels(p, s.threshold);
-  const int cx = p.width / 2;
-  int seed = -1;
-  // Start from the object pixel of the centre column nearest the middle row.
-  for (int d = 0; d <= p.height && seed < 0; ++d)
-    for (int y : {p.height / 2 - d, p.height / 2 + d})
-      if (y >= 0 && y < p.height && object[static_cast<std::size_t>(y * p.width + cx)]) {
-        seed = y * p.width + cx;
-        break;
-      }
+  const int seed = nearCentre(object, p.width, p.height);
   if (seed < 0) return mask;
   std::vector<int> stack{seed};
   mask[static_cast<std::size_t>(seed)] = 1;
@@ -144,33 +168,21 @@ bool touchesSides(const std::vector<unsigned char>& mask, int w, int h) {
   return false;
 }
 
-// The piece the strip looked at in the coarse mask: a run of the mask on the strip's own
-// rows (the view is centred on the region: the middle rows), nearest the centre column and
-// within an eighth of the width of it (stereo puts the region's centre a column or two off);
-// else, on the row nearest the middle, the run through the centre column. False when the
-// mask holds neither.
+// The piece the strip looked at in the coarse mask: the run, along its row, through the
+// pixel nearCentre() picks. False when the mask is empty.
 struct Piece {
   int row = -1, x0 = 0, x1 = -1;
   int width() const { return x1 - x0 + 1; }
 };
 bool findPiece(const std::vector<unsigned char>& mask, int w, int h, Piece& piece) {
+  const int seed = nearCentre(mask, w, h);
+  if (seed < 0) return false;
   const auto on = [&](int x, int y) { return mask[static_cast<std::size_t>(y * w + x)] != 0; };
-  const auto runAt = [&](int y, int x) {
-    piece.row = y;
-    piece.x0 = piece.x1 = x;
-    while (piece.x0 > 0 && on(piece.x0 - 1, y)) --piece.x0;
-    while (piece.x1 + 1 < w && on(piece.x1 + 1, y)) ++piece.x1;
-    return true;
-  };
-  for (int y : {h / 2, h / 2 - 1})
-    if (y >= 0 && y < h)
-      for (int d = 0; d <= w / 8; ++d)
-        for (int x : {w / 2 - d, w / 2 + d})
-          if (x >= 0 && x < w && on(x, y)) return runAt(y, x);
-  for (int d = 0; d <= h; ++d)
-    for (int y : {h / 2 - d, h / 2 + d})
-      if (y >= 0 && y < h && on(w / 2, y)) return runAt(y, w / 2);
-  return false;
+  piece.row = seed / w;
+  piece.x0 = piece.x1 = seed % w;
+  while (piece.x0 > 0 && on(piece.x0 - 1, piece.row)) --piece.x0;
+  while (piece.x1 + 1 < w && on(piece.x1 + 1, piece.row)) ++piece.x1;
+  return true;
 }
 
 // Whether the strip's piece of the mask is narrow under a shape at least kPieceRatio times
