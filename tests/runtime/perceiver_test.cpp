@@ -3,6 +3,8 @@
 // is refused with the world file and the agent's perception pointer.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "run_util.h"
 #include "somod/runtime/classifier.h"
 #include "somod/runtime/perceivers.h"
@@ -176,10 +178,26 @@ TEST(Sensing, WithoutNoiseOdometryIsThePoseAndTheHandFeelsTheMassItHolds) {
 namespace somod::runtime {
 namespace {
 
-// Looks at a chair's legs from places around it: the strip crosses a leg under the much
-// wider seat, so what is seen is a part of the chair (a leg), not the chair whole; a cone
-// looked at the same way is whole.
-TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
+// The chair world seen by its agent's retinas: `perLeg` looks at each of the chair's four
+// legs, look j at a leg from `place(j)` off its centre (metres), the eyes verged on it; the
+// noise of the k-th look of all from the stream (seed, k). `visit` gets the glance, the
+// leg's part index and its centre.
+struct ChairLook {
+  const Model& model;
+  const State& state;
+  int chair;
+  const ObjectModel& object;
+  const RetinaPerceiver::Glance& glance;
+  int leg;
+  Vec3 centre;
+  bool foundTheLegAsAPart() const {
+    const auto& p = glance.percept;
+    return p && !p->whole && p->instance == chair && p->part >= 0 &&
+           object.parts[static_cast<std::size_t>(p->part)].name.rfind("leg", 0) == 0;
+  }
+};
+void lookAtChairLegs(int perLeg, std::uint64_t seed, const std::function<Vec3(int)>& place,
+                     const std::function<void(const ChairLook&)>& visit) {
   const CompileResult r =
       compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/chair.world.json");
   ASSERT_TRUE(r.ok());
@@ -191,68 +209,59 @@ TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
   const int chair = r.model->findInstance("chair");
   const ObjectModel& om = r.model->objects[static_cast<std::size_t>(
       r.model->instances[static_cast<std::size_t>(chair)].object)];
-  int legs = 0, looks = 0;
-  for (std::size_t p = 0; p < om.parts.size(); ++p) {
-    if (om.parts[p].name.rfind("leg", 0) != 0) continue;
-    const Vec3 leg =
-        om.parts[p]
-            .bounds.transformed(state.instances[static_cast<std::size_t>(chair)].partWorld[p])
-            .center();
-    for (int k = 0; k < 10; ++k, ++looks) {
-      const double angle = -2.6 + 0.12 * k;  // the robot's side of the chair, radians
-      test::aim(*r.model, state, leg + (0.8 + 0.24 * k) * Vec3(std::cos(angle), std::sin(angle), 0),
-                leg);
-      Rng rng = Rng::stream(3, looks, 1);
-      const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
-      if (g.percept && !g.percept->whole && g.percept->instance == chair && g.percept->part >= 0 &&
-          om.parts[static_cast<std::size_t>(g.percept->part)].name.rfind("leg", 0) == 0)
-        ++legs;
-    }
+  std::vector<int> legs;
+  for (std::size_t p = 0; p < om.parts.size(); ++p)
+    if (om.parts[p].name.rfind("leg", 0) == 0) legs.push_back(static_cast<int>(p));
+  ASSERT_EQ(legs.size(), 4u);
+  for (int k = 0; k < 4 * perLeg; ++k) {
+    const int leg = legs[static_cast<std::size_t>(k / perLeg)];
+    const Vec3 centre = om.parts[static_cast<std::size_t>(leg)]
+                            .bounds
+                            .transformed(state.instances[static_cast<std::size_t>(chair)]
+                                             .partWorld[static_cast<std::size_t>(leg)])
+                            .center();
+    test::aim(*r.model, state, centre + place(k % perLeg), centre);
+    Rng rng = Rng::stream(seed, static_cast<std::uint64_t>(k), 1);
+    const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
+    visit({*r.model, state, chair, om, g, leg, centre});
   }
+}
+
+Vec3 around(double angle, double range) {
+  return range * Vec3(std::cos(angle), std::sin(angle), 0);
+}
+
+// Looks at a chair's legs from places around it: the strip crosses a leg under the much
+// wider seat, so what is seen is a part of the chair (a leg), not the chair whole.
+TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
+  int legs = 0, looks = 0;
+  lookAtChairLegs(
+      10, 3, [](int j) { return around(-2.6 + 0.12 * j, 0.8 + 0.24 * j); },  // the robot's side
+      [&](const ChairLook& look) {
+        ++looks;
+        legs += look.foundTheLegAsAPart() ? 1 : 0;
+      });
   EXPECT_EQ(looks, 40);
-  EXPECT_GE(legs, 30) << "of " << looks
-                      << " looks at the legs";  // 22 before the probe above a piece, 31 now
+  EXPECT_GE(legs, 30) << "of " << looks << " looks at the legs";
 }
 
 // The chair's four legs look alike in both strips: a leg's few dark pixels match another
-// leg's about as well as its own. With the eyes verged on a leg, the leg in focus is placed by
-// stereo at its own depth (within 15%), not at another leg's. 100 looks from the chair's front and
-// left side, 1.5 to 3 m away.
+// leg's about as well as its own. With the eyes verged on a leg, the leg in focus is placed
+// by stereo at its own depth (within 15%), not at another leg's: 100 looks from the chair's
+// front and left side, 1.5 to 3 m away.
 TEST(PartDetection, StereoPlacesALegAtItsOwnDepthNotAtAnotherLegs) {
-  const CompileResult r =
-      compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/chair.world.json");
-  ASSERT_TRUE(r.ok());
-  formats::Diagnostics d;
-  const auto perceivers = makePerceivers(*r.model, "retina", d);
-  ASSERT_TRUE(perceivers);
-  const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
-  State state = makeState(*r.model);
-  const int chair = r.model->findInstance("chair");
-  const ObjectModel& om = r.model->objects[static_cast<std::size_t>(
-      r.model->instances[static_cast<std::size_t>(chair)].object)];
-  int right = 0, focused = 0, looks = 0;
-  for (std::size_t p = 0; p < om.parts.size(); ++p) {
-    if (om.parts[p].name.rfind("leg", 0) != 0) continue;
-    const Vec3 leg =
-        om.parts[p]
-            .bounds.transformed(state.instances[static_cast<std::size_t>(chair)].partWorld[p])
-            .center();
-    for (int k = 0; k < 25; ++k, ++looks) {
-      const double angle = -M_PI + 0.065 * k;  // the chair's front and left side, radians
-      const double range = 1.5 + 0.06 * k;     // metres
-      test::aim(*r.model, state, leg + range * Vec3(std::cos(angle), std::sin(angle), 0), leg);
-      Rng rng = Rng::stream(11, looks, 1);
-      const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
-      const auto& obs = g.look.observation;
-      if (!obs || obs->truthInstance != chair || obs->truthPart != static_cast<int>(p)) continue;
-      ++focused;
-      const double truth = (leg - eyePoses(*r.model, state, 0).left).norm();
-      if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
-    }
-  }
-  EXPECT_EQ(looks, 100);
+  int right = 0, focused = 0;
+  lookAtChairLegs(
+      25, 11, [](int j) { return around(-M_PI + 0.065 * j, 1.5 + 0.06 * j); },
+      [&](const ChairLook& look) {
+        const auto& obs = look.glance.look.observation;
+        if (!obs || obs->truthInstance != look.chair || obs->truthPart != look.leg) return;
+        ++focused;
+        const double truth = (look.centre - eyePoses(look.model, look.state, 0).left).norm();
+        if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
+      });
   ASSERT_GE(focused, 20) << "looks that attended the leg aimed at";
-  // 74 of 74 here; 65 when the region's best shift was taken without the wider context.
+  // 65 of 74 when the region's best shift was taken without the wider context.
   EXPECT_GE(right, focused - 2) << "of " << focused << " looks at a leg";
 }
 
