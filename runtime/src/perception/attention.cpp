@@ -74,7 +74,8 @@ struct Geometry {
 // other local minima cost less than kTie times the best, the candidates are scored again
 // over a window widened by kContext pixels, whose neighbouring shapes (the other legs, in the
 // same order in both eyes) tell them apart, and the best of those is taken if it is clearly
-// best. 0 (the vergence distance) when no shift is; NaN when it cannot be matched at all.
+// best (under 0.85 of every other). Otherwise the narrow window's best is taken if it is
+// clearly best; else 0 (the vergence distance). NaN when the region cannot be matched.
 constexpr int kMargin = 4, kContext = 16;  // pixels
 constexpr double kTie = 3.0;
 double regionDisparity(const RetinaImage& left, const RetinaImage& right, const Region& r,
@@ -107,22 +108,28 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
     if (std::abs(k - best) >= 3 && at(k) < kTie * at(best) && (k == 0 || at(k) <= at(k - 1)) &&
         (k == 2 * maxShift || at(k) <= at(k + 1)))
       ties.push_back(k);
-  // Not unique (a small, faint region): trust the vergence, which puts the fixated point at
-  // disparity zero.
+  bool decided = false;
   if (!ties.empty()) {
+    int pick = best;
     double chosen = sad(kContext, best - maxShift), rival = std::numeric_limits<double>::infinity();
     for (int k : ties) {
       const double c = sad(kContext, k - maxShift);
       if (c < chosen) {
         rival = chosen;
         chosen = c;
-        best = k;
+        pick = k;
       } else {
         rival = std::min(rival, c);
       }
     }
-    if (!(chosen < 0.85 * rival)) return 0.0;
-  } else {
+    if (chosen < 0.85 * rival) {
+      best = pick;
+      decided = true;
+    }
+  }
+  // Not unique (a small, faint region): trust the vergence, which puts the fixated point at
+  // disparity zero.
+  if (!decided) {
     double rival = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= 2 * maxShift; ++k)
       if (std::abs(k - best) >= 3) rival = std::min(rival, at(k));
