@@ -53,7 +53,8 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
   }
   const int margin = 16, textHeight = 18;
   const int width = std::max(strips ? left.cols : 2 * left.cols + margin, fovea.cols) + 2 * margin;
-  const int retinas = strips ? left.rows * 2 + 3 * textHeight : left.rows + textHeight;
+  // Strips: a row of text for the regions' depths between the two retinas.
+  const int retinas = strips ? left.rows * 2 + 4 * textHeight : left.rows + textHeight;
   const int height = margin + retinas + (fovea.empty() ? 0 : fovea.rows + 2 * textHeight) +
                      static_cast<int>(caption.size()) * textHeight + 2 * margin;
   int textWidth = 0;  // the caption must fit
@@ -68,7 +69,7 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
   label(canvas, strips ? "left retina" : "left retina (before the saccade)",
         cv::Point(margin, y - 5));
   paste(canvas, left, margin, y);
-  int rightX = margin, rightY = y + left.rows + textHeight + 4;
+  int rightX = margin, rightY = y + left.rows + 2 * textHeight + 4;
   if (!strips) {
     rightX = margin + left.cols + margin;
     rightY = y;
