@@ -25,8 +25,6 @@ constexpr int kCoarseRows = 12;
 constexpr double kWidthMargin = 1.8;  // the fovea spans this many times the region's width
 constexpr double kFineMargin = 0.75;  // coarse rows or columns of the fine scan beyond the region
 
-// The component of object pixels holding the patch's centre column (flood fill, 4-connected):
-// the region's silhouette, faces of different shading included.
 // An object pixel: above the threshold, and so is the mean of its 3 x 3 neighbourhood, or of
 // the three pixels in line with it across or down (a lone noise pixel above the threshold
 // is not the object, a leg one pixel wide is).
@@ -79,6 +77,8 @@ int nearCentre(const std::vector<unsigned char>& on, int w, int h) {
   return -1;
 }
 
+// The component of object pixels holding nearCentre()'s pixel (flood fill, 4-connected): the
+// region's silhouette, faces of different shading included.
 std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineSettings& s) {
   std::vector<unsigned char> mask(p.intensity.size(), 0);
   const std::vector<unsigned char> object = objectPixels(p, s.threshold);
