@@ -265,10 +265,21 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
       std::string::npos);
   // A fourth: lines of shapes OpenCV never writes ("-M--" after a mapping at another
   // indentation). Only its writer's shapes reach its reader.
+  // (Its line 3, a key indented by 5 spaces, is now refused first.)
   EXPECT_NE(
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-4.yml")
-          .find("line 4: a sequence item must be '- value' or '-'"),
+          .find("line 3: an indentation of 5 spaces"),
       std::string::npos);
+  // A fifth: keys and items at indentations OpenCV's writer never uses (a key at 1 space,
+  // then one at 0, items at 4, 1, 6 and 5).
+  EXPECT_NE(
+      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-5.yml")
+          .find("line 3: an indentation of 1 space ("),
+      std::string::npos);
+  write(scratch("deep.yml"), "%YAML:1.0\n---\nclasses:\n      - box\n");
+  EXPECT_NE(loadError(scratch("deep.yml")).find("line 4: indented more than one step"),
+            std::string::npos)
+      << loadError(scratch("deep.yml"));
   write(scratch("colon.yml"), "%YAML:1.0\n---\nsomod_model:1\n");
   EXPECT_NE(loadError(scratch("colon.yml")).find("line 3: expected one space after 'key:'"),
             std::string::npos);

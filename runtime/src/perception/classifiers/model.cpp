@@ -248,6 +248,7 @@ std::string unsafeYaml(const std::string& path) {
   int number = 0;
   unsigned long long rows = 0;
   int flow = 0;
+  std::size_t blockIndent = 0;  // spaces before the last line outside brackets
   auto at = [&](const std::string& what) { return "line " + std::to_string(number) + ": " + what; };
   for (std::string line; std::getline(in, line);) {
     ++number;
@@ -266,8 +267,23 @@ std::string unsafeYaml(const std::string& path) {
         return at("a control byte in a text file");
     if (line.find("!!opencv-nd-matrix") != std::string::npos)
       return at("an n-dimensional matrix (somod models have none)");
-    if (number > 2)
+    if (number > 2) {
+      // Block lines (outside brackets) are indented as OpenCV's writer indents them: by
+      // steps of 3 spaces, at most one step past the block line above. A fifth hang of its
+      // reader came from keys and items at other indentations.
+      const std::size_t indent = line.find_first_not_of(' ');
+      const bool block = flow == 0 && indent != std::string::npos;
       if (const std::string bad = badShape(line, flow); !bad.empty()) return at(bad);
+      if (block) {
+        if (indent % 3 != 0)
+          return at("an indentation of " + std::to_string(indent) +
+                    (indent == 1 ? " space" : " spaces") +
+                    " (a model's lines are indented by steps of 3)");
+        if (indent > blockIndent + 3)
+          return at("indented more than one step (3 spaces) past the line above");
+        blockIndent = indent;
+      }
+    }
     const std::size_t key = line.find_first_not_of(" \t");
     if (key == std::string::npos) continue;
     const bool isRows = line.compare(key, 5, "rows:") == 0,
