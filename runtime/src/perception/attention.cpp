@@ -103,37 +103,34 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
   }
   if (best < 0) return std::numeric_limits<double>::quiet_NaN();
   const auto at = [&](int k) { return cost[static_cast<std::size_t>(k)]; };
-  std::vector<int> ties;  // other local minima about as good as the best
-  for (int k = 0; k <= 2 * maxShift; ++k)
-    if (std::abs(k - best) >= 3 && at(k) < kTie * at(best) && (k == 0 || at(k) <= at(k - 1)) &&
-        (k == 2 * maxShift || at(k) <= at(k + 1)))
-      ties.push_back(k);
-  bool decided = false;
-  if (!ties.empty()) {
-    int pick = best;
-    double chosen = sad(kContext, best - maxShift), rival = std::numeric_limits<double>::infinity();
-    for (int k : ties) {
-      const double c = sad(kContext, k - maxShift);
-      if (c < chosen) {
-        rival = chosen;
-        chosen = c;
-        pick = k;
-      } else {
-        rival = std::min(rival, c);
-      }
-    }
-    if (chosen < 0.85 * rival) {
-      best = pick;
-      decided = true;
+  // Other local minima about as good as the best, scored again over the wider window.
+  int pick = best;
+  bool tied = false;
+  double chosen = 0.0, rival = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 2 * maxShift; ++k) {
+    if (std::abs(k - best) < 3 || !(at(k) < kTie * at(best)) || (k > 0 && at(k) > at(k - 1)) ||
+        (k < 2 * maxShift && at(k) > at(k + 1)))
+      continue;
+    if (!tied) chosen = sad(kContext, best - maxShift);
+    tied = true;
+    const double c = sad(kContext, k - maxShift);
+    if (c < chosen) {
+      rival = chosen;
+      chosen = c;
+      pick = k;
+    } else {
+      rival = std::min(rival, c);
     }
   }
-  // Not unique (a small, faint region): trust the vergence, which puts the fixated point at
-  // disparity zero.
-  if (!decided) {
-    double rival = std::numeric_limits<double>::infinity();
+  if (tied && chosen < 0.85 * rival) {
+    best = pick;
+  } else {
+    // Not unique (a small, faint region): trust the vergence, which puts the fixated point
+    // at disparity zero.
+    double narrowRival = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= 2 * maxShift; ++k)
-      if (std::abs(k - best) >= 3) rival = std::min(rival, at(k));
-    if (!(at(best) < 0.85 * rival)) return 0.0;
+      if (std::abs(k - best) >= 3) narrowRival = std::min(narrowRival, at(k));
+    if (!(at(best) < 0.85 * narrowRival)) return 0.0;
   }
   double d = best - maxShift;
   if (best > 0 && best < 2 * maxShift) {

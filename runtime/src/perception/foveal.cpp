@@ -34,28 +34,19 @@ std::vector<unsigned char> objectPixels(const RetinaImage& p, double threshold) 
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       if (p.at(x, y) <= threshold) continue;
-      double sum = 0, across = 0, down = 0;
-      int n = 0, nAcross = 0, nDown = 0;
+      double sum = 0;
+      int n = 0;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
           if (x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h) {
-            const double v = p.at(x + dx, y + dy);
-            sum += v;
+            sum += p.at(x + dx, y + dy);
             ++n;
-            if (dy == 0) {
-              across += v;
-              ++nAcross;
-            }
-            if (dx == 0) {
-              down += v;
-              ++nDown;
-            }
           }
-      out[static_cast<std::size_t>(y * w + x)] = sum > threshold * n ||
-                                                         (nAcross == 3 && across > 3 * threshold) ||
-                                                         (nDown == 3 && down > 3 * threshold)
-                                                     ? 1
-                                                     : 0;
+      const bool across =
+          x > 0 && x + 1 < w && p.at(x - 1, y) + p.at(x, y) + p.at(x + 1, y) > 3 * threshold;
+      const bool down =
+          y > 0 && y + 1 < h && p.at(x, y - 1) + p.at(x, y) + p.at(x, y + 1) > 3 * threshold;
+      out[static_cast<std::size_t>(y * w + x)] = sum > threshold * n || across || down ? 1 : 0;
     }
   return out;
 }

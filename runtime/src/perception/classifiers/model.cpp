@@ -184,28 +184,8 @@ std::string strayTag(const std::string& line) {
   return "";
 }
 
-/// What in a model file OpenCV's YAML reader cannot be trusted with, or empty.
-///
-/// The model_loader fuzzer found inputs that never return from cv::FileStorage (OpenCV 4.6): a
-/// "---" marker with content after it on its line, and control bytes inside a top-level
-/// sequence. So only what somod train writes goes to OpenCV: "%YAML:1.0", then "---" alone,
-/// then text (no control bytes but tab, CR and LF), and no other "---" line with content.
-///
-/// A third hang came from a second document after tags OpenCV does not write ("!1;"): only
-/// one document, no directive after the header, and no tag but !!opencv-matrix.
-///
-/// It also found that cv::read() allocates a matrix's rows x cols before it reads a number
-/// of it, and reads a size that is not a number ("cols: $98") as anything at all: 8 GiB for
-/// a 5 kB file. So every matrix size must be a whole number, and rows x cols numbers must fit
-/// in the file's bytes (each number takes at least one); n-dimensional matrices, which somod
-/// never writes, are refused.
-/// Why a line (after the header) is not of a shape OpenCV's YAML writer gives, or empty:
-/// "key:" or "key: value", "-" or "- value", indented by spaces, or a line inside a flow
-/// sequence opened on an earlier line. `flow` carries the brackets still open. OpenCV's
-/// reader has hung on lines of other shapes ("-M--", "cols:58"), so only these reach it.
-std::string badShape(const std::string& line, int& flow) {
-  const std::size_t first = line.find_first_not_of(' ');
-  if (first == std::string::npos) return "";
+// The shape rules of badShape() for one line whose first non-space is at `first`.
+std::string lineShape(const std::string& line, std::size_t first, int& flow) {
   const auto scan = [&](std::size_t from) -> std::string {
     bool quoted = false;
     for (std::size_t k = from; k < line.size(); ++k) {
@@ -241,6 +221,43 @@ std::string badShape(const std::string& line, int& flow) {
   return scan(k + 2);
 }
 
+/// Why a line (after the header) is not of a shape OpenCV's YAML writer gives, or empty:
+/// "key:" or "key: value", "-" or "- value", indented by spaces, or a line inside a flow
+/// sequence opened on an earlier line. `flow` carries the brackets still open. Lines outside
+/// brackets are indented as the writer indents them: by steps of 3 spaces, at most one step
+/// past the last such line (`blockIndent`, which this updates). OpenCV's reader has hung on
+/// lines of other shapes ("-M--", "cols:58") and indentations, so only these reach it.
+std::string badShape(const std::string& line, int& flow, std::size_t& blockIndent) {
+  const std::size_t first = line.find_first_not_of(' ');
+  if (first == std::string::npos) return "";
+  const bool block = flow == 0;
+  if (std::string bad = lineShape(line, first, flow); !bad.empty()) return bad;
+  if (!block) return "";
+  if (first % 3 != 0)
+    return "an indentation of " + std::to_string(first) + (first == 1 ? " space" : " spaces") +
+           " (a model's lines are indented by steps of 3)";
+  if (first > blockIndent + 3) return "indented more than one step (3 spaces) past the line above";
+  blockIndent = first;
+  return "";
+}
+
+/// What in a model file OpenCV's YAML reader cannot be trusted with, or empty.
+///
+/// The model_loader fuzzer found inputs that never return from cv::FileStorage (OpenCV 4.6): a
+/// "---" marker with content after it on its line, and control bytes inside a top-level
+/// sequence. So only what somod train writes goes to OpenCV: "%YAML:1.0", then "---" alone,
+/// then text (no control bytes but tab, CR and LF), and no other "---" line with content.
+///
+/// A third hang came from a second document after tags OpenCV does not write ("!1;"): only
+/// one document, no directive after the header, and no tag but !!opencv-matrix.
+/// A fourth and a fifth came from lines of shapes and indentations its writer never gives
+/// (badShape()).
+///
+/// It also found that cv::read() allocates a matrix's rows x cols before it reads a number
+/// of it, and reads a size that is not a number ("cols: $98") as anything at all: 8 GiB for
+/// a 5 kB file. So every matrix size must be a whole number, and rows x cols numbers must fit
+/// in the file's bytes (each number takes at least one); n-dimensional matrices, which somod
+/// never writes, are refused.
 std::string unsafeYaml(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
@@ -267,23 +284,8 @@ std::string unsafeYaml(const std::string& path) {
         return at("a control byte in a text file");
     if (line.find("!!opencv-nd-matrix") != std::string::npos)
       return at("an n-dimensional matrix (somod models have none)");
-    if (number > 2) {
-      // Block lines (outside brackets) are indented as OpenCV's writer indents them: by
-      // steps of 3 spaces, at most one step past the block line above. A fifth hang of its
-      // reader came from keys and items at other indentations.
-      const std::size_t indent = line.find_first_not_of(' ');
-      const bool block = flow == 0 && indent != std::string::npos;
-      if (const std::string bad = badShape(line, flow); !bad.empty()) return at(bad);
-      if (block) {
-        if (indent % 3 != 0)
-          return at("an indentation of " + std::to_string(indent) +
-                    (indent == 1 ? " space" : " spaces") +
-                    " (a model's lines are indented by steps of 3)");
-        if (indent > blockIndent + 3)
-          return at("indented more than one step (3 spaces) past the line above");
-        blockIndent = indent;
-      }
-    }
+    if (number > 2)
+      if (const std::string bad = badShape(line, flow, blockIndent); !bad.empty()) return at(bad);
     const std::size_t key = line.find_first_not_of(" \t");
     if (key == std::string::npos) continue;
     const bool isRows = line.compare(key, 5, "rows:") == 0,
