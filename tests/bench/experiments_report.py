@@ -154,7 +154,8 @@ def report(d, images, plot_tool):
                   streams, r["located"], r["looks"], 100 * r["median"], 100 * r["p95"],
                   100 * r["within_5_percent"]))
     for axis, x_label, log_x in (("noise", "retina noise sigma (128 px)", False),
-                                 ("width", "retina width, px (noise 0.02)", True)):
+                                 ("width", "retina width, px (noise 0.02)", True),
+                                 ("views", "views per class (not stretched, noise 0.02)", True)):
         acc = accuracy(d, axis)
         if not acc:
             continue
