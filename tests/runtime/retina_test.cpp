@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "somod/runtime/compile.h"
-#include "somod/runtime/perceiver.h"
 #include "somod/runtime/perception.h"
 #include "somod/runtime/random.h"
 #include "somod/runtime/retina.h"
@@ -14,12 +13,11 @@
 namespace somod::runtime {
 namespace {
 
-// A world of one sample object at `at`, lit by one light and the ambient light, no agents.
-std::shared_ptr<const Model> world(const std::string& object, const Vec3& at, const Vec3& light,
-                                   double ambient = 0.0) {
+// A world of one sample object at `at`, lit by one light, no agents.
+std::shared_ptr<const Model> world(const std::string& object, const Vec3& at, const Vec3& light) {
   formats::WorldSpec w;
   w.source.path = std::string(SOMOD_SAMPLES_DIR) + "/worlds/test.world.json";
-  w.ambient = ambient;
+  w.ambient = 0.0;
   formats::ObjectInstance o;
   o.name = "it";
   o.file = "../objects/" + object + ".smobj";
@@ -76,52 +74,6 @@ TEST(Retina, AFaceFacingTheEyeHasItsPhongIntensity) {
   const double expected = 0.2126 * rgb.x() + 0.7152 * rgb.y() + 0.0722 * rgb.z();
   EXPECT_NEAR(img.at(spec.width / 2), std::min(expected, 1.0), 1e-4);
   EXPECT_EQ(img.at(0), 0.0f) << "background is dark";
-}
-
-TEST(Retina, TheFoveaTakesInAFaceInShadowJustAboveTheBackground) {
-  // The red sample sphere (grey level 0.3 of its colour) lit from straight above: its lower
-  // half has only the ambient light, 0.3 x 0.3 x 0.3 = 0.027, below the object threshold
-  // (0.04) and not much above the noise (0.02). It is still the sphere's silhouette.
-  const auto model = world("sphere", Vec3(1.2, 0, -0.06), Vec3(1.2, 0, 3), 0.3);
-  RetinaRenderer renderer(*model);
-  const State state = makeState(*model);
-  const auto scene = renderer.scene(state, {0});
-  EyePoses eyes;
-  eyes.left = Vec3(0, 0.0325, 0);
-  eyes.right = Vec3(0, -0.0325, 0);
-  // The strip crosses the lit upper half, 0.03 m above the centre; the fovea scans the rest.
-  eyes.leftDir = (Vec3(1.2, 0, 0.03) - eyes.left).normalized();
-  eyes.rightDir = (Vec3(1.2, 0, 0.03) - eyes.right).normalized();
-  const PipelineSettings settings;
-  int looks = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    Rng rng(seed);
-    const Look l = look(renderer, *scene, eyes, settings, 10.0, 0.02, rng, {});
-    ASSERT_TRUE(l.observation) << "seed " << seed;
-    const Foveal& f = l.observation->fovea;
-    int sphere = 0, covered = 0, outside = 0, lowerSphere = 0, lowerCovered = 0;
-    for (int y = 0; y < f.patch.height; ++y)
-      for (int x = 0; x < f.patch.width; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y * f.patch.width + x);
-        const bool on = f.patch.instance[i] == 0, masked = f.mask[i] != 0;
-        sphere += on;
-        covered += on && masked;
-        outside += !on && masked;
-        // The lower rows of the view, on the half in shadow.
-        if (y > f.patch.height / 2) {
-          lowerSphere += on;
-          lowerCovered += on && masked;
-        }
-      }
-    ASSERT_GT(sphere, 100) << "seed " << seed;
-    // A pixel or two of the outline in shadow is lost (the window is half background there);
-    // with object pixels alone, 0 to 73% of the sphere and 0 to 73% of the lower rows.
-    EXPECT_GT(covered, 0.8 * sphere) << "seed " << seed;
-    EXPECT_GT(lowerCovered, 0.7 * lowerSphere) << "the half in shadow, seed " << seed;
-    EXPECT_LT(outside, 0.05 * sphere) << "background taken for the sphere, seed " << seed;
-    ++looks;
-  }
-  EXPECT_EQ(looks, 10);
 }
 
 TEST(Retina, NoiseIsGaussianWithTheGivenSigma) {

@@ -2,7 +2,10 @@
 // stretched for viewing), the candidate regions, and the region in focus after the saccade.
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "png.h"
 #include "somod/runtime/output.h"
@@ -76,7 +79,15 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
   }
   label(canvas, "right retina", cv::Point(rightX, rightY - 5));
   paste(canvas, right, rightX, rightY);
-  // Candidate regions on the left retina; the attended one in orange.
+  // Candidate regions on the left retina; the attended one in orange. A strip's depth
+  // labels go on the first of two lines where they clear the labels already there (regions
+  // side by side, a box's two faces, would write one depth over the other).
+  std::array<std::vector<std::pair<int, int>>, 2> placed;  // each line's labels, [x0, x1)
+  const auto clear = [&](int line, int x0, int x1) {
+    for (const auto& [a, b] : placed[static_cast<std::size_t>(line)])
+      if (x0 < b + 4 && a < x1 + 4) return false;
+    return true;
+  };
   for (std::size_t i = 0; i < look.regions.size(); ++i) {
     const Region& r = look.regions[i];
     const cv::Scalar colour =
@@ -86,8 +97,15 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
         colour, 2);
     char depth[32];
     std::snprintf(depth, sizeof depth, "%.2f m", r.depth);
-    label(canvas, depth, cv::Point(margin + r.x0 * sx, y + (strips ? left.rows : r.y1 * sy) + 13),
-          0.38);
+    const int x = margin + r.x0 * sx;
+    int line = 0;
+    if (strips) {
+      int baseline = 0;
+      const int w = cv::getTextSize(depth, cv::FONT_HERSHEY_SIMPLEX, 0.38, 1, &baseline).width;
+      line = !clear(0, x, x + w) && clear(1, x, x + w) ? 1 : 0;
+      placed[static_cast<std::size_t>(line)].emplace_back(x, x + w);
+    }
+    label(canvas, depth, cv::Point(x, y + (strips ? left.rows + 12 * line : r.y1 * sy) + 13), 0.38);
   }
   y = std::max(rightY + right.rows, y + left.rows) + 2 * textHeight;
   if (!fovea.empty()) {

@@ -68,49 +68,11 @@ int nearCentre(const std::vector<unsigned char>& on, int w, int h) {
   return -1;
 }
 
-// Faint object pixels: object pixels, or pixels where the others around them are bright on
-// average. The mean over the 5 x 5 window of its pixels that are not object pixels must pass
-// half the threshold: a face in shadow a little above the background (a red sphere's
-// underside, lit by the ambient light alone) gives that mean whatever its pixels' noise, the
-// background next to a bright outline does not (the bright pixels are left out).
-constexpr int kFaintHalf = 2;  // pixels: the window's half width
-std::vector<unsigned char> withFaintPixels(const RetinaImage& p,
-                                           const std::vector<unsigned char>& object,
-                                           double threshold) {
-  const int w = p.width, h = p.height;
-  // Integral images of the grey level and the count of the pixels that are not object pixels.
-  std::vector<double> sum(static_cast<std::size_t>((w + 1) * (h + 1)), 0.0);
-  std::vector<int> count(sum.size(), 0);
-  const auto at = [&](int x, int y) { return static_cast<std::size_t>(y * (w + 1) + x); };
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const bool off = !object[static_cast<std::size_t>(y * w + x)];
-      sum[at(x + 1, y + 1)] =
-          sum[at(x, y + 1)] + sum[at(x + 1, y)] - sum[at(x, y)] + (off ? p.at(x, y) : 0.0);
-      count[at(x + 1, y + 1)] =
-          count[at(x, y + 1)] + count[at(x + 1, y)] - count[at(x, y)] + (off ? 1 : 0);
-    }
-  std::vector<unsigned char> out = object;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      if (out[static_cast<std::size_t>(y * w + x)]) continue;
-      const int x0 = std::max(0, x - kFaintHalf), x1 = std::min(w, x + kFaintHalf + 1),
-                y0 = std::max(0, y - kFaintHalf), y1 = std::min(h, y + kFaintHalf + 1);
-      const int n = count[at(x1, y1)] - count[at(x0, y1)] - count[at(x1, y0)] + count[at(x0, y0)];
-      const double total = sum[at(x1, y1)] - sum[at(x0, y1)] - sum[at(x1, y0)] + sum[at(x0, y0)];
-      // At least half the window: a lone gap between object pixels is theirs already.
-      if (2 * n >= (x1 - x0) * (y1 - y0) && total > 0.5 * threshold * n)
-        out[static_cast<std::size_t>(y * w + x)] = 1;
-    }
-  return out;
-}
-
-// The component of object pixels (faint ones included) holding nearCentre()'s pixel (flood
-// fill, 4-connected): the region's silhouette, faces of different shading included.
+// The component of object pixels holding nearCentre()'s pixel (flood fill, 4-connected): the
+// region's silhouette, faces of different shading included.
 std::vector<unsigned char> centreComponent(const RetinaImage& p, const PipelineSettings& s) {
   std::vector<unsigned char> mask(p.intensity.size(), 0);
-  const std::vector<unsigned char> object =
-      withFaintPixels(p, objectPixels(p, s.threshold), s.threshold);
+  const std::vector<unsigned char> object = objectPixels(p, s.threshold);
   const int seed = nearCentre(object, p.width, p.height);
   if (seed < 0) return mask;
   std::vector<int> stack{seed};
