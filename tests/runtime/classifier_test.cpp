@@ -276,6 +276,20 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-5.yml")
           .find("line 3: an indentation of 1 space ("),
       std::string::npos);
+  // A sixth: an item written "-   - ", then a bracket opened inside a value ("0eh\x91l[")
+  // with keys at other indentations after it, inside the list it seemed to open.
+  EXPECT_NE(
+      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-6.yml")
+          .find("line 5: a sequence item must be '- value' (one space) or '-'"),
+      std::string::npos);
+  write(scratch("inside.yml"), "%YAML:1.0\n---\nclasses:\n   - 0eh[ 0\n cols: 1\n");
+  EXPECT_NE(loadError(scratch("inside.yml")).find("line 4: a bracket inside a value"),
+            std::string::npos)
+      << loadError(scratch("inside.yml"));
+  write(scratch("list.yml"), "%YAML:1.0\n---\nfeature_mean: [ 1., -2.5e-01,\n oc: 5 ]\n");
+  EXPECT_NE(loadError(scratch("list.yml")).find("line 4: ':' inside a list of numbers"),
+            std::string::npos)
+      << loadError(scratch("list.yml"));
   write(scratch("deep.yml"), "%YAML:1.0\n---\nclasses:\n      - box\n");
   EXPECT_NE(loadError(scratch("deep.yml")).find("line 4: indented more than one step"),
             std::string::npos)

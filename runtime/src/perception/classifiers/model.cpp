@@ -184,20 +184,31 @@ std::string strayTag(const std::string& line) {
   return "";
 }
 
-// The shape rules of badShape() for one line whose first non-space is at `first`.
+// The shape rules of badShape() for one line whose first non-space is at `first`. A bracket
+// opens only a value ("key: [ 1., 2.,"), as OpenCV writes its lists of numbers, and what
+// follows up to its closing bracket is numbers: digits, signs, points, letters (".Nan",
+// "1e-3"), commas and spaces; no quote, no key, no bracket inside.
 std::string lineShape(const std::string& line, std::size_t first, int& flow) {
   const auto scan = [&](std::size_t from) -> std::string {
     bool quoted = false;
     for (std::size_t k = from; k < line.size(); ++k) {
       const char c = line[k];
-      if (quoted && c == '\\') {
+      if (flow > 0) {
+        if (c == ']' || c == '}') {
+          --flow;
+        } else if (!std::isalnum(static_cast<unsigned char>(c)) && c != '+' && c != '-' &&
+                   c != '.' && c != ',' && c != ' ') {
+          return std::string("'") + c + "' inside a list of numbers";
+        }
+      } else if (quoted && c == '\\') {
         ++k;
       } else if (c == '"') {
         quoted = !quoted;
       } else if (!quoted && (c == '[' || c == '{')) {
+        if (k != from) return "a bracket inside a value (a list opens the value)";
         ++flow;
       } else if (!quoted && (c == ']' || c == '}')) {
-        if (--flow < 0) return "a closing bracket that closes nothing";
+        return "a closing bracket that closes nothing";
       }
     }
     return quoted ? "a quoted string not closed on its line" : "";
@@ -209,7 +220,8 @@ std::string lineShape(const std::string& line, std::size_t first, int& flow) {
   };
   if (line[first] == '-') {
     if (first + 1 == line.size()) return "";
-    if (line[first + 1] != ' ') return "a sequence item must be '- value' or '-'";
+    if (line[first + 1] != ' ' || (first + 2 < line.size() && line[first + 2] == ' '))
+      return "a sequence item must be '- value' (one space) or '-'";
     return scan(first + 2);
   }
   if (!identifier(line[first], true)) return "expected 'key: value', '- value' or '-'";
@@ -217,7 +229,8 @@ std::string lineShape(const std::string& line, std::size_t first, int& flow) {
   while (k < line.size() && identifier(line[k], false)) ++k;
   if (k == line.size() || line[k] != ':') return "expected ':' after the key";
   if (k + 1 == line.size()) return "";
-  if (line[k + 1] != ' ') return "expected one space after 'key:'";
+  if (line[k + 1] != ' ' || (k + 2 < line.size() && line[k + 2] == ' '))
+    return "expected one space after 'key:'";
   return scan(k + 2);
 }
 
