@@ -141,6 +141,11 @@ void step(const Model& model, State& state, Perceiver& perceiver, StepTimes* tim
     state.agents[static_cast<std::size_t>(i)].percepts =
         std::move(percepts[static_cast<std::size_t>(i)]);
   lap(&StepTimes::sense);
+  if (times) {
+    const Perceiver::StageSeconds stages = perceiver.takeStageSeconds();
+    times->features += stages.features;
+    times->classify += stages.classify;
+  }
 
   // Reasoning touches shared objects: one agent after another, the more important first.
   std::vector<int> order(static_cast<std::size_t>(n));

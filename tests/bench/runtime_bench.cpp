@@ -2,7 +2,8 @@
 // through the grasp mission on its own counter of primitives (bench_worlds.h): perceiving
 // through the oracle (BM_Tick) and through their retinas with the shipped 1D model
 // (BM_TickRetina), with the median and 99th percentile tick time and the share of each phase
-// of a tick (near, sense, reason, act, objects: StepTimes).
+// of a tick (near, sense, reason, act, objects: StepTimes; of sense, features and classify,
+// summed over the threads).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -50,6 +51,8 @@ void ticks(benchmark::State& bench, const std::string& perceiverName) {
   bench.counters["p99_ms"] = 1e3 * quantile(0.99);
   bench.counters["near_ms"] = 1e3 * phases.near / n;
   bench.counters["sense_ms"] = 1e3 * phases.sense / n;
+  bench.counters["features_ms"] = 1e3 * phases.features / n;  // summed over threads
+  bench.counters["classify_ms"] = 1e3 * phases.classify / n;
   bench.counters["reason_ms"] = 1e3 * phases.reason / n;
   bench.counters["act_ms"] = 1e3 * phases.act / n;
   bench.counters["objects_ms"] = 1e3 * phases.objects / n;

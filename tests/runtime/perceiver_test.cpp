@@ -64,6 +64,19 @@ TEST(RetinaRuns, StepTimesItsPhasesWithoutChangingTheRun) {
   for (double seconds : {times.near, times.sense, times.reason, times.act, times.objects})
     EXPECT_GE(seconds, 0.0);
   EXPECT_GT(times.sense, 0.0) << "retinas take time";
+  // One agent perceives on the calling thread: features and classification are parts of
+  // its sense phase.
+  EXPECT_GT(times.features, 0.0);
+  EXPECT_GT(times.classify, 0.0);
+  EXPECT_LT(times.features + times.classify, times.sense);
+  // The oracle extracts and classifies nothing.
+  const auto oracle = makePerceivers(*model, "oracle", d);
+  ASSERT_TRUE(oracle);
+  State seen = makeState(*model);
+  StepTimes oracleTimes;
+  for (int t = 0; t < 10; ++t) step(*model, seen, *oracle, &oracleTimes);
+  EXPECT_EQ(oracleTimes.features, 0.0);
+  EXPECT_EQ(oracleTimes.classify, 0.0);
   EXPECT_EQ(timed.agents[0].x, plain.agents[0].x);
   EXPECT_EQ(timed.agents[0].percepts.size(), plain.agents[0].percepts.size());
 }

@@ -1,6 +1,7 @@
 // One look: both overview retinas, disparity, candidate regions, the region in focus.
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <numeric>
@@ -383,7 +384,12 @@ Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, co
   obs.truthInstance = out.left.instance[centre];
   obs.truthPart = out.left.part[centre];
   const FeatureExtractor* extractor = detail::sharedExtractor(settings.extractor);
-  if (extractor != nullptr) extractor->extract(obs.region, obs.fovea, obs.features);
+  if (extractor != nullptr) {
+    const auto start = std::chrono::steady_clock::now();
+    extractor->extract(obs.region, obs.fovea, obs.features);
+    obs.featureSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   out.observation = std::move(obs);
   return out;
 }

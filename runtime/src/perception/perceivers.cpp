@@ -84,6 +84,16 @@ bool AgentPerceivers::costly() const {
   return std::any_of(owned_.begin(), owned_.end(), [](const auto& p) { return p->costly(); });
 }
 
+Perceiver::StageSeconds AgentPerceivers::takeStageSeconds() {
+  StageSeconds sum;
+  for (const auto& p : owned_) {
+    const StageSeconds s = p->takeStageSeconds();
+    sum.features += s.features;
+    sum.classify += s.classify;
+  }
+  return sum;
+}
+
 void AgentPerceivers::perceive(const Model& model, const State& state, int agent, Rng& rng,
                                std::vector<Percept>& out) {
   perAgent_[static_cast<std::size_t>(agent)]->perceive(model, state, agent, rng, out);

@@ -4,6 +4,7 @@
 // model, localised by stereo, and mapped to a smart object instance. What it saw recently
 // stays in its percepts for a while (a short visual memory).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "somod/runtime/perceivers.h"
@@ -69,7 +70,12 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
                          settings.noise, rng, policy);
   if (g.look.observation) {
     const Observation& obs = *g.look.observation;
+    const auto start = std::chrono::steady_clock::now();
     g.prediction = classifier_->predict(obs.features, settings.confidence);
+    classifyNanoseconds_ += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                std::chrono::steady_clock::now() - start)
+                                .count();
+    featureNanoseconds_ += static_cast<std::int64_t>(1e9 * obs.featureSeconds);
     Percept p;
     p.classIndex =
         g.prediction.label >= 0 ? classMap_[static_cast<std::size_t>(g.prediction.label)] : -1;
@@ -83,6 +89,13 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
     g.percept = p;
   }
   return g;
+}
+
+Perceiver::StageSeconds RetinaPerceiver::takeStageSeconds() {
+  StageSeconds s;
+  s.features = 1e-9 * static_cast<double>(featureNanoseconds_.exchange(0));
+  s.classify = 1e-9 * static_cast<double>(classifyNanoseconds_.exchange(0));
+  return s;
 }
 
 void RetinaPerceiver::perceive(const Model& model, const State& state, int agent, Rng& rng,

@@ -25,6 +25,13 @@ class SOMOD_RUNTIME_EXPORT Perceiver {
   /// Whether one perception costs enough (rendering, tens of microseconds and more) for
   /// agents to be spread over threads; cheap perceivers run on the calling thread.
   virtual bool costly() const { return false; }
+  /// Seconds spent in perceive() since the last call on extracting features and on
+  /// classifying, summed over the threads that perceived (parts of a step's sense phase;
+  /// zero for perceivers that do neither). Taking them starts the count again.
+  struct StageSeconds {
+    double features = 0.0, classify = 0.0;
+  };
+  virtual StageSeconds takeStageSeconds() { return {}; }
 };
 
 /// The oracle: reads the true world, as Renault et al.'s id-buffer vision does. Every

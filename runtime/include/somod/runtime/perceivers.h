@@ -2,6 +2,8 @@
 // the choice of perceiver per agent from the world file.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +32,7 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   bool costly() const override { return true; }
   void perceive(const Model& model, const State& state, int agent, Rng& rng,
                 std::vector<Percept>& out) override;
+  StageSeconds takeStageSeconds() override;
   /// One look of an agent given what it remembers: the retinas, the regions, the region
   /// attended and, when one was, the percept it gave (classIndex -1 when not recognised).
   struct Glance {
@@ -48,6 +51,9 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   RetinaRenderer renderer_;
   std::shared_ptr<const PerceptionModel> classifier_;
   std::vector<int> classMap_;  ///< classifier label to Model::classes index (-1: not in the world)
+  // Nanoseconds of feature extraction and classification since takeStageSeconds(), added
+  // from every thread that glances.
+  mutable std::atomic<std::int64_t> featureNanoseconds_{0}, classifyNanoseconds_{0};
 };
 
 /// Why a model cannot serve an agent: its retina differs from the agent's, or it knows none
@@ -71,6 +77,7 @@ class SOMOD_RUNTIME_EXPORT AgentPerceivers : public Perceiver {
   /// The perceiver of one agent.
   Perceiver& of(int agent) const { return *perAgent_[static_cast<std::size_t>(agent)]; }
   bool costly() const override;
+  StageSeconds takeStageSeconds() override;
 
  private:
   friend SOMOD_RUNTIME_EXPORT std::unique_ptr<AgentPerceivers> makePerceivers(

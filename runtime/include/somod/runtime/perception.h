@@ -68,7 +68,8 @@ struct Observation {
   Region region;
   Foveal fovea;
   std::vector<float> features;
-  int truthInstance = -1;  ///< what is really there (training labels and evaluation only)
+  double featureSeconds = 0.0;  ///< how long the extractor took (wall-clock seconds)
+  int truthInstance = -1;       ///< what is really there (training labels and evaluation only)
   int truthPart = -1;
 };
 

@@ -14,8 +14,11 @@ SOMOD_RUNTIME_EXPORT void step(const Model& model, State& state, Perceiver& perc
 
 /// Wall-clock seconds one step spent in each of its phases (benchmarks read them).
 struct StepTimes {
-  double near = 0.0;     ///< seconds: near objects found and sorted
-  double sense = 0.0;    ///< seconds: perception (retinas, features, classification)
+  double near = 0.0;   ///< seconds: near objects found and sorted
+  double sense = 0.0;  ///< seconds: perception (retinas, features, classification)
+  /// Of sense: seconds extracting features and classifying, summed over the threads that
+  /// perceived (Perceiver::takeStageSeconds(); with one thread, parts of `sense`).
+  double features = 0.0, classify = 0.0;
   double reason = 0.0;   ///< seconds: missions and behaviours
   double act = 0.0;      ///< seconds: walking, gaze, arms and hands
   double objects = 0.0;  ///< seconds: objects' commands, attached parts, haptics
