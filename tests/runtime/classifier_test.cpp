@@ -277,11 +277,31 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
           .find("line 3: an indentation of 1 space ("),
       std::string::npos);
   // A sixth: an item written "-   - ", then a bracket opened inside a value ("0eh\x91l[")
-  // with keys at other indentations after it, inside the list it seemed to open.
+  // with keys at other indentations after it, inside the list it seemed to open. (Its line
+  // 4, an item indented under the document's start, is now refused first.)
   EXPECT_NE(
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-6.yml")
-          .find("line 5: a sequence item must be '- value' (one space) or '-'"),
+          .find("line 4: indented past a line that opens nothing"),
       std::string::npos);
+  write(scratch("spaces.yml"), "%YAML:1.0\n---\nclasses:\n   -   - box\n");
+  EXPECT_NE(loadError(scratch("spaces.yml"))
+                .find("line 4: a sequence item must be '- value' (one space) or '-'"),
+            std::string::npos)
+      << loadError(scratch("spaces.yml"));
+  // A seventh: items at the top level, indented in turn by 3 and 0 spaces under items that
+  // open nothing.
+  EXPECT_NE(
+      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-7.yml")
+          .find("line 3: indented past a line that opens nothing"),
+      std::string::npos);
+  write(scratch("top.yml"), "%YAML:1.0\n---\n- 0\n");
+  EXPECT_NE(loadError(scratch("top.yml")).find("line 3: an item at the top level"),
+            std::string::npos)
+      << loadError(scratch("top.yml"));
+  write(scratch("under.yml"), "%YAML:1.0\n---\nclasses:\n   - box\n      - cone\n");
+  EXPECT_NE(loadError(scratch("under.yml")).find("line 5: indented past a line that opens"),
+            std::string::npos)
+      << loadError(scratch("under.yml"));
   write(scratch("inside.yml"), "%YAML:1.0\n---\nclasses:\n   - 0eh[ 0\n cols: 1\n");
   EXPECT_NE(loadError(scratch("inside.yml")).find("line 4: a bracket inside a value"),
             std::string::npos)

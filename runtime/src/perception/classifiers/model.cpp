@@ -187,8 +187,11 @@ std::string strayTag(const std::string& line) {
 // The shape rules of badShape() for one line whose first non-space is at `first`. A bracket
 // opens only a value ("key: [ 1., 2.,"), as OpenCV writes its lists of numbers, and what
 // follows up to its closing bracket is numbers: digits, signs, points, letters (".Nan",
-// "1e-3"), commas and spaces; no quote, no key, no bracket inside.
-std::string lineShape(const std::string& line, std::size_t first, int& flow) {
+// "1e-3"), commas and spaces; no quote, no key, no bracket inside. `opens` tells whether the
+// line opens a block for the lines below it: "key:" or "-" alone, or with the value
+// "!!opencv-matrix".
+std::string lineShape(const std::string& line, std::size_t first, int& flow, bool& opens) {
+  opens = false;
   const auto scan = [&](std::size_t from) -> std::string {
     bool quoted = false;
     for (std::size_t k = from; k < line.size(); ++k) {
@@ -218,7 +221,10 @@ std::string lineShape(const std::string& line, std::size_t first, int& flow) {
     return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
            (!start && std::isdigit(static_cast<unsigned char>(c)));
   };
+  constexpr const char* kMatrix = "!!opencv-matrix";
   if (line[first] == '-') {
+    opens = first + 1 == line.size() ||
+            line.compare(first + 1, std::string::npos, std::string(" ") + kMatrix) == 0;
     if (first + 1 == line.size()) return "";
     if (line[first + 1] != ' ' || (first + 2 < line.size() && line[first + 2] == ' '))
       return "a sequence item must be '- value' (one space) or '-'";
@@ -228,6 +234,8 @@ std::string lineShape(const std::string& line, std::size_t first, int& flow) {
   std::size_t k = first;
   while (k < line.size() && identifier(line[k], false)) ++k;
   if (k == line.size() || line[k] != ':') return "expected ':' after the key";
+  opens = k + 1 == line.size() ||
+          line.compare(k + 1, std::string::npos, std::string(" ") + kMatrix) == 0;
   if (k + 1 == line.size()) return "";
   if (line[k + 1] != ' ' || (k + 2 < line.size() && line[k + 2] == ' '))
     return "expected one space after 'key:'";
@@ -238,19 +246,26 @@ std::string lineShape(const std::string& line, std::size_t first, int& flow) {
 /// "key:" or "key: value", "-" or "- value", indented by spaces, or a line inside a flow
 /// sequence opened on an earlier line. `flow` carries the brackets still open. Lines outside
 /// brackets are indented as the writer indents them: by steps of 3 spaces, at most one step
-/// past the last such line (`blockIndent`, which this updates). OpenCV's reader has hung on
-/// lines of other shapes ("-M--", "cols:58") and indentations, so only these reach it.
-std::string badShape(const std::string& line, int& flow, std::size_t& blockIndent) {
+/// past the last such line (`blockIndent`, which this updates), and past it only when that
+/// line opened a block (`opened`: "key:" or "-" alone, or a matrix); the top level is a
+/// mapping (keys, no items). OpenCV's reader has hung on lines of other shapes ("-M--",
+/// "cols:58") and indentations, so only these reach it.
+std::string badShape(const std::string& line, int& flow, std::size_t& blockIndent, bool& opened) {
   const std::size_t first = line.find_first_not_of(' ');
   if (first == std::string::npos) return "";
   const bool block = flow == 0;
-  if (std::string bad = lineShape(line, first, flow); !bad.empty()) return bad;
+  bool opens = false;
+  if (std::string bad = lineShape(line, first, flow, opens); !bad.empty()) return bad;
   if (!block) return "";
   if (first % 3 != 0)
     return "an indentation of " + std::to_string(first) + (first == 1 ? " space" : " spaces") +
            " (a model's lines are indented by steps of 3)";
   if (first > blockIndent + 3) return "indented more than one step (3 spaces) past the line above";
+  if (first > blockIndent && !opened)
+    return "indented past a line that opens nothing (a key with a value, or an item)";
+  if (first == 0 && line[0] == '-') return "an item at the top level (a model is a mapping)";
   blockIndent = first;
+  opened = opens;
   return "";
 }
 
@@ -279,6 +294,7 @@ std::string unsafeYaml(const std::string& path) {
   unsigned long long rows = 0;
   int flow = 0;
   std::size_t blockIndent = 0;  // spaces before the last line outside brackets
+  bool opened = false;          // whether that line opened a block
   auto at = [&](const std::string& what) { return "line " + std::to_string(number) + ": " + what; };
   for (std::string line; std::getline(in, line);) {
     ++number;
@@ -298,7 +314,8 @@ std::string unsafeYaml(const std::string& path) {
     if (line.find("!!opencv-nd-matrix") != std::string::npos)
       return at("an n-dimensional matrix (somod models have none)");
     if (number > 2)
-      if (const std::string bad = badShape(line, flow, blockIndent); !bad.empty()) return at(bad);
+      if (const std::string bad = badShape(line, flow, blockIndent, opened); !bad.empty())
+        return at(bad);
     const std::size_t key = line.find_first_not_of(" \t");
     if (key == std::string::npos) continue;
     const bool isRows = line.compare(key, 5, "rows:") == 0,
