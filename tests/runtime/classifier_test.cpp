@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <utility>
 
 #include "somod/formats/io.h"
 #include "somod/runtime/classifier.h"
@@ -283,43 +284,28 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-6.yml")
           .find("line 4: indented past a line that opens nothing"),
       std::string::npos);
-  write(scratch("spaces.yml"), "%YAML:1.0\n---\nclasses:\n   -   - box\n");
-  EXPECT_NE(loadError(scratch("spaces.yml"))
-                .find("line 4: a sequence item must be '- value' (one space) or '-'"),
-            std::string::npos)
-      << loadError(scratch("spaces.yml"));
   // A seventh: items at the top level, indented in turn by 3 and 0 spaces under items that
   // open nothing.
   EXPECT_NE(
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-7.yml")
           .find("line 3: indented past a line that opens nothing"),
       std::string::npos);
-  write(scratch("top.yml"), "%YAML:1.0\n---\n- 0\n");
-  EXPECT_NE(loadError(scratch("top.yml")).find("line 3: an item at the top level"),
-            std::string::npos)
-      << loadError(scratch("top.yml"));
-  write(scratch("under.yml"), "%YAML:1.0\n---\nclasses:\n   - box\n      - cone\n");
-  EXPECT_NE(loadError(scratch("under.yml")).find("line 5: indented past a line that opens"),
-            std::string::npos)
-      << loadError(scratch("under.yml"));
-  write(scratch("inside.yml"), "%YAML:1.0\n---\nclasses:\n   - 0eh[ 0\n cols: 1\n");
-  EXPECT_NE(loadError(scratch("inside.yml")).find("line 4: a bracket inside a value"),
-            std::string::npos)
-      << loadError(scratch("inside.yml"));
-  write(scratch("list.yml"), "%YAML:1.0\n---\nfeature_mean: [ 1., -2.5e-01,\n oc: 5 ]\n");
-  EXPECT_NE(loadError(scratch("list.yml")).find("line 4: ':' inside a list of numbers"),
-            std::string::npos)
-      << loadError(scratch("list.yml"));
-  write(scratch("deep.yml"), "%YAML:1.0\n---\nclasses:\n      - box\n");
-  EXPECT_NE(loadError(scratch("deep.yml")).find("line 4: indented more than one step"),
-            std::string::npos)
-      << loadError(scratch("deep.yml"));
-  write(scratch("colon.yml"), "%YAML:1.0\n---\nsomod_model:1\n");
-  EXPECT_NE(loadError(scratch("colon.yml")).find("line 3: expected one space after 'key:'"),
-            std::string::npos);
-  write(scratch("bracket.yml"), "%YAML:1.0\n---\nclasses: [ a ] ]\n");
-  EXPECT_NE(loadError(scratch("bracket.yml")).find("line 3: a closing bracket that closes nothing"),
-            std::string::npos);
+  // Made-up files, one for each line rule: the reason and the line it names.
+  const std::pair<const char*, const char*> shapes[] = {
+      {"classes:\n   -   - box\n", "line 4: a sequence item must be '- value' (one space) or '-'"},
+      {"- 0\n", "line 3: an item at the top level"},
+      {"classes:\n   - box\n      - cone\n", "line 5: indented past a line that opens nothing"},
+      {"classes:\n   - 0eh[ 0\n cols: 1\n", "line 4: a bracket inside a value"},
+      {"feature_mean: [ 1., -2.5e-01,\n oc: 5 ]\n", "line 4: ':' inside a list of numbers"},
+      {"classes:\n      - box\n", "line 4: indented more than one step"},
+      {"somod_model:1\n", "line 3: expected one space after 'key:'"},
+      {"classes: [ a ] ]\n", "line 3: a closing bracket that closes nothing"},
+  };
+  for (const auto& [lines, why] : shapes) {
+    write(scratch("shape.yml"), std::string("%YAML:1.0\n---\n") + lines);
+    EXPECT_NE(loadError(scratch("shape.yml")).find(why), std::string::npos)
+        << lines << " gave " << loadError(scratch("shape.yml"));
+  }
   // A matrix claiming more numbers than the file has bytes is refused before OpenCV
   // allocates it.
   std::ifstream knnIn(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/knn-patch-2d.yml",
