@@ -251,45 +251,28 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   write(scratch("unanswered.yml"), unanswered);
   EXPECT_NE(loadError(scratch("unanswered.yml")).find("samples but 0 responses"), std::string::npos)
       << loadError(scratch("unanswered.yml"));
-  // And a file on which OpenCV's YAML reader never returns: refused before it is parsed.
-  const std::string hang =
-      std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang.yml";
-  EXPECT_NE(loadError(hang).find("line 2: expected '---'"), std::string::npos);
-  EXPECT_NE(
-      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-2.yml")
-          .find("line 2: expected '---'"),
-      std::string::npos);
-  // A third hang: a second document after a tag OpenCV does not write.
-  EXPECT_NE(
-      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-3.yml")
-          .find("line 3: the YAML tag '!1;'"),
-      std::string::npos);
-  // A fourth: lines of shapes OpenCV never writes ("-M--" after a mapping at another
-  // indentation). Only its writer's shapes reach its reader.
-  // (Its line 3, a key indented by 5 spaces, is now refused first.)
-  EXPECT_NE(
-      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-4.yml")
-          .find("line 3: an indentation of 5 spaces"),
-      std::string::npos);
-  // A fifth: keys and items at indentations OpenCV's writer never uses (a key at 1 space,
-  // then one at 0, items at 4, 1, 6 and 5).
-  EXPECT_NE(
-      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-5.yml")
-          .find("line 3: an indentation of 1 space ("),
-      std::string::npos);
-  // A sixth: an item written "-   - ", then a bracket opened inside a value ("0eh\x91l[")
-  // with keys at other indentations after it, inside the list it seemed to open. (Its line
-  // 4, an item indented under the document's start, is now refused first.)
-  EXPECT_NE(
-      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-6.yml")
-          .find("line 4: indented past a line that opens nothing"),
-      std::string::npos);
-  // A seventh: items at the top level, indented in turn by 3 and 0 spaces under items that
-  // open nothing.
-  EXPECT_NE(
-      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-yaml-hang-7.yml")
-          .find("line 3: indented past a line that opens nothing"),
-      std::string::npos);
+  // Files on which OpenCV's YAML reader never returns, found by the model_loader fuzzer:
+  // refused before it parses them, each with the reason for its first bad line.
+  const std::pair<const char*, const char*> hangs[] = {
+      {"regression-yaml-hang.yml", "line 2: expected '---'"},
+      {"regression-yaml-hang-2.yml", "line 2: expected '---'"},
+      // A second document after a tag OpenCV does not write.
+      {"regression-yaml-hang-3.yml", "line 3: the YAML tag '!1;'"},
+      // "-M--" after a mapping at another indentation; its line 3, a key indented by 5
+      // spaces, is refused first.
+      {"regression-yaml-hang-4.yml", "line 3: an indentation of 5 spaces"},
+      // Keys and items at indentations the writer never uses (1, 0, then 4, 1, 6 and 5).
+      {"regression-yaml-hang-5.yml", "line 3: an indentation of 1 space ("},
+      // "-   - ", then a bracket opened inside a value ("0eh\x91l[") with keys inside the
+      // list it seemed to open; its line 4, an item under the document's start, goes first.
+      {"regression-yaml-hang-6.yml", "line 4: indented past a line that opens nothing"},
+      // Top-level items indented in turn by 3 and 0 spaces under items that open nothing.
+      {"regression-yaml-hang-7.yml", "line 3: indented past a line that opens nothing"},
+  };
+  for (const auto& [seed, why] : hangs) {
+    const std::string file = std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/" + seed;
+    EXPECT_NE(loadError(file).find(why), std::string::npos) << seed << " gave " << loadError(file);
+  }
   // Made-up files, one for each line rule: the reason and the line it names.
   const std::pair<const char*, const char*> shapes[] = {
       {"classes:\n   -   - box\n", "line 4: a sequence item must be '- value' (one space) or '-'"},

@@ -221,10 +221,12 @@ std::string lineShape(const std::string& line, std::size_t first, int& flow, boo
     return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
            (!start && std::isdigit(static_cast<unsigned char>(c)));
   };
-  constexpr const char* kMatrix = "!!opencv-matrix";
+  // The rest of the line after "-" or "key:" that opens a block below it.
+  const auto opensBlock = [&](std::size_t after) {
+    return after == line.size() || line.compare(after, std::string::npos, " !!opencv-matrix") == 0;
+  };
   if (line[first] == '-') {
-    opens = first + 1 == line.size() ||
-            line.compare(first + 1, std::string::npos, std::string(" ") + kMatrix) == 0;
+    opens = opensBlock(first + 1);
     if (first + 1 == line.size()) return "";
     if (line[first + 1] != ' ' || (first + 2 < line.size() && line[first + 2] == ' '))
       return "a sequence item must be '- value' (one space) or '-'";
@@ -234,8 +236,7 @@ std::string lineShape(const std::string& line, std::size_t first, int& flow, boo
   std::size_t k = first;
   while (k < line.size() && identifier(line[k], false)) ++k;
   if (k == line.size() || line[k] != ':') return "expected ':' after the key";
-  opens = k + 1 == line.size() ||
-          line.compare(k + 1, std::string::npos, std::string(" ") + kMatrix) == 0;
+  opens = opensBlock(k + 1);
   if (k + 1 == line.size()) return "";
   if (line[k + 1] != ' ' || (k + 2 < line.size() && line[k + 2] == ' '))
     return "expected one space after 'key:'";
