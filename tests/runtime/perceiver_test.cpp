@@ -274,8 +274,30 @@ TEST(PartDetection, StereoPlacesALegAtItsOwnDepthNotAtAnotherLegs) {
         if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
       });
   ASSERT_GE(focused, 20) << "looks that attended the leg aimed at";
-  // 71 of 74; 65 when the region's best shift was taken without the wider context.
-  EXPECT_GE(right, focused - 4) << "of " << focused << " looks at a leg";
+  // 73 of 74; 71 before a lean of the wider window to another leg meant the vergence, 65
+  // when the region's best shift was taken without the wider context.
+  EXPECT_GE(right, focused - 2) << "of " << focused << " looks at a leg";
+}
+
+// Stereo never puts a region behind the eyes: a shift whose two rays diverge meets them
+// behind the head (above it, when the eyes look down at a leg), and among four alike legs
+// such a shift can match about as well as the right one. 200 looks at the legs from all
+// around the chair, 0.8 to 3 m away: every region of every look lies in front of the left
+// eye and within the agent's range (6 m in the chair world).
+TEST(PartDetection, NoRegionIsPlacedBehindTheEyes) {
+  int regions = 0, behind = 0;
+  lookAtChairLegs(
+      50, 99, [](int j) { return around(-M_PI + 0.125 * j, 0.8 + 0.045 * j); },
+      [&](const ChairLook& look) {
+        const EyePoses eyes = eyePoses(look.model, look.state, 0);
+        for (const Region& reg : look.glance.look.regions) {
+          ++regions;
+          const Vec3 offset = reg.position - eyes.left;
+          if (offset.dot(eyes.leftDir) <= 0 || offset.norm() > 6.0) ++behind;  // the world's range
+        }
+      });
+  ASSERT_GE(regions, 200);
+  EXPECT_EQ(behind, 0) << "of " << regions << " regions";
 }
 
 }  // namespace

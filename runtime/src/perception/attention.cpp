@@ -56,11 +56,25 @@ std::vector<float> smoothRows(const RetinaImage& img) {
 struct Geometry {
   const RetinaSpec& spec;
   Iso3 left, right;
+  double range = 1e3;  // metres: how far the eyes see
   // Triangulates the left pixel (x, y) with disparity d.
   Vec3 point(double x, double y, double d) const {
     const Vec3 a = left.linear() * pixelDirection(spec, x, y);
     const Vec3 b = right.linear() * pixelDirection(spec, x - d, y);
     return triangulate(left.translation(), a, right.translation(), b);
+  }
+  // Whether the rays of the left pixel (x, y) and its match at disparity d meet in front of
+  // both eyes and within range: a shift whose rays diverge meets them behind the eyes (a
+  // point above and behind the head when they look down), which no object can be.
+  bool ahead(double x, double y, double d) const {
+    const Vec3 a = left.linear() * pixelDirection(spec, x, y);
+    const Vec3 b = right.linear() * pixelDirection(spec, x - d, y);
+    const Vec3 w = left.translation() - right.translation();
+    const double aa = a.dot(a), ab = a.dot(b), bb = b.dot(b), aw = a.dot(w), bw = b.dot(w);
+    const double denom = aa * bb - ab * ab;
+    if (std::abs(denom) < 1e-12) return false;
+    const double sa = (ab * bw - bb * aw) / denom, sb = (aa * bw - ab * aw) / denom;
+    return sa > 0 && sb > 0 && sa * std::sqrt(aa) <= range;
   }
   double depth(double x, double y, double d) const {
     return (point(x, y, d) - left.translation()).norm();
@@ -75,12 +89,16 @@ struct Geometry {
 // other local minima cost less than kTie times the best, the candidates are scored again
 // over a window widened by kContext pixels, whose neighbouring shapes (the other legs, in the
 // same order in both eyes) tell them apart, and the best of those is taken if it is clearly
-// best (under 0.85 of every other). Otherwise the narrow window's best is taken if it is
-// clearly best; else 0 (the vergence distance). NaN when the region cannot be matched.
+// best (under 0.85 of every other). When the wider window leans to another candidate than
+// the narrow one without being clear, 0 (the vergence distance). Otherwise the narrow
+// window's best is taken if it is clearly best; else 0. Only shifts whose rays meet in front
+// of both eyes and within range are matches (Geometry::ahead). NaN when the region cannot be
+// matched.
 constexpr int kMargin = 4, kContext = 16;  // pixels
 constexpr double kTie = 3.0;
 double regionDisparity(const RetinaImage& left, const RetinaImage& right, const Region& r,
-                       int maxShift) {
+                       int maxShift, const Geometry& g) {
+  const double xc = 0.5 * (r.x0 + r.x1), yc = 0.5 * (r.y0 + r.y1);
   const auto sad = [&](int margin, int s) {  // mean absolute difference at shift s, or inf
     const int x0 = std::max(0, r.x0 - margin), x1 = std::min(left.width, r.x1 + margin);
     double sum = 0;
@@ -97,7 +115,10 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
   std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
   int best = -1;
   for (int k = 0; k <= 2 * maxShift; ++k) {
-    cost[static_cast<std::size_t>(k)] = sad(kMargin, k - maxShift);
+    // Shifts that put the region behind the eyes or out of range are not matches.
+    cost[static_cast<std::size_t>(k)] = g.ahead(xc, yc, k - maxShift)
+                                            ? sad(kMargin, k - maxShift)
+                                            : std::numeric_limits<double>::infinity();
     if (std::isfinite(cost[static_cast<std::size_t>(k)]) &&
         (best < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(best)]))
       best = k;
@@ -126,8 +147,11 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
   if (tied && chosen < 0.85 * rival) {
     best = pick;
   } else {
-    // Not unique (a small, faint region): trust the vergence, which puts the fixated point
-    // at disparity zero.
+    // Not unique: trust the vergence, which puts the fixated point at disparity zero. So
+    // when the wider window leans to another candidate than the narrow one, though not
+    // clearly (alike legs side by side: neither window can say which is which), and when
+    // the narrow window's best is not clearly best (a small, faint region).
+    if (tied && pick != best) return 0.0;
     double narrowRival = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= 2 * maxShift; ++k)
       if (std::abs(k - best) >= 3) narrowRival = std::min(narrowRival, at(k));
@@ -258,7 +282,7 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
     // In images, specks of noise on a dark surface: a region needs a few pixels.
     if (img.height > 1 && area[k] < kMinArea) continue;
     const int cy = (reg.y0 + reg.y1) / 2;
-    const double d = regionDisparity(img, right, reg, std::max(4, img.width / 4));
+    const double d = regionDisparity(img, right, reg, std::max(4, img.width / 4), g);
     if (std::isnan(d)) continue;
     const double xc = 0.5 * (reg.x0 + reg.x1), yc = 0.5 * (reg.y0 + reg.y1);
     reg.disparity = d;
@@ -307,7 +331,7 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
       Region in;
       in.x0 = a;
       in.x1 = b;
-      const double d = regionDisparity(img, right, in, std::max(4, img.width / 4));
+      const double d = regionDisparity(img, right, in, std::max(4, img.width / 4), g);
       if (std::isnan(d)) continue;
       const double xc = 0.5 * (a + b);
       in.disparity = d;
@@ -359,7 +383,7 @@ Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, co
           const PipelineSettings& settings, double range, double noise, Rng& rng,
           const AttentionPolicy& policy) {
   Look out;
-  const Geometry g{settings.retina, leftEyeFrame(eyes), rightEyeFrame(eyes)};
+  const Geometry g{settings.retina, leftEyeFrame(eyes), rightEyeFrame(eyes), range};
   renderer.render(scene, g.left, settings.retina, range, noise, &rng, out.left);
   renderer.render(scene, g.right, settings.retina, range, noise, &rng, out.right);
   const int w = settings.retina.width;
