@@ -49,6 +49,39 @@ double residual(const std::vector<double>& v, std::size_t i0, std::size_t i1, in
   return std::max(0.0, yy - 2 * fit + quad);
 }
 
+// Least-squares residuals of straight lines through any range of one profile, each in
+// constant time from prefix sums (the best split into two lines tries every cut).
+class LineFits {
+ public:
+  explicit LineFits(const std::vector<double>& v) : sums_(v.size() + 1) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double t = static_cast<double>(i), y = v[i];
+      const Sums& a = sums_[i];
+      sums_[i + 1] = {a.t + t, a.tt + t * t, a.y + y, a.ty + t * y, a.yy + y * y};
+    }
+  }
+  /// The residual of the line through v[i0, i1), as residual(v, i0, i1, 1) gives it.
+  double residual(std::size_t i0, std::size_t i1) const {
+    const std::size_t count = i1 - i0;
+    if (count <= 2) return 0.0;
+    const Sums& a = sums_[i0];
+    const Sums& b = sums_[i1];
+    const double n = static_cast<double>(count), c = 0.5 * static_cast<double>(i0 + i1 - 1);
+    const double sy = b.y - a.y, yy = b.yy - a.yy;
+    // Centred on t = i - c: the sums of t^2 and t * y.
+    const double stt = (b.tt - a.tt) - 2 * c * (b.t - a.t) + n * c * c;
+    const double sty = (b.ty - a.ty) - c * sy;
+    const double fit = sy * sy / n + (stt > 0 ? sty * sty / stt : 0.0);
+    return std::max(0.0, yy - fit);
+  }
+
+ private:
+  struct Sums {
+    double t = 0, tt = 0, y = 0, ty = 0, yy = 0;
+  };
+  std::vector<Sums> sums_;
+};
+
 // The value at x of the line fitted through v[i0, i1).
 double lineAt(const std::vector<double>& v, std::size_t i0, std::size_t i1, double x) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -89,8 +122,9 @@ void outlineCues(std::vector<double> v, double sign, double height, std::vector<
   const double floor = 1e-3 * static_cast<double>(n);
   const double quadratic = residual(v, 0, n, 2);
   double twoLines = quadratic;
+  const LineFits lines(v);
   for (std::size_t c = 3; c + 3 <= n; ++c)
-    twoLines = std::min(twoLines, residual(v, 0, c, 1) + residual(v, c, n, 1));
+    twoLines = std::min(twoLines, lines.residual(0, c) + lines.residual(c, n));
   out.push_back(static_cast<float>(bulge));
   out.push_back(static_cast<float>(static_cast<double>(at) / static_cast<double>(n - 1)));
   out.push_back(static_cast<float>(std::log((twoLines + floor) / (quadratic + floor))));
@@ -139,8 +173,9 @@ void faceCues(const Foveal& f, int x0, int x1, int top, int bottom, std::vector<
     const double line = residual(side, 0, n, 1), quadratic = residual(side, 0, n, 2);
     double twoLines = 1e18;
     std::size_t cut = n / 2;
+    const LineFits lines(side);
     for (std::size_t c = 3; c + 3 <= n; ++c) {
-      const double r = residual(side, 0, c, 1) + residual(side, c, n, 1);
+      const double r = lines.residual(0, c) + lines.residual(c, n);
       if (r < twoLines) {
         twoLines = r;
         cut = c;
