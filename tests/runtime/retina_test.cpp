@@ -132,6 +132,23 @@ TEST(Retina, DisparityHasTheSignAndSizeOfStereoGeometry) {
   EXPECT_NEAR(p.x(), depth - 0.04, 0.05) << "triangulated to the cylinder's front";
 }
 
+// Two eyes 0.1 m apart: rays that converge meet 2 m ahead (both parameters positive, the
+// point where they cross); rays that diverge meet only behind both eyes (both negative),
+// which stereo must not take for a match; parallel rays do not meet.
+TEST(Stereo, NearestPointsOfTwoRaysAreAheadOnlyWhenTheRaysConverge) {
+  const Vec3 left(0, 0.05, 0), right(0, -0.05, 0), target(2, 0, 0.3);
+  double s = 0, t = 0;
+  ASSERT_TRUE(nearestParameters(left, target - left, right, target - right, s, t));
+  EXPECT_NEAR(s, 1.0, 1e-12);
+  EXPECT_NEAR(t, 1.0, 1e-12);
+  EXPECT_LT((triangulate(left, target - left, right, target - right) - target).norm(), 1e-12);
+  const Vec3 behind(-2, 0, 0.3);  // the rays from each eye away from this point diverge
+  ASSERT_TRUE(nearestParameters(left, left - behind, right, right - behind, s, t));
+  EXPECT_LT(s, 0.0);
+  EXPECT_LT(t, 0.0);
+  EXPECT_FALSE(nearestParameters(left, Vec3::UnitX(), right, Vec3::UnitX(), s, t));
+}
+
 // The block matcher as first written, one shift at a time with every bound checked: the
 // matcher sums all shifts of a pixel at once where no bound can be crossed, and must give
 // exactly these disparities.

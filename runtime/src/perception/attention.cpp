@@ -69,12 +69,9 @@ struct Geometry {
   bool ahead(double x, double y, double d) const {
     const Vec3 a = left.linear() * pixelDirection(spec, x, y);
     const Vec3 b = right.linear() * pixelDirection(spec, x - d, y);
-    const Vec3 w = left.translation() - right.translation();
-    const double aa = a.dot(a), ab = a.dot(b), bb = b.dot(b), aw = a.dot(w), bw = b.dot(w);
-    const double denom = aa * bb - ab * ab;
-    if (std::abs(denom) < 1e-12) return false;
-    const double sa = (ab * bw - bb * aw) / denom, sb = (aa * bw - ab * aw) / denom;
-    return sa > 0 && sb > 0 && sa * std::sqrt(aa) <= range;
+    double sa = 0, sb = 0;
+    return nearestParameters(left.translation(), a, right.translation(), b, sa, sb) && sa > 0 &&
+           sb > 0 && sa * a.norm() <= range;
   }
   double depth(double x, double y, double d) const {
     return (point(x, y, d) - left.translation()).norm();

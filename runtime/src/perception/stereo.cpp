@@ -72,13 +72,21 @@ std::vector<float> stripDisparity(const float* left, const float* right, int wid
   return out;
 }
 
-Vec3 triangulate(const Vec3& oa, const Vec3& da, const Vec3& ob, const Vec3& db) {
+bool nearestParameters(const Vec3& oa, const Vec3& da, const Vec3& ob, const Vec3& db, double& s,
+                       double& t) {
   // Closest points of two lines: solve for the parameters along each ray.
   const Vec3 w = oa - ob;
   const double a = da.dot(da), b = da.dot(db), c = db.dot(db), d = da.dot(w), e = db.dot(w);
   const double denom = a * c - b * b;
-  if (std::abs(denom) < 1e-12) return oa + 1e3 * da;  // parallel: infinitely far
-  const double s = (b * e - c * d) / denom, t = (a * e - b * d) / denom;
+  if (std::abs(denom) < 1e-12) return false;
+  s = (b * e - c * d) / denom;
+  t = (a * e - b * d) / denom;
+  return true;
+}
+
+Vec3 triangulate(const Vec3& oa, const Vec3& da, const Vec3& ob, const Vec3& db) {
+  double s = 0, t = 0;
+  if (!nearestParameters(oa, da, ob, db, s, t)) return oa + 1e3 * da;  // parallel: infinitely far
   return 0.5 * ((oa + s * da) + (ob + t * db));
 }
 

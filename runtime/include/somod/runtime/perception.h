@@ -103,6 +103,12 @@ SOMOD_RUNTIME_EXPORT std::vector<float> stripDisparity(const float* left, const 
                                                        int width, int window, int maxShift,
                                                        double threshold);
 
+/// Where two rays pass nearest each other: the parameters along each (in units of its
+/// direction; negative behind its origin). False when they are parallel.
+SOMOD_RUNTIME_EXPORT bool nearestParameters(const Vec3& originA, const Vec3& dirA,
+                                            const Vec3& originB, const Vec3& dirB, double& alongA,
+                                            double& alongB);
+
 /// The world point nearest to two rays (the eyes' lines of sight through a matched pixel).
 SOMOD_RUNTIME_EXPORT Vec3 triangulate(const Vec3& originA, const Vec3& dirA, const Vec3& originB,
                                       const Vec3& dirB);
