@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <tuple>
 #include <utility>
 
 #include "somod/formats/io.h"
@@ -206,6 +207,56 @@ std::string loadError(const fs::path& file) {
 
 void write(const fs::path& file, const std::string& text) {
   std::ofstream(file, std::ios::binary) << text;
+}
+
+// The first number in `text` after each of `marks` in turn replaced by `by`.
+std::string replaceNumber(std::string text, const std::vector<std::string>& marks,
+                          const std::string& by) {
+  std::size_t at = 0;
+  for (const std::string& mark : marks) {
+    at = text.find(mark, at);
+    EXPECT_NE(at, std::string::npos) << mark;
+    if (at == std::string::npos) return text;
+    at += mark.size();
+  }
+  at = text.find_first_of("0123456789", at);
+  while (at > 0 && (text[at - 1] == '-' || text[at - 1] == '.')) --at;
+  return text.replace(at, text.find_first_of(", ]\n", at) - at, by);
+}
+
+// A number that is not finite in a model file (".Nan", ".Inf", or one out of range, 1e999)
+// makes every prediction noise: the model_loader fuzzer found a file whose MLP, with an
+// infinite weight, predicted class 0 with confidence NaN, then another class once saved and
+// loaded again. Refused wherever it is, for every classifier.
+TEST(Classifier, ModelsWithNumbersThatAreNotFiniteAreRefused) {
+  const std::tuple<const char*, std::vector<std::string>, const char*> places[] = {
+      {"mlp", {"classifier_data:", "weights:"}, "the network's weights hold"},
+      {"som", {"classifier_data:", "weights:", "data:"}, "the map holds"},
+      {"knn", {"classifier_data:", "samples:", "data:"}, "the neighbours hold"},
+  };
+  for (const auto& [kind, marks, why] : places) {
+    const Trained t(kind);
+    ASSERT_TRUE(t.model) << kind;
+    const fs::path good = scratch(std::string("finite-") + kind + ".yml");
+    ASSERT_FALSE(t.model->save(good.string()).hasErrors());
+    std::ifstream in(good, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const fs::path file = scratch(std::string("not-finite-") + kind + ".yml");
+    for (const char* bad : {".Inf", "-.Inf", ".Nan", "1e999"}) {
+      write(file, replaceNumber(text, marks, bad));
+      EXPECT_NE(loadError(file).find(std::string(why) + " a number that is not finite"),
+                std::string::npos)
+          << kind << " with " << bad << " gave " << loadError(file);
+    }
+    write(file, replaceNumber(text, {"feature_scale:"}, ".Nan"));
+    EXPECT_NE(loadError(file).find("the feature normalisation holds a number that is not finite"),
+              std::string::npos)
+        << loadError(file);
+  }
+  // The fuzzer's file: an infinite feature scale (and a weight of 9.5e503).
+  EXPECT_NE(loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-non-finite.yml")
+                .find("the feature normalisation holds a number that is not finite"),
+            std::string::npos);
 }
 
 TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {

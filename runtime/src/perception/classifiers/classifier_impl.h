@@ -65,6 +65,17 @@ class MlpForward {
   double alpha_ = 1.0, beta_ = 1.0;
 };
 
+/// Whether every number of a matrix or a list is finite (no NaN, no infinity): a model file
+/// may say ".Nan", ".Inf" or 1e999, and predictions from such numbers are noise.
+inline bool allFinite(const cv::Mat& m) {
+  return m.empty() || cv::checkRange(m, true);
+}
+inline bool allFinite(const std::vector<float>& v) {
+  return allFinite(cv::Mat(1, static_cast<int>(v.size()), CV_32F, const_cast<float*>(v.data())));
+}
+inline constexpr const char* kNotFinite =
+    "a number that is not finite (.Nan, .Inf or out of range)";
+
 /// A new, untrained classifier of a kind, or null for an unknown kind.
 std::unique_ptr<Classifier> makeClassifier(const std::string& kind);
 

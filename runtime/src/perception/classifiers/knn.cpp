@@ -62,6 +62,7 @@ class Knn : public Classifier {
         responses.total() != static_cast<std::size_t>(samples.rows))
       return "the neighbours in the file are damaged: " + std::to_string(samples.rows) +
              " samples but " + std::to_string(responses.total()) + " responses";
+    if (!allFinite(samples)) return std::string("the neighbours hold ") + kNotFinite;
     for (std::size_t i = 0; i < responses.total(); ++i) {
       const float label = responses.ptr<float>()[i];
       if (!(label >= 0.0f && label < static_cast<float>(classes)))

@@ -82,6 +82,12 @@ class Mlp : public Classifier {
     if (static_cast<std::string>(node["activation_function"]) != "SIGMOID_SYM" || !alpha.isReal() ||
         !beta.isReal())
       return "the network in the file is not a symmetric-sigmoid perceptron";
+    if (!std::isfinite(static_cast<double>(alpha)) || !std::isfinite(static_cast<double>(beta)))
+      return std::string("the network's activation has ") + kNotFinite;
+    // The input scale, each layer's weights, the output scale and its inverse.
+    for (int l = 0; l < static_cast<int>(layers.total()) + 2; ++l)
+      if (!allFinite(net_->getWeights(l)))
+        return std::string("the network's weights hold ") + kNotFinite;
     forward_ = MlpForward(*net_, static_cast<double>(alpha), static_cast<double>(beta));
     return "";
   }

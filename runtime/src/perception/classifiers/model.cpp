@@ -401,6 +401,12 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
     } else if (s.retina.width < 4 || s.retina.height < 1 || !(s.retina.fieldOfView > 0) ||
                s.fovealColumns < 2 || s.fovealRows < 2) {
       error = "the pipeline settings are incomplete";
+    } else if (!std::isfinite(s.retina.fieldOfView) || !std::isfinite(s.threshold) ||
+               !std::isfinite(s.edge) || !std::isfinite(s.depthStep) ||
+               !std::isfinite(s.scanHalfHeight)) {
+      error = std::string("the pipeline settings hold ") + kNotFinite;
+    } else if (!allFinite(model->mean_) || !allFinite(model->scale_)) {
+      error = std::string("the feature normalisation holds ") + kNotFinite;
     } else if (model->mean_.size() != static_cast<std::size_t>(extractor->manifest().outputSize) ||
                model->scale_.size() != model->mean_.size()) {
       error = "the feature normalisation has " + std::to_string(model->mean_.size()) +

@@ -123,6 +123,8 @@ class Som : public Classifier {
              " features, the model says " + std::to_string(features);
     for (int l : labels_)
       if (l < 0 || l >= classes) return "a unit of the map has a class the model does not list";
+    if (!allFinite(weights_) || !allFinite(cv::Mat(purity_)) || !std::isfinite(typical_))
+      return std::string("the map holds ") + kNotFinite;
     return "";
   }
 
