@@ -5,6 +5,10 @@
   experiments_report.py frames LOG DIR EVERY BEHAVIOUR...
                                                the frame (of DIR, one every EVERY s) when
                                                each behaviour of the run's LOG finished
+  experiments_report.py look SOMOD WORLD TRACE CLASS PNG
+                                               the picture of a tick of the run's TRACE when
+                                               the agent attends an object of CLASS within
+                                               2 m (somod perceive's log on stdout)
   experiments_report.py report DIR IMAGES PLOT the tables (markdown, stdout) and the plots
 """
 import glob
@@ -79,6 +83,31 @@ def frames(log, folder, every, behaviours):
         if b not in finished:
             sys.exit("%s: %s never finished" % (log, b))
         print(os.path.join(folder, "frame_%05d.png" % math.ceil(finished[b] / every)))
+
+
+def look(somod, world, trace, cls, png):
+    """`somod perceive` at the first tick, among those where the run's first agent perceives
+    an object of class `cls` within 2 m (metres), whose look attends that object: a picture
+    of the eyes on it whatever the run's timing."""
+    candidates = []
+    for line in open(trace):
+        d = json.loads(line)
+        if "agent" not in d or "pose" not in d:
+            continue
+        x, y = d["pose"][0], d["pose"][1]
+        for p in d.get("perceived", []):
+            q = p["position"]
+            if p["class"] == cls and math.hypot(q[0] - x, q[1] - y) < 2.0:
+                candidates.append(d["tick"])
+                break
+    for tick in candidates[:400]:  # a few hundred runs of under a second
+        out = subprocess.run([somod, "perceive", world, "--tick", str(tick), "--png", png],
+                             capture_output=True, text=True, check=True).stdout
+        if "attended: " + cls in out:
+            sys.stdout.write("$ %s perceive %s --tick %d --png %s\n%s" % (somod, world, tick, png,
+                                                                          out))
+            return
+    sys.exit("no tick of %s attends a %s within 2 m" % (trace, cls))
 
 
 def accuracy(d, axis):
@@ -193,6 +222,8 @@ def main():
         frames(sys.argv[2], sys.argv[3], float(sys.argv[4]), sys.argv[5:])
     elif len(sys.argv) == 4 and sys.argv[1] == "crowd3":
         crowd3(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) == 7 and sys.argv[1] == "look":
+        look(*sys.argv[2:7])
     elif len(sys.argv) == 5 and sys.argv[1] == "report":
         report(sys.argv[2], sys.argv[3], sys.argv[4])
     else:
