@@ -259,6 +259,30 @@ TEST(Classifier, ModelsWithNumbersThatAreNotFiniteAreRefused) {
             std::string::npos);
 }
 
+// OpenCV replaces an activation parameter of 0 by its default as it reads a network, while
+// the file says 0: the model_loader fuzzer found such a file predicting class 0 with
+// confidence 0.5 (every score alike), then class 1 at 0.98 once saved and loaded again. A
+// network whose scores by somod's forward pass are not OpenCV's is refused.
+TEST(Classifier, AnMlpWhoseActivationOpenCVReadsOtherwiseIsRefused) {
+  const Trained t("mlp");
+  ASSERT_TRUE(t.model);
+  const fs::path good = scratch("activation.yml");
+  ASSERT_FALSE(t.model->save(good.string()).hasErrors());
+  std::ifstream in(good, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("f_param1: 1.");
+  ASSERT_NE(at, std::string::npos);
+  write(good, text.replace(at, 12, "f_param1: 0."));
+  EXPECT_NE(loadError(good).find("the network's activation parameters (f_param1 0.000000, "
+                                 "f_param2 1.000000) are not the ones OpenCV uses"),
+            std::string::npos)
+      << loadError(good);
+  EXPECT_NE(
+      loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-activation-zero.yml")
+          .find("are not the ones OpenCV uses"),
+      std::string::npos);
+}
+
 TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   const Trained t("mlp");
   ASSERT_TRUE(t.model);

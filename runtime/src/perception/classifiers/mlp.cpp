@@ -89,10 +89,38 @@ class Mlp : public Classifier {
       if (!allFinite(net_->getWeights(l)))
         return std::string("the network's weights hold ") + kNotFinite;
     forward_ = MlpForward(*net_, static_cast<double>(alpha), static_cast<double>(beta));
+    // OpenCV replaces some activation parameters as it reads them (0 by its defaults): the
+    // forward pass must give OpenCV's own scores for the network it read, or predictions
+    // would change once the model is saved and loaded again (found by the fuzzer).
+    if (!sameScoresAsOpenCV(features))
+      return "the network's activation parameters (f_param1 " +
+             std::to_string(static_cast<double>(alpha)) + ", f_param2 " +
+             std::to_string(static_cast<double>(beta)) +
+             ") are not the ones OpenCV uses for it (damaged file?)";
     return "";
   }
 
  private:
+  // Whether the forward pass and OpenCV's predict() agree on two probe inputs (all zeros,
+  // and 0.5 of alternating sign), within 1e-4 of each score's size.
+  bool sameScoresAsOpenCV(int features) const {
+    for (const float value : {0.0f, 0.5f}) {
+      cv::Mat probe(1, features, CV_32F);
+      for (int i = 0; i < features; ++i) probe.at<float>(0, i) = (i % 2 == 0) ? value : -value;
+      cv::Mat theirs;
+      net_->predict(probe, theirs);
+      std::vector<float> ours;
+      forward_.scores(probe.ptr<float>(0), ours);
+      if (theirs.type() != CV_32F || static_cast<std::size_t>(theirs.cols) != ours.size())
+        return false;
+      for (std::size_t k = 0; k < ours.size(); ++k) {
+        const float library = theirs.at<float>(0, static_cast<int>(k));
+        if (!(std::abs(ours[k] - library) <= 1e-4f * (1.0f + std::abs(library)))) return false;
+      }
+    }
+    return true;
+  }
+
   /// Why the network's data cannot be used (layer sizes, weights and scales that do not
   /// match), or empty.
   static std::string damage(const cv::FileNode& node) {
