@@ -209,6 +209,14 @@ void write(const fs::path& file, const std::string& text) {
   std::ofstream(file, std::ios::binary) << text;
 }
 
+// The text of a model saved to a scratch file.
+std::string savedText(const PerceptionModel& model, const std::string& name) {
+  const fs::path file = scratch(name);
+  EXPECT_FALSE(model.save(file.string()).hasErrors()) << name;
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 // The first number in `text` after each of `marks` in turn replaced by `by`.
 std::string replaceNumber(std::string text, const std::vector<std::string>& marks,
                           const std::string& by) {
@@ -237,10 +245,7 @@ TEST(Classifier, ModelsWithNumbersThatAreNotFiniteAreRefused) {
   for (const auto& [kind, marks, why] : places) {
     const Trained t(kind);
     ASSERT_TRUE(t.model) << kind;
-    const fs::path good = scratch(std::string("finite-") + kind + ".yml");
-    ASSERT_FALSE(t.model->save(good.string()).hasErrors());
-    std::ifstream in(good, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string text = savedText(*t.model, std::string("finite-") + kind + ".yml");
     const fs::path file = scratch(std::string("not-finite-") + kind + ".yml");
     for (const char* bad : {".Inf", "-.Inf", ".Nan", "1e999"}) {
       write(file, replaceNumber(text, marks, bad));
@@ -266,10 +271,8 @@ TEST(Classifier, ModelsWithNumbersThatAreNotFiniteAreRefused) {
 TEST(Classifier, AnMlpWhoseActivationOpenCVReadsOtherwiseIsRefused) {
   const Trained t("mlp");
   ASSERT_TRUE(t.model);
+  std::string text = savedText(*t.model, "activation.yml");
   const fs::path good = scratch("activation.yml");
-  ASSERT_FALSE(t.model->save(good.string()).hasErrors());
-  std::ifstream in(good, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t at = text.find("f_param1: 1.");
   ASSERT_NE(at, std::string::npos);
   write(good, text.replace(at, 12, "f_param1: 0."));
@@ -286,10 +289,7 @@ TEST(Classifier, AnMlpWhoseActivationOpenCVReadsOtherwiseIsRefused) {
 TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   const Trained t("mlp");
   ASSERT_TRUE(t.model);
-  const fs::path good = scratch("good.yml");
-  ASSERT_FALSE(t.model->save(good.string()).hasErrors());
-  std::ifstream in(good, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = savedText(*t.model, "good.yml");
 
   EXPECT_NE(loadError(scratch("missing.yml")).find("does not exist"), std::string::npos);
   write(scratch("empty.yml"), "");
