@@ -101,22 +101,17 @@ class Mlp : public Classifier {
   }
 
  private:
-  // Whether the forward pass and OpenCV's predict() agree on two probe inputs (all zeros,
-  // and 0.5 of alternating sign), within 1e-4 of each score's size.
+  // Whether the forward pass and OpenCV's predict() agree (compareScores) on two probe
+  // inputs (all zeros, and 0.5 of alternating sign), within 1e-4 of each score's size.
   bool sameScoresAsOpenCV(int features) const {
     for (const float value : {0.0f, 0.5f}) {
       cv::Mat probe(1, features, CV_32F);
       for (int i = 0; i < features; ++i) probe.at<float>(0, i) = (i % 2 == 0) ? value : -value;
-      cv::Mat theirs;
-      net_->predict(probe, theirs);
-      std::vector<float> ours;
-      forward_.scores(probe.ptr<float>(0), ours);
-      if (theirs.type() != CV_32F || static_cast<std::size_t>(theirs.cols) != ours.size())
-        return false;
-      for (std::size_t k = 0; k < ours.size(); ++k) {
-        const float library = theirs.at<float>(0, static_cast<int>(k));
-        if (!(std::abs(ours[k] - library) <= 1e-4f * (1.0f + std::abs(library)))) return false;
-      }
+      std::vector<float> ours, library;
+      if (!compareScores(probe, ours, library) || ours.size() != library.size()) return false;
+      for (std::size_t k = 0; k < ours.size(); ++k)
+        if (!(std::abs(ours[k] - library[k]) <= 1e-4f * (1.0f + std::abs(library[k]))))
+          return false;
     }
     return true;
   }
