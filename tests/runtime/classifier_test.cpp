@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -72,6 +73,39 @@ TEST(Classifier, MlpTellsThreePrimitivesApartFromUnseenViews) {
   EXPECT_GE(e.samples, 100u) << "nearly every view shows its object";
   EXPECT_GE(e.accuracy, 0.9);
   for (double perClass : e.perClass) EXPECT_GE(perClass, 0.8);
+}
+
+// With enough views the MLP sets a tenth of its training views aside, trains in rounds of
+// 10 epochs, tells after each how many of them it gets wrong, keeps the best network and
+// stops once 8 rounds in a row do no better, long before the 2,000 epochs it may take.
+TEST(Classifier, MlpTrainingStopsOnceRoundsDoNoBetterOnViewsSetAside) {
+  TrainingOptions options;
+  options.classifier = "mlp";
+  options.views = 150;
+  options.seed = 5;
+  options.classifierOptions.seed = 5;
+  std::vector<std::string> rounds;
+  options.classifierOptions.progress = [&](const std::string& how) { rounds.push_back(how); };
+  TrainingReport report;
+  std::string error;
+  const std::vector<ObjectModel> three = objects({"cone", "sphere", "box"});
+  const auto model = trainPerception(three, options, report, error);
+  ASSERT_TRUE(model) << error;
+  ASSERT_FALSE(rounds.empty());
+  int epochs = 0, wrong = 0, aside = 0, best = 0;
+  ASSERT_EQ(std::sscanf(rounds.back().c_str(), "epoch %d: %d of %d set-aside views wrong (best %d)",
+                        &epochs, &wrong, &aside, &best),
+            4)
+      << rounds.back();
+  EXPECT_EQ(epochs, 10 * static_cast<int>(rounds.size()));
+  EXPECT_LT(epochs, 2000) << "it stopped by itself";
+  EXPECT_GE(rounds.size(), 9u) << "at least the 8 rounds that did no better after the first";
+  EXPECT_NEAR(aside, 0.1 * static_cast<double>(report.trainViews),
+              0.05 * static_cast<double>(report.trainViews));
+  EXPECT_LE(best, wrong);
+  TrainingOptions same = options;
+  const Evaluation e = evaluate(*model, model->classes(), renderViews(three, same, 40, 991));
+  EXPECT_GE(e.accuracy, 0.9);
 }
 
 TEST(Classifier, SomAndKnnLearnTheSameSetWellAboveChance) {

@@ -182,8 +182,9 @@ void addTrain(CLI::App& app, int* exitCode) {
   cmd->add_option("--seed", o->seed, "Seed of the views and the training");
   cmd->add_option("--hidden", o->hidden, "Hidden units of the MLP")->check(CLI::Range(2, 1000));
   cmd->add_option("--epochs", o->epochs,
-                  "Training epochs of the MLP (at most; it stops earlier when it converges) or "
-                  "the SOM (default 2000)")
+                  "Training epochs of the MLP (at most; it stops earlier once 8 rounds of 10 in a "
+                  "row do no better on a tenth of the views set aside) or the SOM (default "
+                  "2000)")
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--rprop", o->rprop, "Train the MLP with resilient propagation");
   std::vector<std::string> extractors;

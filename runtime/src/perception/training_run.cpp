@@ -72,10 +72,14 @@ std::unique_ptr<PerceptionModel> trainPerception(const std::vector<ObjectModel>&
     samples.insert(samples.end(), v.features.begin(), v.features.end());
     labels.push_back(v.label);
   }
-  if (progress) progress(1.0, "training the " + options.classifier + " classifier");
+  const std::string doing = "training the " + options.classifier + " classifier";
+  if (progress) progress(1.0, doing);
+  ClassifierOptions classifierOptions = options.classifierOptions;
+  if (progress && !classifierOptions.progress)
+    classifierOptions.progress = [&](const std::string& how) { progress(1.0, doing + ", " + how); };
   std::unique_ptr<PerceptionModel> model =
       PerceptionModel::train(options.classifier, report.classes, options.pipeline, samples,
-                             features, labels, options.classifierOptions, error);
+                             features, labels, classifierOptions, error);
   report.trainSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   if (!model) return nullptr;

@@ -39,6 +39,8 @@ struct ClassifierOptions {
   int somSide = 14;       ///< som: the map is side x side units
   int k = 5;              ///< knn: neighbours
   std::uint64_t seed = 1;
+  /// mlp: told after each round of training how the network does (may be empty).
+  std::function<void(const std::string&)> progress;
 };
 
 class Classifier;

@@ -27,15 +27,69 @@ class Mlp : public Classifier {
     if (options.rprop) {
       net_->setTrainMethod(cv::ml::ANN_MLP::RPROP, 0.1, 1e-6);
     } else {
-      net_->setTrainMethod(cv::ml::ANN_MLP::BACKPROP, 0.05, 0.1);
+      net_->setTrainMethod(cv::ml::ANN_MLP::BACKPROP, kRate, kMomentum);
     }
-    net_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS,
-                                           options.iterations, 1e-6));
-    cv::Mat targets = cv::Mat::zeros(samples.rows, classes, CV_32F);
-    for (int i = 0; i < samples.rows; ++i)
-      targets.at<float>(i, labels[static_cast<std::size_t>(i)]) = 1.0f;
-    if (!net_->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, targets)))
-      return "the network did not train";
+    const auto targets = [&](const cv::Mat& rows, const std::vector<int>& of) {
+      cv::Mat t = cv::Mat::zeros(rows.rows, classes, CV_32F);
+      for (int i = 0; i < rows.rows; ++i) t.at<float>(i, of[static_cast<std::size_t>(i)]) = 1.0f;
+      return cv::ml::TrainData::create(rows, cv::ml::ROW_SAMPLE, t);
+    };
+    if (samples.rows < kHeldAsideFrom) {
+      // Too few views to set some aside: OpenCV's own rule, which ends training once the
+      // error changes by less than 1e-6 from one epoch to the next.
+      net_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS,
+                                             options.iterations, 1e-6));
+      if (!net_->train(targets(samples, labels))) return "the network did not train";
+      forward_ = MlpForward(*net_, 1.0, 1.0);
+      return "";
+    }
+    // That rule also stops on a plateau of the error, early and far from the best (89.5%
+    // after 0.7 s on one set of 300 views per class where 24 s gave 91.7%). Instead: set a
+    // tenth of the training views aside, train in rounds, and keep the network of the round
+    // that got most of them right; stop when several rounds in a row did no better. (Going
+    // back to that network at half the learning rate, down to an eighth, found no better
+    // one on 4,000 views per class: the same 98.9%, 25 s longer.)
+    cv::Mat fit, check;
+    std::vector<int> fitLabels, checkLabels;
+    cv::RNG pick(options.seed ^ 0xA51DEULL);
+    for (int i = 0; i < samples.rows; ++i) {
+      const bool aside = pick.uniform(0.0, 1.0) < 0.1;
+      (aside ? check : fit).push_back(samples.row(i));
+      (aside ? checkLabels : fitLabels).push_back(labels[static_cast<std::size_t>(i)]);
+    }
+    const cv::Ptr<cv::ml::TrainData> data = targets(fit, fitLabels);
+    const int round = options.rprop ? 50 : 10;
+    std::string best;
+    Score bestScore;
+    double leastError = 0.0;
+    int epochs = 0, stale = 0;
+    while (epochs < options.iterations && stale < kPatience) {
+      const int n = std::min(round, options.iterations - epochs);
+      net_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, n, 0.0));
+      if (!net_->train(data, epochs == 0 ? 0 : cv::ml::ANN_MLP::UPDATE_WEIGHTS))
+        return "the network did not train";
+      epochs += n;
+      forward_ = MlpForward(*net_, 1.0, 1.0);
+      const Score score = scoreOn(check, checkLabels);
+      // Training goes on while either the count or the squared error improves (the count
+      // moves in steps and stalls on small sets); the network kept is the best by count.
+      ++stale;
+      if (best.empty() || score.error < leastError) {
+        leastError = score.error;
+        stale = 0;
+      }
+      if (best.empty() || score.better(bestScore)) {
+        best = saved();
+        bestScore = score;
+        stale = 0;
+      }
+      if (options.progress)
+        options.progress("epoch " + std::to_string(epochs) + ": " + std::to_string(score.wrong) +
+                         " of " + std::to_string(check.rows) + " set-aside views wrong (best " +
+                         std::to_string(bestScore.wrong) + ")");
+    }
+    cv::FileStorage in(best, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    net_->read(in.root());
     forward_ = MlpForward(*net_, 1.0, 1.0);
     return "";
   }
@@ -149,6 +203,39 @@ class Mlp : public Classifier {
     }
     return "";
   }
+
+  // How a network does on the views set aside: wrong answers, then the squared error of
+  // its scores against the targets (0 and 1).
+  struct Score {
+    int wrong = 0;
+    double error = 0.0;
+    bool better(const Score& o) const {
+      return wrong < o.wrong || (wrong == o.wrong && error < o.error);
+    }
+  };
+  Score scoreOn(const cv::Mat& rows, const std::vector<int>& of) const {
+    Score s;
+    std::vector<float> scores;
+    for (int i = 0; i < rows.rows; ++i) {
+      forward_.scores(rows.ptr<float>(i), scores);
+      const int label = of[static_cast<std::size_t>(i)];
+      if (fromScores(scores.data(), static_cast<int>(scores.size()), 4.0).label != label) ++s.wrong;
+      for (std::size_t k = 0; k < scores.size(); ++k) {
+        const double d = scores[k] - (static_cast<int>(k) == label ? 1.0 : 0.0);
+        s.error += d * d;
+      }
+    }
+    return s;
+  }
+  std::string saved() const {
+    cv::FileStorage out(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    net_->write(out);
+    return out.releaseAndGetString();
+  }
+
+  static constexpr int kHeldAsideFrom = 200;  // training views at least, to set some aside
+  static constexpr int kPatience = 8;         // rounds without a better network
+  static constexpr double kRate = 0.05, kMomentum = 0.1;  // back-propagation's
 
   cv::Ptr<cv::ml::ANN_MLP> net_;
   MlpForward forward_;
