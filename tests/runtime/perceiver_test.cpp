@@ -279,6 +279,22 @@ TEST(PartDetection, StereoPlacesALegAtItsOwnDepthNotAtAnotherLegs) {
   EXPECT_GE(right, focused - 2) << "of " << focused << " looks at a leg";
 }
 
+// Across the strip a leg is a few centimetres wide, the chair nearly half a metre: a region
+// that narrow is a part of the chair even when the foveal view took in enough of the chair
+// for the classifier to say "chair". 300 looks at the legs from all around, 0.8 to 3 m away.
+TEST(PartDetection, ALegTheClassifierTakesForTheChairIsStillAPart) {
+  int legs = 0, looks = 0;
+  lookAtChairLegs(
+      75, 23, [](int j) { return around(-M_PI + 0.083 * j, 0.8 + 0.03 * j); },
+      [&](const ChairLook& look) {
+        ++looks;
+        legs += look.foundTheLegAsAPart() ? 1 : 0;
+      });
+  EXPECT_EQ(looks, 300);
+  // 194; 150 when the class alone decided (many looks see the seat hide the leg).
+  EXPECT_GE(legs, 185) << "of " << looks << " looks at the legs";
+}
+
 // Stereo never puts a region behind the eyes: a shift whose two rays diverge meets them
 // behind the head (above it, when the eyes look down at a leg), and among four alike legs
 // such a shift can match about as well as the right one. 200 looks at the legs from all
@@ -342,6 +358,46 @@ TEST(PartDetection, ADoorsHandleIsSeenAsAPartOfTheDoor) {
       ++found;
   }
   EXPECT_GE(found, 14) << "of " << looks << " looks at the handle";
+}
+
+// From near, or at a slant, the handle spans more pixels of the strip than an inset: its
+// own edges cut it out of the leaf's run as a region of its own, which holds its lit side
+// as an inset. That region is the handle too (an inset of the leaf), not a piece of leaf to
+// look at whole: 300 looks 0.6 to 2.5 m away, up to 0.8 rad either side of straight on.
+TEST(PartDetection, AHandleSeenFromNearOrAtASlantIsAPartToo) {
+  const CompileResult r =
+      compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/door.world.json");
+  ASSERT_TRUE(r.ok());
+  formats::Diagnostics d;
+  const auto perceivers = makePerceivers(*r.model, "retina", d);
+  ASSERT_TRUE(perceivers);
+  const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
+  State state = makeState(*r.model);
+  const int door = r.model->findInstance("door");
+  const ObjectModel& om = r.model->objects[static_cast<std::size_t>(
+      r.model->instances[static_cast<std::size_t>(door)].object)];
+  const int handle = om.findPart("handle");
+  ASSERT_GE(handle, 0);
+  const Vec3 centre = om.parts[static_cast<std::size_t>(handle)]
+                          .bounds
+                          .transformed(state.instances[static_cast<std::size_t>(door)]
+                                           .partWorld[static_cast<std::size_t>(handle)])
+                          .center();
+  int found = 0, looks = 0;
+  for (int k = 0; k < 300; ++k, ++looks) {
+    // Spread evenly over 0.6 to 2.5 m and -0.8 to 0.8 rad (golden-ratio steps).
+    const double a = std::fmod(0.618034 * k, 1.0), b = std::fmod(0.381966 * k + 0.5, 1.0);
+    const double angle = -M_PI / 2 + 0.8 * (2 * b - 1);  // radians
+    const double range = 0.6 + 1.9 * a;                  // metres
+    test::aim(*r.model, state, centre + range * Vec3(std::cos(angle), std::sin(angle), 0), centre);
+    Rng rng = Rng::stream(17, looks, 1);
+    const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
+    if (g.percept && !g.percept->whole && g.percept->instance == door &&
+        g.percept->part == handle && (g.percept->position - centre).norm() < 0.1)
+      ++found;
+  }
+  // 273; 264 before such a region was an inset and before narrow regions were parts.
+  EXPECT_GE(found, 268) << "of " << looks << " looks at the handle";
 }
 
 }  // namespace

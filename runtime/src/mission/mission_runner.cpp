@@ -37,6 +37,16 @@ double workspace(const AgentModel& am) {
   return reach + kWorkspaceMargin;
 }
 
+// Whether a percept shows an instance of a class: the whole object classified as it, or a
+// part of one (a chair's leg) whose view the classifier took for the class itself. A part
+// classified as another class (a door's handle as a cylinder) is not a cylinder to find.
+bool shows(const Model& model, const Percept& p, int classIndex) {
+  if (p.classIndex != classIndex || p.instance < 0) return false;
+  return p.whole || model.objects[static_cast<std::size_t>(
+                                      model.instances[static_cast<std::size_t>(p.instance)].object)]
+                            .classIndex == classIndex;
+}
+
 bool hasTag(const Model& model, int instance, const std::string& tag) {
   if (tag.empty()) return true;
   const auto& tags = model
@@ -97,7 +107,7 @@ struct Runner {
     const Percept* best = nullptr;
     bool bestAvailable = false;
     for (const Percept& p : a.percepts) {
-      if (!p.whole || p.classIndex != s.classIndex || p.instance < 0 || p.distance > s.within ||
+      if (!shows(model, p, s.classIndex) || p.distance > s.within ||
           !hasTag(model, p.instance, s.tag))
         continue;
       bool available = true;
@@ -229,8 +239,8 @@ struct Runner {
         continue;
       if (t.steps.empty() || t.steps[0].kind != Kind::Find) continue;
       for (const Percept& p : a.percepts) {
-        if (!p.whole || p.classIndex != t.steps[0].classIndex || p.instance < 0 ||
-            p.distance > radius || !hasTag(model, p.instance, t.steps[0].tag))
+        if (!shows(model, p, t.steps[0].classIndex) || p.distance > radius ||
+            !hasTag(model, p.instance, t.steps[0].tag))
           continue;
         emit(state, agent, "task-preempted",
              "task '" + t.name + "' (priority " + std::to_string(t.priority) + ") preempts '" +

@@ -24,6 +24,7 @@ constexpr int kDepthSide = 4;  // pixels on each side of a depth step
 // row, with at least kInsetNear plain pixels of the region on both sides.
 constexpr double kInsetContrast = 0.09;  // grey level, 4.5 noise deviations of the agents
 constexpr int kInsetNear = 4, kInsetFar = 10, kInsetWidest = 6;
+constexpr int kInsetShare = 4;  // a region holding an inset is one at most 1/4 of its run
 
 // Median of the valid depths in columns [from, to) of the row starting at rowStart; NaN
 // when fewer than three are valid.
@@ -313,18 +314,26 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
         start = -1;
       }
     }
-  // A region about as narrow as an inset (its cut edges add a pixel or two on each side)
-  // with the same run going on on both sides (a handle its own edges cut out of the leaf's
-  // run) is an inset too.
+  std::vector<std::vector<std::pair<int, int>>> spanInsets;
+  for (const Region& span : spans) spanInsets.push_back(insets(img, span));
+  // A region with the same run going on on both sides (a handle its own edges cut out of
+  // the leaf's run) is an inset too when it is about as narrow as one (its cut edges add a
+  // pixel or two on each side), or when it holds one and is a small share of the run (a
+  // handle seen from near or at a slant, wider than an inset, its highlight the inset).
   for (Region& reg : out)
-    for (const Region& span : spans)
-      if (reg.x1 - reg.x0 <= kInsetWidest + 3 && reg.x0 - span.x0 >= kInsetNear &&
-          span.x1 - reg.x1 >= kInsetNear) {
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+      const Region& span = spans[k];
+      if (reg.x0 - span.x0 < kInsetNear || span.x1 - reg.x1 < kInsetNear) continue;
+      const int width = reg.x1 - reg.x0;
+      bool holds = false;
+      for (const auto& [a, b] : spanInsets[k]) holds |= a >= reg.x0 && b <= reg.x1;
+      if (width <= kInsetWidest + 3 || (holds && kInsetShare * width <= span.x1 - span.x0)) {
         reg.besideObject = true;
         reg.inset = true;
       }
-  for (const Region& span : spans)
-    for (const auto& [a, b] : insets(img, span)) {
+    }
+  for (std::size_t k = 0; k < spans.size(); ++k)
+    for (const auto& [a, b] : spanInsets[k]) {
       Region in;
       in.x0 = a;
       in.x1 = b;

@@ -17,6 +17,7 @@ constexpr double kMemorySeconds = 2.5;   // percepts not seen again for this lon
 constexpr double kRefreshSeconds = 1.0;  // a known region is classified again after this long
 constexpr double kSameObject = 0.15;     // metres: a region this near a percept is that percept
 constexpr double kPartMargin = 0.05;     // metres around an instance's bounds for parts
+constexpr double kNarrowShare = 0.25;    // of an instance's widest extent: narrower is a part
 
 double matchRadius(const Percept& p) {
   return std::max(kSameObject, 3.0 * p.error);
@@ -85,7 +86,9 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
     p.distance = obs.region.depth;
     p.whole = !(obs.region.besideObject || obs.fovea.attachedAbove || obs.fovea.pieceOfLarger);
     p.seenAt = p.classifiedAt = state.time;
-    associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset);
+    const double width =
+        (obs.region.x1 - obs.region.x0) * obs.region.depth / classifier_->pipeline().retina.focal();
+    associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset, width);
     g.percept = p;
   }
   return g;
@@ -129,11 +132,16 @@ void RetinaPerceiver::perceive(const Model& model, const State& state, int agent
 }
 
 void RetinaPerceiver::associate(const Model& model, const State& state, const AgentState& a,
-                                Percept& p, bool piece) const {
+                                Percept& p, bool piece, double width) const {
   // The class index fetches the smart object: the instance of that class where the eyes put
   // the object (a whole object) — even when it looked attached, the class is the better
   // evidence (a primitive standing on a counter) — or else, for a part, the instance whose
   // bounds hold it and the part of it nearest.
+  // A region much narrower than an instance is a part of it (a chair's leg across the
+  // strip, its seat out of view), whatever the class says of the view.
+  const auto narrow = [&](const InstanceState& is) {
+    return width < kNarrowShare * is.bounds.size().head<2>().maxCoeff();
+  };
   double best = 1e18;
   for (const auto& [instance, distance] : a.near) {
     (void)distance;
@@ -149,10 +157,10 @@ void RetinaPerceiver::associate(const Model& model, const State& state, const Ag
       best = d;
       p.instance = instance;
       // A piece of an object of one part is that object.
-      p.whole =
-          !piece || model.objects[static_cast<std::size_t>(
-                                      model.instances[static_cast<std::size_t>(instance)].object)]
-                            .parts.size() == 1;
+      p.whole = !(piece || narrow(is)) ||
+                model.objects[static_cast<std::size_t>(
+                                  model.instances[static_cast<std::size_t>(instance)].object)]
+                        .parts.size() == 1;
     }
   }
   if (p.instance >= 0 && p.whole) return;
@@ -195,6 +203,11 @@ void RetinaPerceiver::associate(const Model& model, const State& state, const Ag
       }
     }
   }
+  if (p.instance >= 0 && narrow(state.instances[static_cast<std::size_t>(p.instance)]) &&
+      model.objects[static_cast<std::size_t>(
+                        model.instances[static_cast<std::size_t>(p.instance)].object)]
+              .parts.size() > 1)
+    p.whole = false;
 }
 
 }  // namespace somod::runtime

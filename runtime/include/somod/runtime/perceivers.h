@@ -46,8 +46,10 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   const RetinaRenderer& renderer() const { return renderer_; }
 
  private:
+  // Ties a percept to an instance and maybe a part: `piece` when the eyes saw a piece of a
+  // larger shape, `width` the region's width in metres.
   void associate(const Model& model, const State& state, const AgentState& a, Percept& p,
-                 bool piece) const;
+                 bool piece, double width) const;
   RetinaRenderer renderer_;
   std::shared_ptr<const PerceptionModel> classifier_;
   std::vector<int> classMap_;  ///< classifier label to Model::classes index (-1: not in the world)
