@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -34,14 +35,14 @@ struct WorldRun {
   }
 };
 
-/// Runs a world (path relative to samples/ or absolute) until every mission ends or the
-/// tick limit; watch (if given) sees the state after every tick. Agents perceive with the
-/// oracle (the upper bound: these tests are about reasoning and acting), or with `perceiver`
-/// ("retina", or "" for each agent's own).
-inline WorldRun runWorld(const std::string& path, std::uint64_t seed = 0,
-                         std::int64_t maxTicks = 20000,
-                         const std::function<void(const WorldRun&)>& watch = {},
-                         const std::string& perceiver = "oracle") {
+/// Compiles a world (path relative to samples/ or absolute) and runs it until every mission
+/// ends or the tick limit, its agents perceiving with what `perceivers` makes of the model;
+/// watch (if given) sees the state after every tick.
+inline WorldRun runWorldWith(
+    const std::string& path, std::uint64_t seed, std::int64_t maxTicks,
+    const std::function<void(const WorldRun&)>& watch,
+    const std::function<std::unique_ptr<runtime::Perceiver>(const runtime::Model&, std::string&)>&
+        perceivers) {
   WorldRun run;
   const std::string file = path.front() == '/' ? path : std::string(SOMOD_SAMPLES_DIR) + "/" + path;
   runtime::CompileResult compiled = runtime::compileWorldFile(file);
@@ -52,24 +53,37 @@ inline WorldRun runWorld(const std::string& path, std::uint64_t seed = 0,
   if (!compiled.ok()) return run;
   run.model = compiled.model;
   run.state = runtime::makeState(*run.model, seed);
-  formats::Diagnostics unusable;
-  const std::unique_ptr<runtime::Perceiver> perceivers =
-      runtime::makePerceivers(*run.model, perceiver, unusable);
-  for (const formats::Diagnostic& d : unusable.items())
-    problems += formats::formatDiagnostic(d) + "\n";
-  EXPECT_TRUE(perceivers != nullptr) << problems;
-  if (!perceivers) return run;
+  const std::unique_ptr<runtime::Perceiver> perceiver = perceivers(*run.model, problems);
+  EXPECT_TRUE(perceiver != nullptr) << problems;
+  if (!perceiver) return run;
   std::ostringstream trace;
   runtime::TraceWriter writer(trace);
   writer.write(*run.model, run.state);
   while (run.state.tick < maxTicks && !runtime::missionsEnded(run.state)) {
-    runtime::step(*run.model, run.state, *perceivers);
+    runtime::step(*run.model, run.state, *perceiver);
     run.events.insert(run.events.end(), run.state.events.begin(), run.state.events.end());
     writer.write(*run.model, run.state);
     if (watch) watch(run);
   }
   run.trace = trace.str();
   return run;
+}
+
+/// Runs a world as runWorldWith does. Agents perceive with the oracle (the upper bound:
+/// these tests are about reasoning and acting), or with `perceiver` ("retina", or "" for
+/// each agent's own).
+inline WorldRun runWorld(const std::string& path, std::uint64_t seed = 0,
+                         std::int64_t maxTicks = 20000,
+                         const std::function<void(const WorldRun&)>& watch = {},
+                         const std::string& perceiver = "oracle") {
+  return runWorldWith(path, seed, maxTicks, watch,
+                      [&](const runtime::Model& model, std::string& problems) {
+                        formats::Diagnostics unusable;
+                        auto made = runtime::makePerceivers(model, perceiver, unusable);
+                        for (const formats::Diagnostic& d : unusable.items())
+                          problems += formats::formatDiagnostic(d) + "\n";
+                        return made;
+                      });
 }
 
 /// The instance of that name (fails the test when there is none).

@@ -83,6 +83,40 @@ TEST(Scenario, TheChairFollowsTheRobotsHand) {
   EXPECT_EQ(std::get<bool>(test::variable(run, "chair", "out_of_place")), false);
 }
 
+// The oracle's percepts, but every object of several parts is seen only by a part of it
+// (the first), classified as the object's own class: a chair's leg that the classifier
+// took for the chair.
+class PartsOnly : public Perceiver {
+ public:
+  std::string name() const override { return "parts-only"; }
+  void perceive(const Model& model, const State& state, int agent, Rng& rng,
+                std::vector<Percept>& out) override {
+    oracle_.perceive(model, state, agent, rng, out);
+    for (Percept& p : out) {
+      if (p.instance < 0) continue;
+      const ObjectModel& om = model.objects[static_cast<std::size_t>(
+          model.instances[static_cast<std::size_t>(p.instance)].object)];
+      if (om.parts.size() < 2) continue;
+      p.whole = false;
+      p.part = 0;
+    }
+  }
+
+ private:
+  OraclePerceiver oracle_;
+};
+
+// A mission's `find chair` is answered by a percept of a part of the chair classified as a
+// chair: the robot that only ever sees the chair's parts still finds it and tidies it.
+TEST(Scenario, APartClassifiedAsItsObjectsClassAnswersFind) {
+  const WorldRun run =
+      test::runWorldWith("worlds/chair.world.json", 0, 20000, {},
+                         [](const Model&, std::string&) { return std::make_unique<PartsOnly>(); });
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_TRUE(run.hasEvent("object-found", "found chair")) << run.eventLog();
+  EXPECT_EQ(std::get<bool>(test::variable(run, "chair", "out_of_place")), false);
+}
+
 TEST(Scenario, AnAttachedPartGoesWhereTheHandGoes) {
   double worst = 0, heaviest = 0;
   Vec3 carriedTo = Vec3::Zero();
