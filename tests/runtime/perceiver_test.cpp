@@ -322,42 +322,53 @@ TEST(PartDetection, NoRegionIsPlacedBehindTheEyes) {
 namespace somod::runtime {
 namespace {
 
-// Looks at the door's handle from in front of the door: the handle is as bright as the leaf
-// and only a few centimetres before it, so the strip does not cut it off by level or depth;
-// its shading (a lit side, a shaded side) stands out of the leaf as an inset, whose edges
-// close it off in the foveal view. It is reported as the handle, a part of the door, where
-// it is; the strip's inset is not the handle's ground truth (perception never reads it).
-TEST(PartDetection, ADoorsHandleIsSeenAsAPartOfTheDoor) {
+// Looks at the door's handle `looks` times, from where `place(k)` says (an angle about the
+// handle in radians, -pi/2 straight in front of the leaf, and a range in metres); counts
+// the looks that report the handle, a part of the door, within 0.1 m of its centre.
+int handleFound(int looks, std::uint64_t seed,
+                const std::function<std::pair<double, double>(int)>& place) {
   const CompileResult r =
       compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/door.world.json");
-  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.ok());
   formats::Diagnostics d;
   const auto perceivers = makePerceivers(*r.model, "retina", d);
-  ASSERT_TRUE(perceivers);
+  EXPECT_TRUE(perceivers);
+  if (!r.ok() || !perceivers) return 0;
   const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
   State state = makeState(*r.model);
   const int door = r.model->findInstance("door");
   const ObjectModel& om = r.model->objects[static_cast<std::size_t>(
       r.model->instances[static_cast<std::size_t>(door)].object)];
   const int handle = om.findPart("handle");
-  ASSERT_GE(handle, 0);
+  EXPECT_GE(handle, 0);
+  if (handle < 0) return 0;
   const Vec3 centre = om.parts[static_cast<std::size_t>(handle)]
                           .bounds
                           .transformed(state.instances[static_cast<std::size_t>(door)]
                                            .partWorld[static_cast<std::size_t>(handle)])
                           .center();
-  int found = 0, looks = 0;
-  for (int k = 0; k < 20; ++k, ++looks) {
-    const double angle = -M_PI / 2 + 0.07 * (k - 10);  // in front of the leaf, radians
-    const double range = 0.7 + 0.08 * k;               // metres
+  int found = 0;
+  for (int k = 0; k < looks; ++k) {
+    const auto [angle, range] = place(k);
     test::aim(*r.model, state, centre + range * Vec3(std::cos(angle), std::sin(angle), 0), centre);
-    Rng rng = Rng::stream(5, looks, 1);
+    Rng rng = Rng::stream(seed, static_cast<std::uint64_t>(k), 1);
     const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
     if (g.percept && !g.percept->whole && g.percept->instance == door &&
         g.percept->part == handle && (g.percept->position - centre).norm() < 0.1)
       ++found;
   }
-  EXPECT_GE(found, 14) << "of " << looks << " looks at the handle";
+  return found;
+}
+
+// Looks at the door's handle from in front of the door: the handle is as bright as the leaf
+// and only a few centimetres before it, so the strip does not cut it off by level or depth;
+// its shading (a lit side, a shaded side) stands out of the leaf as an inset, whose edges
+// close it off in the foveal view. It is reported as the handle, a part of the door, where
+// it is; the strip's inset is not the handle's ground truth (perception never reads it).
+TEST(PartDetection, ADoorsHandleIsSeenAsAPartOfTheDoor) {
+  const int found = handleFound(
+      20, 5, [](int k) { return std::make_pair(-M_PI / 2 + 0.07 * (k - 10), 0.7 + 0.08 * k); });
+  EXPECT_GE(found, 14) << "of 20 looks at the handle";
 }
 
 // From near, or at a slant, the handle spans more pixels of the strip than an inset: its
@@ -365,39 +376,13 @@ TEST(PartDetection, ADoorsHandleIsSeenAsAPartOfTheDoor) {
 // as an inset. That region is the handle too (an inset of the leaf), not a piece of leaf to
 // look at whole: 300 looks 0.6 to 2.5 m away, up to 0.8 rad either side of straight on.
 TEST(PartDetection, AHandleSeenFromNearOrAtASlantIsAPartToo) {
-  const CompileResult r =
-      compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/door.world.json");
-  ASSERT_TRUE(r.ok());
-  formats::Diagnostics d;
-  const auto perceivers = makePerceivers(*r.model, "retina", d);
-  ASSERT_TRUE(perceivers);
-  const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
-  State state = makeState(*r.model);
-  const int door = r.model->findInstance("door");
-  const ObjectModel& om = r.model->objects[static_cast<std::size_t>(
-      r.model->instances[static_cast<std::size_t>(door)].object)];
-  const int handle = om.findPart("handle");
-  ASSERT_GE(handle, 0);
-  const Vec3 centre = om.parts[static_cast<std::size_t>(handle)]
-                          .bounds
-                          .transformed(state.instances[static_cast<std::size_t>(door)]
-                                           .partWorld[static_cast<std::size_t>(handle)])
-                          .center();
-  int found = 0, looks = 0;
-  for (int k = 0; k < 300; ++k, ++looks) {
-    // Spread evenly over 0.6 to 2.5 m and -0.8 to 0.8 rad (golden-ratio steps).
+  const int found = handleFound(300, 17, [](int k) {
+    // Spread evenly over the ranges and angles (golden-ratio steps).
     const double a = std::fmod(0.618034 * k, 1.0), b = std::fmod(0.381966 * k + 0.5, 1.0);
-    const double angle = -M_PI / 2 + 0.8 * (2 * b - 1);  // radians
-    const double range = 0.6 + 1.9 * a;                  // metres
-    test::aim(*r.model, state, centre + range * Vec3(std::cos(angle), std::sin(angle), 0), centre);
-    Rng rng = Rng::stream(17, looks, 1);
-    const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
-    if (g.percept && !g.percept->whole && g.percept->instance == door &&
-        g.percept->part == handle && (g.percept->position - centre).norm() < 0.1)
-      ++found;
-  }
+    return std::make_pair(-M_PI / 2 + 0.8 * (2 * b - 1), 0.6 + 1.9 * a);
+  });
   // 273; 264 before such a region was an inset and before narrow regions were parts.
-  EXPECT_GE(found, 268) << "of " << looks << " looks at the handle";
+  EXPECT_GE(found, 268) << "of 300 looks at the handle";
 }
 
 }  // namespace
