@@ -194,10 +194,10 @@ def report(d, images, plot_tool):
         p("|---|" + "---|" * len(xs))
         for k, v in sorted(acc.items()):
             by = {x: (a, s) for x, a, s in v}
-            p("| %s | " % k + " | ".join("%.1f%% (%.1f s)" % (100 * by[x][0], by[x][1])
+            p("| %s | " % k.replace("_", " ") + " | ".join("%.1f%% (%.1f s)" % (100 * by[x][0], by[x][1])
                                          if x in by else "" for x in xs) + " |")
         p("| oracle | " + " | ".join("100%" for _ in xs) + " |")
-        series = [{"name": k, "x": [x for x, _, _ in v], "y": [a for _, a, _ in v]}
+        series = [{"name": k.replace("_", " "), "x": [x for x, _, _ in v], "y": [a for _, a, _ in v]}
                   for k, v in sorted(acc.items())]
         series.append({"name": "oracle", "x": xs, "y": [1.0] * len(xs), "dashed": True})
         plot(plot_tool, images, "experiments-accuracy-" + axis,

@@ -39,6 +39,20 @@ def test_train_refuses_one_class_and_bad_objects(somod, samples, invalid, tmp_pa
     assert not (tmp_path / "m.yml").exists()
 
 
+def test_train_takes_several_hidden_layers_and_refuses_too_many(somod, samples, tmp_path):
+    model = tmp_path / "deep.yml"
+    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--hidden", "20,10")
+    assert r.returncode == 0, r.stderr
+    assert "layer_sizes: [ 260, 20, 10, 3 ]" in model.read_text()
+    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", tmp_path / "m.yml", "--hidden", "9,8,7,6,5")
+    assert r.returncode == 2
+    assert "--hidden: At Most 4 required but received 5" in r.stderr
+    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", tmp_path / "m.yml", "--hidden", "20,1")
+    assert r.returncode == 2
+    assert "Value 1 not in range 2 to 1000" in r.stderr
+    assert not (tmp_path / "m.yml").exists()
+
+
 def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_path):
     png = tmp_path / "eyes.png"
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--png", png)

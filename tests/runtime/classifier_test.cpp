@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <thread>
 #include <tuple>
 #include <utility>
@@ -43,8 +45,10 @@ struct Trained {
   TrainingOptions options;
   TrainingReport report;
   std::unique_ptr<PerceptionModel> model;
-  explicit Trained(const std::string& kind, std::uint64_t seed = 5) {
+  explicit Trained(const std::string& kind, std::uint64_t seed = 5,
+                   std::vector<int> hidden = {40}) {
     options.classifier = kind;
+    options.classifierOptions.hidden = std::move(hidden);
     options.views = 90;
     options.seed = seed;
     options.classifierOptions.seed = seed;
@@ -117,11 +121,13 @@ TEST(Classifier, SomAndKnnLearnTheSameSetWellAboveChance) {
   }
 }
 
+// Every kind, and an MLP of two hidden layers (--hidden 16,8).
 TEST(Classifier, SavedAndLoadedModelsPredictTheSame) {
-  for (const std::string kind : {"mlp", "som", "knn"}) {
-    const Trained t(kind);
+  for (const auto& [kind, hidden] : std::vector<std::pair<std::string, std::vector<int>>>{
+           {"mlp", {40}}, {"som", {40}}, {"knn", {40}}, {"mlp", {16, 8}}}) {
+    const Trained t(kind, 5, hidden);
     ASSERT_TRUE(t.model);
-    const fs::path file = scratch(kind + ".yml");
+    const fs::path file = scratch(kind + std::to_string(hidden.size()) + ".yml");
     ASSERT_FALSE(t.model->save(file.string()).hasErrors());
     formats::Diagnostics d;
     const auto loaded = PerceptionModel::load(file.string(), d);
@@ -129,6 +135,13 @@ TEST(Classifier, SavedAndLoadedModelsPredictTheSame) {
     EXPECT_EQ(loaded->classes(), t.model->classes());
     EXPECT_EQ(loaded->kind(), kind);
     EXPECT_TRUE(loaded->pipeline() == t.model->pipeline());
+    if (kind == "mlp") {
+      std::ifstream in(file);
+      const std::string text((std::istreambuf_iterator<char>(in)), {});
+      EXPECT_NE(text.find(hidden.size() == 1 ? "[ 260, 40, 3 ]" : "[ 260, 16, 8, 3 ]"),
+                std::string::npos)
+          << "the layer sizes in the file";
+    }
     for (const TrainingView& v : unseen(t, 10)) {
       const Prediction a = t.model->predict(v.features), b = loaded->predict(v.features);
       EXPECT_EQ(a.label, b.label) << kind;

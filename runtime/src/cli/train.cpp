@@ -16,6 +16,8 @@ namespace somod::cli {
 
 namespace {
 
+constexpr int kMaxHiddenLayers = 4;  // --hidden 60,30 gives two
+
 struct Options {
   std::vector<std::string> objects;
   std::string out;
@@ -26,7 +28,7 @@ struct Options {
   int views = 300;
   double noise = 0.02;
   std::uint64_t seed = 1;
-  int hidden = 40;
+  std::vector<int> hidden{40};
   int epochs = 0;  // 0: the classifier's default
   bool rprop = false;
   std::string extractor = "shape_profile";
@@ -180,7 +182,11 @@ void addTrain(CLI::App& app, int* exitCode) {
   cmd->add_option("--noise", o->noise, "Retina noise standard deviation")
       ->check(CLI::Range(0.0, 0.5));
   cmd->add_option("--seed", o->seed, "Seed of the views and the training");
-  cmd->add_option("--hidden", o->hidden, "Hidden units of the MLP")->check(CLI::Range(2, 1000));
+  cmd->add_option("--hidden", o->hidden,
+                  "Hidden units of the MLP, one layer (40) or several, input side first (60,30)")
+      ->delimiter(',')
+      ->expected(1, kMaxHiddenLayers)
+      ->check(CLI::Range(2, 1000));
   cmd->add_option("--epochs", o->epochs,
                   "Training epochs of the MLP (at most; it stops earlier once 8 rounds of 10 in a "
                   "row do no better on a tenth of the views set aside) or the SOM (default "

@@ -33,11 +33,11 @@ SOMOD_RUNTIME_EXPORT std::vector<ClassifierManifest> classifierManifests();
 
 /// Training choices; each kind reads the ones it knows.
 struct ClassifierOptions {
-  int hidden = 40;        ///< mlp: units of the hidden layer
-  int iterations = 2000;  ///< mlp: epochs at most; som: epochs
-  bool rprop = false;     ///< mlp: resilient propagation instead of plain back-propagation
-  int somSide = 14;       ///< som: the map is side x side units
-  int k = 5;              ///< knn: neighbours
+  std::vector<int> hidden = {40};  ///< mlp: units of each hidden layer, input side first
+  int iterations = 2000;           ///< mlp: epochs at most; som: epochs
+  bool rprop = false;              ///< mlp: resilient propagation instead of plain back-propagation
+  int somSide = 14;                ///< som: the map is side x side units
+  int k = 5;                       ///< knn: neighbours
   std::uint64_t seed = 1;
   /// mlp: told after each round of training how the network does (may be empty).
   std::function<void(const std::string&)> progress;

@@ -20,9 +20,15 @@ class Mlp : public Classifier {
 
   std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
                     const ClassifierOptions& options) override {
+    if (options.hidden.empty()) return "the MLP needs at least one hidden layer";
+    for (const int units : options.hidden)
+      if (units < 1) return "a hidden layer of the MLP needs at least one unit";
     cv::theRNG().state = options.seed;  // OpenCV draws initial weights from it
     net_ = cv::ml::ANN_MLP::create();
-    net_->setLayerSizes(std::vector<int>{samples.cols, options.hidden, classes});
+    std::vector<int> layers{samples.cols};
+    layers.insert(layers.end(), options.hidden.begin(), options.hidden.end());
+    layers.push_back(classes);
+    net_->setLayerSizes(layers);
     net_->setActivationFunction(cv::ml::ANN_MLP::SIGMOID_SYM, 1.0, 1.0);
     if (options.rprop) {
       net_->setTrainMethod(cv::ml::ANN_MLP::RPROP, 0.1, 1e-6);
