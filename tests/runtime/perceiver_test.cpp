@@ -274,7 +274,8 @@ TEST(PartDetection, StereoPlacesALegAtItsOwnDepthNotAtAnotherLegs) {
         if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
       });
   ASSERT_GE(focused, 20) << "looks that attended the leg aimed at";
-  // 73 of 74; 71 before a lean of the wider window to another leg meant the vergence, 65
+  // 74 of 74 (73 before two regions could not match one place of the right strip); 71
+  // before a lean of the wider window to another leg meant the vergence, 65
   // when the region's best shift was taken without the wider context.
   EXPECT_GE(right, focused - 2) << "of " << focused << " looks at a leg";
 }
@@ -293,6 +294,27 @@ TEST(PartDetection, ALegTheClassifierTakesForTheChairIsStillAPart) {
   EXPECT_EQ(looks, 300);
   // 194; 150 when the class alone decided (many looks see the seat hide the leg).
   EXPECT_GE(legs, 185) << "of " << looks << " looks at the legs";
+}
+
+// A leg's few dark pixels can match another leg's in the right strip better than its own,
+// but that place of the right strip already shows the other leg, matched there with a
+// disparity near the vergence's: two regions are not both that place. 300 looks from all
+// around the chair, 0.8 to 3 m away: the leg in focus is placed at its own depth (within
+// 15%) in nearly every look that attends it.
+TEST(PartDetection, TwoRegionsAreNotMatchedToTheSamePlaceOfTheRightStrip) {
+  int right = 0, focused = 0;
+  lookAtChairLegs(
+      75, 31, [](int j) { return around(-M_PI + 0.083 * j, 0.8 + 0.03 * j); },
+      [&](const ChairLook& look) {
+        const auto& obs = look.glance.look.observation;
+        if (!obs || obs->truthInstance != look.chair || obs->truthPart != look.leg) return;
+        ++focused;
+        const double truth = (look.centre - eyePoses(look.model, look.state, 0).left).norm();
+        if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
+      });
+  ASSERT_GE(focused, 120) << "looks that attended the leg aimed at";
+  // 134 of 139; 129 when each region's best match was taken alone.
+  EXPECT_GE(right, 132) << "of " << focused << " looks at a leg";
 }
 
 // Stereo never puts a region behind the eyes: a shift whose two rays diverge meets them

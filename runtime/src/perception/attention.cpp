@@ -15,10 +15,11 @@ namespace somod::runtime {
 
 namespace {
 
-constexpr int kWindow = 7;     // pixels of the block matcher
-constexpr int kMinRegion = 2;  // pixels: narrower runs are noise
-constexpr int kMinArea = 5;    // pixels of a region in a 2D image
-constexpr int kDepthSide = 4;  // pixels on each side of a depth step
+constexpr int kWindow = 7;          // pixels of the block matcher
+constexpr int kMinRegion = 2;       // pixels: narrower runs are noise
+constexpr int kMinArea = 5;         // pixels of a region in a 2D image
+constexpr int kDepthSide = 4;       // pixels on each side of a depth step
+constexpr double kUniqueGap = 3.0;  // pixels of disparity between two matches that conflict
 // Insets (1D): pixels whose grey level differs by more than kInsetContrast from the median of
 // the face kInsetNear to kInsetFar pixels on either side, at most kInsetWidest of them in a
 // row, with at least kInsetNear plain pixels of the region on both sides.
@@ -274,14 +275,30 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
   }
   // Depth and position of each region: match its whole extent, outline included (the
   // outline against the background is what flat, untextured faces give to match).
-  std::vector<Region> out;
+  std::vector<Region> matched;
   for (std::size_t k = 0; k < regions.size(); ++k) {
     Region& reg = regions[k];
     // In images, specks of noise on a dark surface: a region needs a few pixels.
     if (img.height > 1 && area[k] < kMinArea) continue;
+    reg.disparity = regionDisparity(img, right, reg, std::max(4, img.width / 4), g);
+    if (!std::isnan(reg.disparity)) matched.push_back(reg);
+  }
+  // Each place of the right retina shows one thing: when two regions' matches land on the
+  // same columns there (a leg's window on another leg's, among four alike legs), the one
+  // farther from the vergence is the mismatch and gets the vergence's disparity, 0.
+  for (Region& a : matched)
+    for (const Region& b : matched) {
+      if (&a == &b || a.y1 <= b.y0 || b.y1 <= a.y0 ||
+          std::abs(a.disparity) <= std::abs(b.disparity) + kUniqueGap)
+        continue;
+      const double overlap = std::min(a.x1 - a.disparity, b.x1 - b.disparity) -
+                             std::max(a.x0 - a.disparity, b.x0 - b.disparity);
+      if (overlap >= 0.5 * std::min(a.x1 - a.x0, b.x1 - b.x0)) a.disparity = 0.0;
+    }
+  std::vector<Region> out;
+  for (Region& reg : matched) {
     const int cy = (reg.y0 + reg.y1) / 2;
-    const double d = regionDisparity(img, right, reg, std::max(4, img.width / 4), g);
-    if (std::isnan(d)) continue;
+    const double d = reg.disparity;
     const double xc = 0.5 * (reg.x0 + reg.x1), yc = 0.5 * (reg.y0 + reg.y1);
     reg.disparity = d;
     reg.position = g.point(xc, yc, d);
