@@ -258,21 +258,30 @@ TEST(PartDetection, AChairsLegIsSeenAsAPartOfTheChair) {
   EXPECT_GE(legs, 30) << "of " << looks << " looks at the legs";
 }
 
+// Of the looks at the chair's legs (as lookAtChairLegs) that attend the leg aimed at
+// (`focused`), how many stereo places at its own depth, within 15%.
+int legsAtTheirDepth(int perLeg, std::uint64_t seed, const std::function<Vec3(int)>& place,
+                     int& focused) {
+  int right = 0;
+  focused = 0;
+  lookAtChairLegs(perLeg, seed, place, [&](const ChairLook& look) {
+    const auto& obs = look.glance.look.observation;
+    if (!obs || obs->truthInstance != look.chair || obs->truthPart != look.leg) return;
+    ++focused;
+    const double truth = (look.centre - eyePoses(look.model, look.state, 0).left).norm();
+    if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
+  });
+  return right;
+}
+
 // The chair's four legs look alike in both strips: a leg's few dark pixels match another
 // leg's about as well as its own. With the eyes verged on a leg, the leg in focus is placed
 // by stereo at its own depth (within 15%), not at another leg's: 100 looks from the chair's
 // front and left side, 1.5 to 3 m away.
 TEST(PartDetection, StereoPlacesALegAtItsOwnDepthNotAtAnotherLegs) {
-  int right = 0, focused = 0;
-  lookAtChairLegs(
-      25, 11, [](int j) { return around(-M_PI + 0.065 * j, 1.5 + 0.06 * j); },
-      [&](const ChairLook& look) {
-        const auto& obs = look.glance.look.observation;
-        if (!obs || obs->truthInstance != look.chair || obs->truthPart != look.leg) return;
-        ++focused;
-        const double truth = (look.centre - eyePoses(look.model, look.state, 0).left).norm();
-        if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
-      });
+  int focused = 0;
+  const int right = legsAtTheirDepth(
+      25, 11, [](int j) { return around(-M_PI + 0.065 * j, 1.5 + 0.06 * j); }, focused);
   ASSERT_GE(focused, 20) << "looks that attended the leg aimed at";
   // 74 of 74 (73 before two regions could not match one place of the right strip); 71
   // before a lean of the wider window to another leg meant the vergence, 65
@@ -302,16 +311,9 @@ TEST(PartDetection, ALegTheClassifierTakesForTheChairIsStillAPart) {
 // around the chair, 0.8 to 3 m away: the leg in focus is placed at its own depth (within
 // 15%) in nearly every look that attends it.
 TEST(PartDetection, TwoRegionsAreNotMatchedToTheSamePlaceOfTheRightStrip) {
-  int right = 0, focused = 0;
-  lookAtChairLegs(
-      75, 31, [](int j) { return around(-M_PI + 0.083 * j, 0.8 + 0.03 * j); },
-      [&](const ChairLook& look) {
-        const auto& obs = look.glance.look.observation;
-        if (!obs || obs->truthInstance != look.chair || obs->truthPart != look.leg) return;
-        ++focused;
-        const double truth = (look.centre - eyePoses(look.model, look.state, 0).left).norm();
-        if (std::abs(obs->region.depth - truth) < 0.15 * truth) ++right;
-      });
+  int focused = 0;
+  const int right = legsAtTheirDepth(
+      75, 31, [](int j) { return around(-M_PI + 0.083 * j, 0.8 + 0.03 * j); }, focused);
   ASSERT_GE(focused, 120) << "looks that attended the leg aimed at";
   // 134 of 139; 129 when each region's best match was taken alone.
   EXPECT_GE(right, 132) << "of " << focused << " looks at a leg";
