@@ -42,9 +42,7 @@ double workspace(const AgentModel& am) {
 // classified as another class (a door's handle as a cylinder) is not a cylinder to find.
 bool shows(const Model& model, const Percept& p, int classIndex) {
   if (p.classIndex != classIndex || p.instance < 0) return false;
-  return p.whole || model.objects[static_cast<std::size_t>(
-                                      model.instances[static_cast<std::size_t>(p.instance)].object)]
-                            .classIndex == classIndex;
+  return p.whole || model.objectOf(p.instance).classIndex == classIndex;
 }
 
 bool hasTag(const Model& model, int instance, const std::string& tag) {

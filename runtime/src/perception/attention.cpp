@@ -300,7 +300,6 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
     const int cy = (reg.y0 + reg.y1) / 2;
     const double d = reg.disparity;
     const double xc = 0.5 * (reg.x0 + reg.x1), yc = 0.5 * (reg.y0 + reg.y1);
-    reg.disparity = d;
     reg.position = g.point(xc, yc, d);
     reg.depth = (reg.position - g.left.translation()).norm();
     reg.error = 0.5 * (g.point(xc, yc, d + 0.5) - g.point(xc, yc, d - 0.5)).norm();

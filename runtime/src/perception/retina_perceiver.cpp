@@ -136,55 +136,53 @@ void RetinaPerceiver::associate(const Model& model, const State& state, const Ag
   // The class index fetches the smart object: the instance of that class where the eyes put
   // the object (a whole object) — even when it looked attached, the class is the better
   // evidence (a primitive standing on a counter) — or else, for a part, the instance whose
-  // bounds hold it and the part of it nearest.
-  // A region much narrower than an instance is a part of it (a chair's leg across the
-  // strip, its seat out of view), whatever the class says of the view.
-  const auto narrow = [&](const InstanceState& is) {
-    return width < kNarrowShare * is.bounds.size().head<2>().maxCoeff();
+  // bounds hold it and the part of it nearest. A piece of an object of one part is that
+  // object. A region much narrower than an instance of several parts is a part of it (a
+  // chair's leg across the strip, its seat out of view), whatever the class says.
+  const auto severalParts = [&](int instance) { return model.objectOf(instance).parts.size() > 1; };
+  const auto narrow = [&](int instance) {
+    return width < kNarrowShare * state.instances[static_cast<std::size_t>(instance)]
+                                      .bounds.size()
+                                      .head<2>()
+                                      .maxCoeff();
   };
-  double best = 1e18;
-  for (const auto& [instance, distance] : a.near) {
-    (void)distance;
+  // The part of an instance nearest the percept, if nearer than `best` (which it lowers).
+  const auto nearestPart = [&](int instance, double& best) {
     const InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
-    if (model
-            .objects[static_cast<std::size_t>(
-                model.instances[static_cast<std::size_t>(instance)].object)]
-            .classIndex != p.classIndex)
-      continue;
-    const double d = (is.bounds.center() - p.position).norm();
-    const double limit = std::max(0.3, 3.0 * p.error) + 0.5 * is.bounds.size().head<2>().norm();
-    if (d < limit && d < best) {
-      best = d;
-      p.instance = instance;
-      // A piece of an object of one part is that object.
-      p.whole = !(piece || narrow(is)) ||
-                model.objects[static_cast<std::size_t>(
-                                  model.instances[static_cast<std::size_t>(instance)].object)]
-                        .parts.size() == 1;
-    }
-  }
-  if (p.instance >= 0 && p.whole) return;
-  if (p.instance >= 0) {
-    // A piece of the instance the class fetched: the part of it nearest the piece.
-    const InstanceState& is = state.instances[static_cast<std::size_t>(p.instance)];
-    const ObjectModel& om = model.objects[static_cast<std::size_t>(
-        model.instances[static_cast<std::size_t>(p.instance)].object)];
-    best = 1e18;
+    const ObjectModel& om = model.objectOf(instance);
+    int nearest = -1;
     for (std::size_t part = 0; part < om.parts.size(); ++part) {
       const double d =
           (om.parts[part].bounds.transformed(is.partWorld[part]).center() - p.position).norm();
       if (d < best) {
         best = d;
-        p.part = static_cast<int>(part);
+        nearest = static_cast<int>(part);
       }
     }
+    return nearest;
+  };
+  double best = 1e18;
+  for (const auto& [instance, distance] : a.near) {
+    (void)distance;
+    if (model.objectOf(instance).classIndex != p.classIndex) continue;
+    const InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
+    const double d = (is.bounds.center() - p.position).norm();
+    const double limit = std::max(0.3, 3.0 * p.error) + 0.5 * is.bounds.size().head<2>().norm();
+    if (d < limit && d < best) {
+      best = d;
+      p.instance = instance;
+      p.whole = !severalParts(instance) || !(piece || narrow(instance));
+    }
+  }
+  if (p.instance >= 0) {
+    // A piece of the instance the class fetched: the part of it nearest the piece.
+    best = 1e18;
+    if (!p.whole) p.part = nearestPart(p.instance, best);
     return;
   }
   for (const auto& [instance, distance] : a.near) {
     (void)distance;
     const InstanceState& is = state.instances[static_cast<std::size_t>(instance)];
-    const ObjectModel& om = model.objects[static_cast<std::size_t>(
-        model.instances[static_cast<std::size_t>(instance)].object)];
     // Within the margin, or within the position's own error (stereo on a few pixels).
     const double margin = std::max(kPartMargin, 2.0 * p.error);
     Aabb inflated = is.bounds;
@@ -193,21 +191,12 @@ void RetinaPerceiver::associate(const Model& model, const State& state, const Ag
     if ((p.position.array() < inflated.min.array()).any() ||
         (p.position.array() > inflated.max.array()).any())
       continue;
-    for (std::size_t part = 0; part < om.parts.size(); ++part) {
-      const double d =
-          (om.parts[part].bounds.transformed(is.partWorld[part]).center() - p.position).norm();
-      if (d < best) {
-        best = d;
-        p.instance = instance;
-        p.part = static_cast<int>(part);
-      }
+    if (const int part = nearestPart(instance, best); part >= 0) {
+      p.instance = instance;
+      p.part = part;
     }
   }
-  if (p.instance >= 0 && narrow(state.instances[static_cast<std::size_t>(p.instance)]) &&
-      model.objects[static_cast<std::size_t>(
-                        model.instances[static_cast<std::size_t>(p.instance)].object)]
-              .parts.size() > 1)
-    p.whole = false;
+  if (p.instance >= 0 && severalParts(p.instance) && narrow(p.instance)) p.whole = false;
 }
 
 }  // namespace somod::runtime

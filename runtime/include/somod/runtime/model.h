@@ -217,6 +217,10 @@ struct SOMOD_RUNTIME_EXPORT Model {
   Aabb bounds;  ///< everything at rest, with agents' starts
 
   int findInstance(const std::string& name) const;
+  /// The object an instance is of.
+  const ObjectModel& objectOf(int instance) const {
+    return objects[static_cast<std::size_t>(instances[static_cast<std::size_t>(instance)].object)];
+  }
   int findAgent(const std::string& name) const;
   int classIndex(const std::string& className) const;
 };

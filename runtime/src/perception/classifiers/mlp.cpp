@@ -65,9 +65,9 @@ class Mlp : public Classifier {
     }
     const cv::Ptr<cv::ml::TrainData> data = targets(fit, fitLabels);
     const int round = options.rprop ? 50 : 10;
-    std::string best;
-    Score bestScore;
-    double leastError = 0.0;
+    std::string best;  // the best network so far, as OpenCV writes it
+    Score bestScore{std::numeric_limits<int>::max(), 0.0};
+    double leastError = std::numeric_limits<double>::infinity();
     int epochs = 0, stale = 0;
     while (epochs < options.iterations && stale < kPatience) {
       const int n = std::min(round, options.iterations - epochs);
@@ -80,11 +80,11 @@ class Mlp : public Classifier {
       // Training goes on while either the count or the squared error improves (the count
       // moves in steps and stalls on small sets); the network kept is the best by count.
       ++stale;
-      if (best.empty() || score.error < leastError) {
+      if (score.error < leastError) {
         leastError = score.error;
         stale = 0;
       }
-      if (best.empty() || score.better(bestScore)) {
+      if (score.better(bestScore)) {
         best = saved();
         bestScore = score;
         stale = 0;
