@@ -11,6 +11,7 @@
 #include "somod/runtime/perception.h"
 #include "somod/runtime/retina.h"
 #include "somod/runtime/step.h"
+#include "somod/runtime/training.h"
 
 namespace somod::runtime {
 namespace {
@@ -131,6 +132,35 @@ void BM_PerceptionStep1DVaried(benchmark::State& bench) {
   bench.SetLabel("two 128 px strips, " + classifier->kind() + ", eight head turns");
 }
 BENCHMARK(BM_PerceptionStep1DVaried)->Unit(benchmark::kMicrosecond);
+
+// The same step with foveal views of other sizes (`somod train --fovea`; arg 0 columns, arg 1
+// rows): a model for each is trained at setup on a few views (its accuracy does not matter
+// here, only how many rays the look casts and how large a view the extractor reads).
+void BM_PerceptionStep1DFovea(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  std::vector<ObjectModel> objects;
+  for (const ObjectModel& om : g.model->objects)
+    if (om.perceptible) objects.push_back(om);
+  TrainingOptions options;
+  options.pipeline.fovealColumns = static_cast<int>(bench.range(0));
+  options.pipeline.fovealRows = static_cast<int>(bench.range(1));
+  options.views = 12;
+  options.classifierOptions.iterations = 20;
+  TrainingReport report;
+  std::string error;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      trainPerception(objects, options, report, error);
+  if (!classifier) return bench.SkipWithError(error.c_str());
+  perceptionStep(bench, *g.model, classifier);
+  bench.SetLabel("two 128 px strips, fovea " + std::to_string(bench.range(0)) + "x" +
+                 std::to_string(bench.range(1)));
+}
+BENCHMARK(BM_PerceptionStep1DFovea)
+    ->Args({32, 48})
+    ->Args({24, 32})
+    ->Args({16, 24})
+    ->Args({16, 16})
+    ->Unit(benchmark::kMicrosecond);
 
 // The look of a tick where nothing needs attending (every region in view was classified
 // recently): both strips, disparity and regions, no saccade.

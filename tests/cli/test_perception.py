@@ -53,6 +53,25 @@ def test_train_takes_several_hidden_layers_and_refuses_too_many(somod, samples, 
     assert not (tmp_path / "m.yml").exists()
 
 
+def test_train_takes_the_foveal_views_size_and_refuses_a_malformed_one(somod, samples, tmp_path):
+    model = tmp_path / "small-fovea.yml"
+    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--fovea", "16x24")
+    assert r.returncode == 0, r.stderr
+    text = model.read_text()
+    assert "foveal_columns: 16" in text and "foveal_rows: 24" in text
+    png = tmp_path / "eyes.png"
+    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--model", model, "--png", png)
+    assert r.returncode == 0, r.stderr
+    for bad, says in (("16", "expected COLUMNSxROWS, for example 24x32, got '16'"),
+                      ("16x24x2", "expected COLUMNSxROWS, for example 24x32, got '16x24x2'"),
+                      ("2x24", "each of columns and rows must be 4 to 256, got '2x24'"),
+                      ("16x1000", "each of columns and rows must be 4 to 256, got '16x1000'")):
+        r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--fovea", bad)
+        assert r.returncode == 2, bad
+        assert says in r.stderr, r.stderr
+    assert not (tmp_path / "m.yml").exists()
+
+
 def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_path):
     png = tmp_path / "eyes.png"
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--png", png)

@@ -240,5 +240,53 @@ TEST(Retina, RaysInPacketsStreamsAndOneByOneAgree) {
   EXPECT_GT(hit, 10);
 }
 
+// Eyes 0.065 m apart at the origin, both verged on `target`.
+EyePoses eyesOn(const Vec3& target) {
+  EyePoses e;
+  e.left = Vec3(0, 0.0325, 0);
+  e.right = Vec3(0, -0.0325, 0);
+  e.center = Vec3::Zero();
+  e.gaze = target.normalized();
+  e.leftDir = (target - e.left).normalized();
+  e.rightDir = (target - e.right).normalized();
+  return e;
+}
+
+TEST(Look, ClassifiesOnlyAFovealViewThatHoldsASilhouette) {
+  Foveal f;
+  PipelineSettings settings;
+  f.mask.assign(static_cast<std::size_t>(settings.fovealColumns * settings.fovealRows), 0);
+  std::fill_n(f.mask.begin(), settings.fovealRows / 2 - 1, 1);
+  EXPECT_FALSE(recognisable(f, settings)) << "less than half a column of the view";
+  f.mask[static_cast<std::size_t>(settings.fovealRows)] = 1;
+  EXPECT_TRUE(recognisable(f, settings));
+
+  // The sphere ahead fills its foveal view: it is classified (features extracted).
+  const auto model = world("sphere", Vec3(1.5, 0, -0.06), Vec3(0, 0, 3));
+  RetinaRenderer renderer(*model);
+  const State state = makeState(*model);
+  const auto scene = renderer.scene(state, {0});
+  Rng rng(1);
+  const Look atSphere = look(renderer, *scene, eyesOn(Vec3(1.5, 0, 0)), settings, 10.0, 0.02, rng,
+                             [](const std::vector<Region>& r) { return r.empty() ? -1 : 0; });
+  ASSERT_TRUE(atSphere.observation.has_value());
+  EXPECT_TRUE(recognisable(atSphere.observation->fovea, settings));
+  EXPECT_FALSE(atSphere.observation->features.empty());
+
+  // Looking away from it into the dark, strong noise makes regions of a few pixels in the
+  // strips; the saccade to one finds no silhouette, and nothing is classified.
+  int attended = 0;
+  for (int seed = 0; seed < 200; ++seed) {
+    Rng noise(static_cast<std::uint64_t>(seed));
+    const Look away = look(renderer, *scene, eyesOn(Vec3(0, 3, 0)), settings, 10.0, 0.06, noise,
+                           [](const std::vector<Region>& r) { return r.empty() ? -1 : 0; });
+    if (!away.observation) continue;
+    ++attended;
+    EXPECT_FALSE(recognisable(away.observation->fovea, settings)) << "seed " << seed;
+    EXPECT_TRUE(away.observation->features.empty()) << "seed " << seed;
+  }
+  EXPECT_GT(attended, 10) << "looks at a speck of noise";
+}
+
 }  // namespace
 }  // namespace somod::runtime

@@ -65,7 +65,8 @@ int trainingView(const Options& o) {
     std::string features;
     for (std::size_t i = 0; i < std::min<std::size_t>(look.observation->features.size(), 13); ++i)
       features += fixed(look.observation->features[i], 2) + " ";
-    caption.push_back("features: " + features + "...");
+    caption.push_back(features.empty() ? "too little of a silhouette in focus to classify"
+                                       : "features: " + features + "...");
   } else {
     caption.push_back("no region in focus");
   }
@@ -121,7 +122,9 @@ int worldView(const Options& o) {
     const runtime::Percept& p = *g.percept;
     std::string what =
         p.classIndex >= 0 ? model.classes[static_cast<std::size_t>(p.classIndex)] : "unknown";
-    what += " (" + fixed(100 * p.confidence, 0) + "%)";
+    what += g.look.observation->features.empty()
+                ? " (too little of a silhouette in focus to classify)"
+                : " (" + fixed(100 * p.confidence, 0) + "%)";
     if (p.instance >= 0) {
       what += p.whole ? ": instance " : ": part ";
       what += model.instances[static_cast<std::size_t>(p.instance)].name;

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,7 @@ struct Options {
   bool rprop = false;
   std::string extractor = "shape_profile";
   double stretch = 1.6;
+  std::string fovea;  // COLUMNSxROWS, empty: the pipeline's default
   bool json = false;
 };
 
@@ -97,6 +99,11 @@ int run(const Options& o) {
   t.pipeline.retina.fieldOfView = o.fov;
   t.pipeline.extractor = o.extractor;
   t.stretch = o.stretch;
+  if (!o.fovea.empty()) {
+    const std::size_t x = o.fovea.find('x');
+    t.pipeline.fovealColumns = std::stoi(o.fovea.substr(0, x));
+    t.pipeline.fovealRows = std::stoi(o.fovea.substr(x + 1));
+  }
   if (o.retina == "2d") {
     t.pipeline.retina.width = o.width > 0 ? o.width : 64;
     t.pipeline.retina.height = t.pipeline.retina.width;
@@ -201,6 +208,19 @@ void addTrain(CLI::App& app, int* exitCode) {
   cmd->add_option("--stretch", o->stretch,
                   "Primitives are trained stretched by 1/S to S per axis (1: not at all)")
       ->check(CLI::Range(1.0, 4.0));
+  cmd->add_option("--fovea", o->fovea,
+                  "Columns x rows of the foveal view (32x48; fewer rays make a faster look)")
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            int columns = 0, rows = 0;
+            char tail = 0;
+            if (std::sscanf(text.c_str(), "%dx%d%c", &columns, &rows, &tail) != 2)
+              return "expected COLUMNSxROWS, for example 24x32, got '" + text + "'";
+            if (columns < 4 || columns > 256 || rows < 4 || rows > 256)
+              return "each of columns and rows must be 4 to 256, got '" + text + "'";
+            return {};
+          },
+          "COLUMNSxROWS"));
   cmd->add_flag("--json", o->json, "End with a JSON summary");
   cmd->footer("Exit status: 0 trained, 1 training failed, 2 bad input.");
   cmd->callback([o, exitCode] { *exitCode = run(*o); });

@@ -56,21 +56,34 @@ std::vector<float> smoothRows(const RetinaImage& img) {
 }
 
 struct Geometry {
+  Geometry(const RetinaSpec& retina, const Iso3& leftEye, const Iso3& rightEye, double far)
+      : spec(retina),
+        left(leftEye),
+        right(rightEye),
+        range(far),
+        focal(retina.focal()),
+        verticalFocal(retina.verticalFocal()) {}
   const RetinaSpec& spec;
   Iso3 left, right;
-  double range = 1e3;  // metres: how far the eyes see
+  double range = 1e3;           // metres: how far the eyes see
+  double focal, verticalFocal;  // pixels, worked out once (each is a tangent)
+  // pixelDirection() with the focal lengths above: the same arithmetic, the same directions.
+  Vec3 direction(double x, double y) const {
+    return Vec3(1.0, (0.5 * spec.width - x) / focal, (0.5 * spec.height - y) / verticalFocal)
+        .normalized();
+  }
   // Triangulates the left pixel (x, y) with disparity d.
   Vec3 point(double x, double y, double d) const {
-    const Vec3 a = left.linear() * pixelDirection(spec, x, y);
-    const Vec3 b = right.linear() * pixelDirection(spec, x - d, y);
+    const Vec3 a = left.linear() * direction(x, y);
+    const Vec3 b = right.linear() * direction(x - d, y);
     return triangulate(left.translation(), a, right.translation(), b);
   }
   // Whether the rays of the left pixel (x, y) and its match at disparity d meet in front of
   // both eyes and within range: a shift whose rays diverge meets them behind the eyes (a
   // point above and behind the head when they look down), which no object can be.
   bool ahead(double x, double y, double d) const {
-    const Vec3 a = left.linear() * pixelDirection(spec, x, y);
-    const Vec3 b = right.linear() * pixelDirection(spec, x - d, y);
+    const Vec3 a = left.linear() * direction(x, y);
+    const Vec3 b = right.linear() * direction(x - d, y);
     double sa = 0, sb = 0;
     return nearestParameters(left.translation(), a, right.translation(), b, sa, sb) && sa > 0 &&
            sb > 0 && sa * a.norm() <= range;
@@ -401,11 +414,16 @@ int attendNearestCentre(const std::vector<Region>& regions, int width, int heigh
   return best;
 }
 
+bool recognisable(const Foveal& fovea, const PipelineSettings& settings) {
+  const auto pixels = std::count(fovea.mask.begin(), fovea.mask.end(), 1);
+  return pixels >= std::max(1, settings.fovealRows / 2);
+}
+
 Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, const EyePoses& eyes,
           const PipelineSettings& settings, double range, double noise, Rng& rng,
           const AttentionPolicy& policy) {
   Look out;
-  const Geometry g{settings.retina, leftEyeFrame(eyes), rightEyeFrame(eyes), range};
+  const Geometry g(settings.retina, leftEyeFrame(eyes), rightEyeFrame(eyes), range);
   renderer.render(scene, g.left, settings.retina, range, noise, &rng, out.left);
   renderer.render(scene, g.right, settings.retina, range, noise, &rng, out.right);
   const int w = settings.retina.width;
@@ -430,7 +448,7 @@ Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, co
   obs.truthInstance = out.left.instance[centre];
   obs.truthPart = out.left.part[centre];
   const FeatureExtractor* extractor = detail::sharedExtractor(settings.extractor);
-  if (extractor != nullptr) {
+  if (extractor != nullptr && recognisable(obs.fovea, settings)) {
     const auto start = std::chrono::steady_clock::now();
     extractor->extract(obs.region, obs.fovea, obs.features);
     obs.featureSeconds =

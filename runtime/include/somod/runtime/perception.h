@@ -89,9 +89,14 @@ using AttentionPolicy = std::function<int(const std::vector<Region>&)>;
 SOMOD_RUNTIME_EXPORT int attendNearestCentre(const std::vector<Region>& regions, int width,
                                              int height);
 
+/// Whether the foveal view holds enough of a silhouette to classify: at least half a column
+/// of it (fovealRows / 2 pixels). Less is a speck of noise in the strip, or an object too dim
+/// to stand out of the noise; a look at it extracts no features and classifies nothing.
+SOMOD_RUNTIME_EXPORT bool recognisable(const Foveal& fovea, const PipelineSettings& settings);
+
 /// Senses once: renders both overview retinas (noise from rng), matches them into disparity,
 /// splits the left one into regions, attends the one the policy picks, saccades to it and
-/// extracts its features with the pipeline's extractor.
+/// extracts its features with the pipeline's extractor (none when it is not recognisable()).
 SOMOD_RUNTIME_EXPORT Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
                                const EyePoses& eyes, const PipelineSettings& settings, double range,
                                double noise, Rng& rng, const AttentionPolicy& policy);
