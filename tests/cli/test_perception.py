@@ -53,6 +53,22 @@ def test_train_takes_several_hidden_layers_and_refuses_too_many(somod, samples, 
     assert not (tmp_path / "m.yml").exists()
 
 
+def test_train_makes_a_committee_of_mlps_and_refuses_too_large_a_one(somod, samples, tmp_path):
+    model = tmp_path / "committee.yml"
+    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--committee", 2)
+    assert r.returncode == 0, r.stderr
+    text = model.read_text()
+    assert "networks:" in text and text.count("layer_sizes: [ 260, 40, 3 ]") == 2
+    assert "hidden layers 40, a committee of 2" in text
+    png = tmp_path / "eyes.png"
+    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--model", model, "--png", png)
+    assert r.returncode == 0, r.stderr
+    r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--committee", 9)
+    assert r.returncode == 2
+    assert "--committee: Value 9 not in range 1 to 8" in r.stderr, r.stderr
+    assert not (tmp_path / "m.yml").exists()
+
+
 def test_train_takes_the_foveal_views_size_and_refuses_a_malformed_one(somod, samples, tmp_path):
     model = tmp_path / "small-fovea.yml"
     r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--fovea", "16x24")

@@ -45,13 +45,16 @@ struct Trained {
   TrainingOptions options;
   TrainingReport report;
   std::unique_ptr<PerceptionModel> model;
-  explicit Trained(const std::string& kind, std::uint64_t seed = 5,
-                   std::vector<int> hidden = {40}) {
+  // The classifier is seeded with `seed` too unless `classifierSeed` is given (the same
+  // views, other initial weights).
+  explicit Trained(const std::string& kind, std::uint64_t seed = 5, std::vector<int> hidden = {40},
+                   int committee = 1, std::uint64_t classifierSeed = 0) {
     options.classifier = kind;
     options.classifierOptions.hidden = std::move(hidden);
+    options.classifierOptions.committee = committee;
     options.views = 90;
     options.seed = seed;
-    options.classifierOptions.seed = seed;
+    options.classifierOptions.seed = classifierSeed != 0 ? classifierSeed : seed;
     options.classifierOptions.iterations = 600;
     std::string error;
     model = trainPerception(objects, options, report, error);
@@ -428,6 +431,54 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
       loadError(std::string(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/regression-matrix-size.yml")
           .find("line 62: a matrix size must be a whole number, not '$98'"),
       std::string::npos);
+}
+
+// A committee of two networks gives the mean of the scores of the two networks trained
+// alone from its seeds (seed and seed + 1), survives saving and loading, and a damaged
+// member is named.
+TEST(Classifier, AnMlpCommitteeAveragesItsNetworksScores) {
+  const Trained both("mlp", 5, {40}, 2, 11), first("mlp", 5, {40}, 1, 11),
+      second("mlp", 5, {40}, 1, 12);
+  ASSERT_TRUE(both.model && first.model && second.model);
+  const std::vector<TrainingView> views = unseen(both, 12);
+  for (const TrainingView& v : views) {
+    std::vector<float> mean, a, b, library;
+    ASSERT_TRUE(both.model->compareScores(v.features, mean, library));
+    ASSERT_TRUE(first.model->compareScores(v.features, a, library));
+    ASSERT_TRUE(second.model->compareScores(v.features, b, library));
+    ASSERT_EQ(mean.size(), a.size());
+    for (std::size_t k = 0; k < mean.size(); ++k) EXPECT_NEAR(mean[k], 0.5f * (a[k] + b[k]), 1e-5);
+  }
+  EXPECT_GE(both.report.test.accuracy, 0.9);
+
+  const fs::path file = scratch("committee.yml");
+  ASSERT_FALSE(both.model->save(file.string()).hasErrors());
+  formats::Diagnostics d;
+  const auto loaded = PerceptionModel::load(file.string(), d);
+  ASSERT_TRUE(loaded) << (d.empty() ? "" : formats::formatDiagnostic(d.items()[0]));
+  for (const TrainingView& v : views) {
+    const Prediction x = both.model->predict(v.features), y = loaded->predict(v.features);
+    EXPECT_EQ(x.label, y.label);
+    EXPECT_NEAR(x.confidence, y.confidence, 1e-5);
+  }
+  // The second network's first layer cut short.
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::size_t second2 = text.find("layer_sizes", text.find("layer_sizes") + 1);
+  ASSERT_NE(second2, std::string::npos);
+  text.replace(text.find("[ 260, 40, 3 ]", second2), 14, "[ 260, 41, 3 ]");
+  write(scratch("committee-bad.yml"), text);
+  EXPECT_NE(loadError(scratch("committee-bad.yml")).find("network 2 of the committee: "),
+            std::string::npos)
+      << loadError(scratch("committee-bad.yml"));
+
+  ClassifierOptions tooMany;
+  tooMany.committee = kMaxCommittee + 1;
+  std::string error;
+  EXPECT_EQ(PerceptionModel::train("mlp", {"a", "b"}, PipelineSettings(), {0, 1, 1, 0}, 2, {0, 1},
+                                   tooMany, error),
+            nullptr);
+  EXPECT_EQ(error, "a committee of MLPs has 1 to 8 networks, not 9");
 }
 
 TEST(Classifier, FeaturesOfTheWrongLengthAreUnknown) {

@@ -30,6 +30,7 @@ struct Options {
   double noise = 0.02;
   std::uint64_t seed = 1;
   std::vector<int> hidden{40};
+  int committee = 1;
   int epochs = 0;  // 0: the classifier's default
   bool rprop = false;
   std::string extractor = "shape_profile";
@@ -93,6 +94,7 @@ int run(const Options& o) {
   t.noise = o.noise;
   t.seed = o.seed;
   t.classifierOptions.hidden = o.hidden;
+  t.classifierOptions.committee = o.committee;
   if (o.epochs > 0) t.classifierOptions.iterations = o.epochs;
   t.classifierOptions.rprop = o.rprop;
   t.classifierOptions.seed = o.seed;
@@ -127,6 +129,13 @@ int run(const Options& o) {
                 "%d views per class, noise %.3f, seed %llu, held-out accuracy %.4f", o.views,
                 o.noise, static_cast<unsigned long long>(o.seed), report.test.accuracy);
   model->notes = notes;
+  if (o.classifier == "mlp") {
+    std::string layers;
+    for (const int units : o.hidden) layers += (layers.empty() ? "" : ",") + std::to_string(units);
+    model->notes +=
+        "; hidden layers " + layers +
+        (o.committee > 1 ? ", a committee of " + std::to_string(o.committee) : std::string());
+  }
   const formats::Diagnostics saved = model->save(o.out);
   printDiagnostics(saved);
   if (saved.hasErrors()) return kUsage;
@@ -200,6 +209,10 @@ void addTrain(CLI::App& app, int* exitCode) {
                   "2000)")
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--rprop", o->rprop, "Train the MLP with resilient propagation");
+  cmd->add_option("--committee", o->committee,
+                  "Train this many MLPs, each from its own initial weights, and average their "
+                  "scores (1)")
+      ->check(CLI::Range(1, runtime::kMaxCommittee));
   std::vector<std::string> extractors;
   for (const runtime::ExtractorManifest& m : runtime::extractorManifests())
     extractors.push_back(m.name);

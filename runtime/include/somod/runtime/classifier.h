@@ -31,13 +31,19 @@ struct ClassifierManifest {
 /// Kohonen map), "knn" (k nearest neighbours, a baseline).
 SOMOD_RUNTIME_EXPORT std::vector<ClassifierManifest> classifierManifests();
 
+/// The most networks an MLP committee may have.
+inline constexpr int kMaxCommittee = 8;
+
 /// Training choices; each kind reads the ones it knows.
 struct ClassifierOptions {
   std::vector<int> hidden = {40};  ///< mlp: units of each hidden layer, input side first
   int iterations = 2000;           ///< mlp: epochs at most; som: epochs
   bool rprop = false;              ///< mlp: resilient propagation instead of plain back-propagation
-  int somSide = 14;                ///< som: the map is side x side units
-  int k = 5;                       ///< knn: neighbours
+  /// mlp: networks trained, each from its own initial weights (seed, seed + 1, ...) and its
+  /// own tenth of the views set aside, whose scores are averaged (1 to kMaxCommittee).
+  int committee = 1;
+  int somSide = 14;  ///< som: the map is side x side units
+  int k = 5;         ///< knn: neighbours
   std::uint64_t seed = 1;
   /// mlp: told after each round of training how the network does (may be empty).
   std::function<void(const std::string&)> progress;

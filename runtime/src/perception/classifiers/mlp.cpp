@@ -14,9 +14,13 @@ namespace somod::runtime {
 
 namespace {
 
-class Mlp : public Classifier {
+// One network.
+class Network : public Classifier {
  public:
   std::string kind() const override { return "mlp"; }
+
+  /// The output scores of one normalised sample (sizes()[0] values).
+  void scores(const float* sample, std::vector<float>& out) const { forward_.scores(sample, out); }
 
   std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
                     const ClassifierOptions& options) override {
@@ -245,6 +249,112 @@ class Mlp : public Classifier {
 
   cv::Ptr<cv::ml::ANN_MLP> net_;
   MlpForward forward_;
+};
+
+// A committee of networks (ClassifierOptions::committee): each trained from its own initial
+// weights on its own tenth of the views set aside, their scores averaged. One network is
+// written as before; several as a list under "networks".
+class Mlp : public Classifier {
+ public:
+  std::string kind() const override { return "mlp"; }
+
+  std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
+                    const ClassifierOptions& options) override {
+    if (options.committee < 1 || options.committee > kMaxCommittee)
+      return "a committee of MLPs has 1 to " + std::to_string(kMaxCommittee) + " networks, not " +
+             std::to_string(options.committee);
+    nets_.assign(static_cast<std::size_t>(options.committee), Network());
+    for (int i = 0; i < options.committee; ++i) {
+      ClassifierOptions one = options;
+      one.seed = options.seed + static_cast<std::uint64_t>(i);
+      if (options.committee > 1 && options.progress)
+        one.progress = [&, i](const std::string& how) {
+          options.progress("network " + std::to_string(i + 1) + " of " +
+                           std::to_string(options.committee) + ", " + how);
+        };
+      if (std::string e = nets_[static_cast<std::size_t>(i)].train(samples, labels, classes, one);
+          !e.empty())
+        return e;
+    }
+    return "";
+  }
+
+  Prediction predict(const cv::Mat& sample) const override {
+    if (nets_.size() == 1) return nets_.front().predict(sample);
+    thread_local std::vector<float> sum, one;
+    average(sample.ptr<float>(0), sum, one);
+    return fromScores(sum.data(), static_cast<int>(sum.size()), 4.0);
+  }
+
+  void predictRows(const cv::Mat& samples, std::vector<Prediction>& out) const override {
+    out.resize(static_cast<std::size_t>(samples.rows));
+    for (int r = 0; r < samples.rows; ++r)
+      out[static_cast<std::size_t>(r)] = predict(samples.row(r));
+  }
+
+  bool compareScores(const cv::Mat& sample, std::vector<float>& ours,
+                     std::vector<float>& library) const override {
+    ours.clear();
+    library.clear();
+    std::vector<float> a, b;
+    for (const Network& n : nets_) {
+      if (!n.compareScores(sample, a, b) || a.size() != b.size()) return false;
+      if (ours.empty()) {
+        ours.assign(a.size(), 0.0f);
+        library.assign(b.size(), 0.0f);
+      }
+      if (a.size() != ours.size()) return false;
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        ours[k] += a[k] / static_cast<float>(nets_.size());
+        library[k] += b[k] / static_cast<float>(nets_.size());
+      }
+    }
+    return !nets_.empty();
+  }
+
+  void write(cv::FileStorage& fs) const override {
+    if (nets_.size() == 1) return nets_.front().write(fs);
+    fs << "networks"
+       << "[";
+    for (const Network& n : nets_) {
+      fs << "{";
+      n.write(fs);
+      fs << "}";
+    }
+    fs << "]";
+  }
+
+  std::string read(const cv::FileNode& node, int features, int classes) override {
+    nets_.clear();
+    const cv::FileNode list = node["networks"];
+    if (list.empty()) {
+      nets_.emplace_back();
+      return nets_.back().read(node, features, classes);
+    }
+    if (!list.isSeq() || list.size() < 2 || list.size() > kMaxCommittee)
+      return "the committee in the file has no usable list of 2 to " +
+             std::to_string(kMaxCommittee) + " networks";
+    for (const cv::FileNode& one : list) {
+      nets_.emplace_back();
+      if (std::string e = nets_.back().read(one, features, classes); !e.empty())
+        return "network " + std::to_string(nets_.size()) + " of the committee: " + e;
+    }
+    return "";
+  }
+
+ private:
+  // The mean of every network's scores (the same order of sums whatever the thread).
+  void average(const float* sample, std::vector<float>& sum, std::vector<float>& one) const {
+    sum.clear();
+    for (const Network& n : nets_) {
+      n.scores(sample, one);
+      sum.resize(one.size(), 0.0f);
+      for (std::size_t k = 0; k < one.size() && k < sum.size(); ++k) sum[k] += one[k];
+    }
+    for (float& v : sum) v /= static_cast<float>(nets_.size());
+  }
+
+  std::vector<Network> nets_;
 };
 
 }  // namespace
