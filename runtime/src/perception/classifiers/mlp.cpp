@@ -110,12 +110,6 @@ class Network : public Classifier {
     return fromScores(scores.data(), static_cast<int>(scores.size()), 4.0);
   }
 
-  void predictRows(const cv::Mat& samples, std::vector<Prediction>& out) const override {
-    out.resize(static_cast<std::size_t>(samples.rows));
-    for (int r = 0; r < samples.rows; ++r)
-      out[static_cast<std::size_t>(r)] = predict(samples.row(r));
-  }
-
   bool compareScores(const cv::Mat& sample, std::vector<float>& ours,
                      std::vector<float>& library) const override {
     forward_.scores(sample.ptr<float>(0), ours);
@@ -284,12 +278,6 @@ class Mlp : public Classifier {
     thread_local std::vector<float> sum, one;
     average(sample.ptr<float>(0), sum, one);
     return fromScores(sum.data(), static_cast<int>(sum.size()), 4.0);
-  }
-
-  void predictRows(const cv::Mat& samples, std::vector<Prediction>& out) const override {
-    out.resize(static_cast<std::size_t>(samples.rows));
-    for (int r = 0; r < samples.rows; ++r)
-      out[static_cast<std::size_t>(r)] = predict(samples.row(r));
   }
 
   bool compareScores(const cv::Mat& sample, std::vector<float>& ours,
