@@ -46,10 +46,29 @@ def test_train_takes_several_hidden_layers_and_refuses_too_many(somod, samples, 
     assert "layer_sizes: [ 260, 20, 10, 3 ]" in model.read_text()
     r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", tmp_path / "m.yml", "--hidden", "9,8,7,6,5")
     assert r.returncode == 2
-    assert "--hidden: At Most 4 required but received 5" in r.stderr
-    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", tmp_path / "m.yml", "--hidden", "20,1")
+    assert "--hidden: 5 hidden layers in one network (at most 4)" in r.stderr
+    for bad, says in (("20,1", "a hidden layer of 1 unit (each 2 to 1000)"),
+                      ("20,,10", "expected units of each hidden layer, as 40 or 60,30, or of several networks, as 40/60,30; got '20,,10'"),
+                      ("40/", "expected units of each hidden layer, as 40 or 60,30, or of several networks, as 40/60,30; got '40/'"),
+                      ("/".join(["4"] * 9), "9 networks (at most 8)")):
+        r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", tmp_path / "m.yml", "--hidden", bad)
+        assert r.returncode == 2, bad
+        assert "--hidden: " + says in r.stderr, r.stderr
+    assert not (tmp_path / "m.yml").exists()
+
+
+def test_train_makes_a_committee_of_networks_of_other_layers(somod, samples, tmp_path):
+    model = tmp_path / "mixed.yml"
+    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--hidden", "20/12,6")
+    assert r.returncode == 0, r.stderr
+    text = model.read_text()
+    assert "networks:" in text and "layer_sizes: [ 260, 20, 3 ]" in text and "layer_sizes: [ 260, 12, 6, 3 ]" in text
+    assert "hidden layers 20/12,6" in text
+    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--model", model, "--png", tmp_path / "eyes.png")
+    assert r.returncode == 0, r.stderr
+    r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--hidden", "20/12,6", "--committee", 2)
     assert r.returncode == 2
-    assert "Value 1 not in range 2 to 1000" in r.stderr
+    assert "--committee 2 with 2 networks in --hidden 20/12,6: give one or the other" in r.stderr
     assert not (tmp_path / "m.yml").exists()
 
 

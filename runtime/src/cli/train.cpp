@@ -1,6 +1,7 @@
 // somod train OBJECT_FILES... --out MODEL — the paper's off-line training phase.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -30,6 +31,8 @@ struct Options {
   double noise = 0.02;
   std::uint64_t seed = 1;
   std::vector<int> hidden{40};
+  std::string hiddenText;                 // --hidden as given
+  std::vector<std::vector<int>> members;  // its networks' layers, when there are several
   int committee = 1;
   int epochs = 0;  // 0: the classifier's default
   bool rprop = false;
@@ -63,7 +66,54 @@ class Bar {
   std::string stage_;
 };
 
-int run(const Options& o) {
+// The hidden layers of each network in "40", "60,30" or "40/60,30"; why not, or "".
+std::string parseLayouts(const std::string& text, std::vector<std::vector<int>>& layouts) {
+  layouts.clear();
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find('/', start), text.size());
+    std::vector<int> layers;
+    std::size_t at = start;
+    while (at <= end) {
+      const std::size_t comma = std::min(text.find(',', at), end);
+      const std::string units = text.substr(at, comma - at);
+      if (units.empty() || units.find_first_not_of("0123456789") != std::string::npos ||
+          units.size() > 4)
+        return "expected units of each hidden layer, as 40 or 60,30, or of several networks, "
+               "as 40/60,30; got '" +
+               text + "'";
+      const int n = std::stoi(units);
+      if (n < 2 || n > 1000)
+        return "a hidden layer of " + units + (n == 1 ? " unit" : " units") + " (each 2 to 1000)";
+      layers.push_back(n);
+      at = comma + 1;
+    }
+    if (static_cast<int>(layers.size()) > kMaxHiddenLayers)
+      return std::to_string(layers.size()) + " hidden layers in one network (at most " +
+             std::to_string(kMaxHiddenLayers) + ")";
+    layouts.push_back(layers);
+    start = end + 1;
+  }
+  if (static_cast<int>(layouts.size()) > runtime::kMaxCommittee)
+    return std::to_string(layouts.size()) + " networks (at most " +
+           std::to_string(runtime::kMaxCommittee) + ")";
+  return "";
+}
+
+int run(Options o) {
+  if (!o.hiddenText.empty()) {
+    std::vector<std::vector<int>> layouts;
+    parseLayouts(o.hiddenText, layouts);  // checked by the option's validator
+    o.hidden = layouts.front();
+    if (layouts.size() > 1) {
+      if (o.committee > 1) {
+        std::cerr << "somod train: --committee " << o.committee << " with " << layouts.size()
+                  << " networks in --hidden " << o.hiddenText << ": give one or the other\n";
+        return kUsage;
+      }
+      o.members = layouts;
+    }
+  }
   std::vector<runtime::ObjectModel> objects;
   runtime::MeshCache meshes;
   bool bad = false;
@@ -95,6 +145,7 @@ int run(const Options& o) {
   t.seed = o.seed;
   t.classifierOptions.hidden = o.hidden;
   t.classifierOptions.committee = o.committee;
+  t.classifierOptions.members = o.members;
   if (o.epochs > 0) t.classifierOptions.iterations = o.epochs;
   t.classifierOptions.rprop = o.rprop;
   t.classifierOptions.seed = o.seed;
@@ -130,8 +181,7 @@ int run(const Options& o) {
                 o.noise, static_cast<unsigned long long>(o.seed), report.test.accuracy);
   model->notes = notes;
   if (o.classifier == "mlp") {
-    std::string layers;
-    for (const int units : o.hidden) layers += (layers.empty() ? "" : ",") + std::to_string(units);
+    std::string layers = o.hiddenText.empty() ? "40" : o.hiddenText;
     model->notes +=
         "; hidden layers " + layers +
         (o.committee > 1 ? ", a committee of " + std::to_string(o.committee) : std::string());
@@ -198,11 +248,15 @@ void addTrain(CLI::App& app, int* exitCode) {
   cmd->add_option("--noise", o->noise, "Retina noise standard deviation")
       ->check(CLI::Range(0.0, 0.5));
   cmd->add_option("--seed", o->seed, "Seed of the views and the training");
-  cmd->add_option("--hidden", o->hidden,
-                  "Hidden units of the MLP, one layer (40) or several, input side first (60,30)")
-      ->delimiter(',')
-      ->expected(1, kMaxHiddenLayers)
-      ->check(CLI::Range(2, 1000));
+  cmd->add_option("--hidden", o->hiddenText,
+                  "Hidden units of the MLP, one layer (40) or several, input side first (60,30); "
+                  "a committee of networks of other layers with / between them (40/60,30)")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            std::vector<std::vector<int>> layouts;
+            return parseLayouts(text, layouts);
+          },
+          "UNITS[,UNITS...][/...]"));
   cmd->add_option("--epochs", o->epochs,
                   "Training epochs of the MLP (at most; it stops earlier once 8 rounds of 10 in a "
                   "row do no better on a tenth of the views set aside) or the SOM (default "

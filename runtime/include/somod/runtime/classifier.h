@@ -42,6 +42,9 @@ struct ClassifierOptions {
   /// mlp: networks trained, each from its own initial weights (seed, seed + 1, ...) and its
   /// own tenth of the views set aside, whose scores are averaged (1 to kMaxCommittee).
   int committee = 1;
+  /// mlp: a committee of mixed layouts, the hidden layers of each of its networks (network i
+  /// from seed + i); when given, it replaces `hidden` and `committee`.
+  std::vector<std::vector<int>> members;
   int somSide = 14;  ///< som: the map is side x side units
   int k = 5;         ///< knn: neighbours
   std::uint64_t seed = 1;

@@ -245,8 +245,9 @@ class Network : public Classifier {
   MlpForward forward_;
 };
 
-// A committee of networks (ClassifierOptions::committee): each trained from its own initial
-// weights on its own tenth of the views set aside, their scores averaged. One network is
+// A committee of networks (ClassifierOptions::committee, or ::members for networks of other
+// layers): each trained from its own initial weights on its own tenth of the views set
+// aside, their scores averaged. One network is
 // written as before; several as a list under "networks".
 class Mlp : public Classifier {
  public:
@@ -254,17 +255,20 @@ class Mlp : public Classifier {
 
   std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
                     const ClassifierOptions& options) override {
-    if (options.committee < 1 || options.committee > kMaxCommittee)
+    const int count =
+        options.members.empty() ? options.committee : static_cast<int>(options.members.size());
+    if (count < 1 || count > kMaxCommittee)
       return "a committee of MLPs has 1 to " + std::to_string(kMaxCommittee) + " networks, not " +
-             std::to_string(options.committee);
-    nets_.assign(static_cast<std::size_t>(options.committee), Network());
-    for (int i = 0; i < options.committee; ++i) {
+             std::to_string(count);
+    nets_.assign(static_cast<std::size_t>(count), Network());
+    for (int i = 0; i < count; ++i) {
       ClassifierOptions one = options;
       one.seed = options.seed + static_cast<std::uint64_t>(i);
-      if (options.committee > 1 && options.progress)
-        one.progress = [&, i](const std::string& how) {
-          options.progress("network " + std::to_string(i + 1) + " of " +
-                           std::to_string(options.committee) + ", " + how);
+      if (!options.members.empty()) one.hidden = options.members[static_cast<std::size_t>(i)];
+      if (count > 1 && options.progress)
+        one.progress = [&, i, count](const std::string& how) {
+          options.progress("network " + std::to_string(i + 1) + " of " + std::to_string(count) +
+                           ", " + how);
         };
       if (std::string e = nets_[static_cast<std::size_t>(i)].train(samples, labels, classes, one);
           !e.empty())
