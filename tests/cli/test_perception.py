@@ -57,15 +57,21 @@ def test_train_takes_several_hidden_layers_and_refuses_too_many(somod, samples, 
     assert not (tmp_path / "m.yml").exists()
 
 
-def test_train_makes_a_committee_of_networks_of_other_layers(somod, samples, tmp_path):
-    model = tmp_path / "mixed.yml"
-    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--hidden", "20/12,6")
+def trained_and_used(somod, samples, tmp_path, name, *options):
+    """Trains a small model with these options, checks a world's agent sees with it, and
+    returns the model file's text."""
+    model = tmp_path / name
+    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, *options)
     assert r.returncode == 0, r.stderr
-    text = model.read_text()
-    assert "networks:" in text and "layer_sizes: [ 260, 20, 3 ]" in text and "layer_sizes: [ 260, 12, 6, 3 ]" in text
-    assert "hidden layers 20/12,6" in text
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--model", model, "--png", tmp_path / "eyes.png")
     assert r.returncode == 0, r.stderr
+    return model.read_text()
+
+
+def test_train_makes_a_committee_of_networks_of_other_layers(somod, samples, tmp_path):
+    text = trained_and_used(somod, samples, tmp_path, "mixed.yml", "--hidden", "20/12,6")
+    assert "networks:" in text and "layer_sizes: [ 260, 20, 3 ]" in text and "layer_sizes: [ 260, 12, 6, 3 ]" in text
+    assert "hidden layers 20/12,6" in text
     r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--hidden", "20/12,6", "--committee", 2)
     assert r.returncode == 2
     assert "--committee 2 with 2 networks in --hidden 20/12,6: give one or the other" in r.stderr
@@ -73,15 +79,9 @@ def test_train_makes_a_committee_of_networks_of_other_layers(somod, samples, tmp
 
 
 def test_train_makes_a_committee_of_mlps_and_refuses_too_large_a_one(somod, samples, tmp_path):
-    model = tmp_path / "committee.yml"
-    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--committee", 2)
-    assert r.returncode == 0, r.stderr
-    text = model.read_text()
+    text = trained_and_used(somod, samples, tmp_path, "committee.yml", "--committee", 2)
     assert "networks:" in text and text.count("layer_sizes: [ 260, 40, 3 ]") == 2
     assert "hidden layers 40, a committee of 2" in text
-    png = tmp_path / "eyes.png"
-    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--model", model, "--png", png)
-    assert r.returncode == 0, r.stderr
     r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--committee", 9)
     assert r.returncode == 2
     assert "--committee: Value 9 not in range 1 to 8" in r.stderr, r.stderr
@@ -89,14 +89,8 @@ def test_train_makes_a_committee_of_mlps_and_refuses_too_large_a_one(somod, samp
 
 
 def test_train_takes_the_foveal_views_size_and_refuses_a_malformed_one(somod, samples, tmp_path):
-    model = tmp_path / "small-fovea.yml"
-    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--fovea", "16x24")
-    assert r.returncode == 0, r.stderr
-    text = model.read_text()
+    text = trained_and_used(somod, samples, tmp_path, "small-fovea.yml", "--fovea", "16x24")
     assert "foveal_columns: 16" in text and "foveal_rows: 24" in text
-    png = tmp_path / "eyes.png"
-    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--model", model, "--png", png)
-    assert r.returncode == 0, r.stderr
     for bad, says in (("16", "expected COLUMNSxROWS, for example 24x32, got '16'"),
                       ("16x24x2", "expected COLUMNSxROWS, for example 24x32, got '16x24x2'"),
                       ("2x24", "each of columns and rows must be 4 to 256, got '2x24'"),
