@@ -14,6 +14,9 @@ namespace somod::cli {
 
 namespace {
 
+// What a look says when its foveal view holds too little of a silhouette (perception.md).
+constexpr const char* kNoSilhouette = "too little of a silhouette in focus to classify";
+
 struct Options {
   std::string world;
   std::string agent;
@@ -65,8 +68,7 @@ int trainingView(const Options& o) {
     std::string features;
     for (std::size_t i = 0; i < std::min<std::size_t>(look.observation->features.size(), 13); ++i)
       features += fixed(look.observation->features[i], 2) + " ";
-    caption.push_back(features.empty() ? "too little of a silhouette in focus to classify"
-                                       : "features: " + features + "...");
+    caption.push_back(features.empty() ? kNoSilhouette : "features: " + features + "...");
   } else {
     caption.push_back("no region in focus");
   }
@@ -122,9 +124,8 @@ int worldView(const Options& o) {
     const runtime::Percept& p = *g.percept;
     std::string what =
         p.classIndex >= 0 ? model.classes[static_cast<std::size_t>(p.classIndex)] : "unknown";
-    what += g.look.observation->features.empty()
-                ? " (too little of a silhouette in focus to classify)"
-                : " (" + fixed(100 * p.confidence, 0) + "%)";
+    what += g.look.observation->features.empty() ? " (" + std::string(kNoSilhouette) + ")"
+                                                 : " (" + fixed(100 * p.confidence, 0) + "%)";
     if (p.instance >= 0) {
       what += p.whole ? ": instance " : ": part ";
       what += model.instances[static_cast<std::size_t>(p.instance)].name;

@@ -30,9 +30,7 @@ struct Options {
   int views = 300;
   double noise = 0.02;
   std::uint64_t seed = 1;
-  std::vector<int> hidden{40};
-  std::string hiddenText;                 // --hidden as given
-  std::vector<std::vector<int>> members;  // its networks' layers, when there are several
+  std::string hidden = "40";  // the hidden layers: "60,30", or several networks' "40/60,30"
   int committee = 1;
   int epochs = 0;  // 0: the classifier's default
   bool rprop = false;
@@ -100,19 +98,23 @@ std::string parseLayouts(const std::string& text, std::vector<std::vector<int>>&
   return "";
 }
 
-int run(Options o) {
-  if (!o.hiddenText.empty()) {
-    std::vector<std::vector<int>> layouts;
-    parseLayouts(o.hiddenText, layouts);  // checked by the option's validator
-    o.hidden = layouts.front();
-    if (layouts.size() > 1) {
-      if (o.committee > 1) {
-        std::cerr << "somod train: --committee " << o.committee << " with " << layouts.size()
-                  << " networks in --hidden " << o.hiddenText << ": give one or the other\n";
-        return kUsage;
-      }
-      o.members = layouts;
-    }
+// The columns and rows of the foveal view in "24x32"; why not, or "".
+std::string parseFovea(const std::string& text, int& columns, int& rows) {
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &columns, &rows, &tail) != 2)
+    return "expected COLUMNSxROWS, for example 24x32, got '" + text + "'";
+  if (columns < 4 || columns > 256 || rows < 4 || rows > 256)
+    return "each of columns and rows must be 4 to 256, got '" + text + "'";
+  return "";
+}
+
+int run(const Options& o) {
+  std::vector<std::vector<int>> layouts;
+  parseLayouts(o.hidden, layouts);  // checked by the option's validator
+  if (layouts.size() > 1 && o.committee > 1) {
+    std::cerr << "somod train: --committee " << o.committee << " with " << layouts.size()
+              << " networks in --hidden " << o.hidden << ": give one or the other\n";
+    return kUsage;
   }
   std::vector<runtime::ObjectModel> objects;
   runtime::MeshCache meshes;
@@ -143,20 +145,17 @@ int run(Options o) {
   t.views = o.views;
   t.noise = o.noise;
   t.seed = o.seed;
-  t.classifierOptions.hidden = o.hidden;
+  t.classifierOptions.hidden = layouts.front();
   t.classifierOptions.committee = o.committee;
-  t.classifierOptions.members = o.members;
+  if (layouts.size() > 1) t.classifierOptions.members = layouts;
   if (o.epochs > 0) t.classifierOptions.iterations = o.epochs;
   t.classifierOptions.rprop = o.rprop;
   t.classifierOptions.seed = o.seed;
   t.pipeline.retina.fieldOfView = o.fov;
   t.pipeline.extractor = o.extractor;
   t.stretch = o.stretch;
-  if (!o.fovea.empty()) {
-    const std::size_t x = o.fovea.find('x');
-    t.pipeline.fovealColumns = std::stoi(o.fovea.substr(0, x));
-    t.pipeline.fovealRows = std::stoi(o.fovea.substr(x + 1));
-  }
+  if (!o.fovea.empty())  // checked by the option's validator
+    parseFovea(o.fovea, t.pipeline.fovealColumns, t.pipeline.fovealRows);
   if (o.retina == "2d") {
     t.pipeline.retina.width = o.width > 0 ? o.width : 64;
     t.pipeline.retina.height = t.pipeline.retina.width;
@@ -181,9 +180,8 @@ int run(Options o) {
                 o.noise, static_cast<unsigned long long>(o.seed), report.test.accuracy);
   model->notes = notes;
   if (o.classifier == "mlp") {
-    std::string layers = o.hiddenText.empty() ? "40" : o.hiddenText;
     model->notes +=
-        "; hidden layers " + layers +
+        "; hidden layers " + o.hidden +
         (o.committee > 1 ? ", a committee of " + std::to_string(o.committee) : std::string());
   }
   const formats::Diagnostics saved = model->save(o.out);
@@ -248,7 +246,7 @@ void addTrain(CLI::App& app, int* exitCode) {
   cmd->add_option("--noise", o->noise, "Retina noise standard deviation")
       ->check(CLI::Range(0.0, 0.5));
   cmd->add_option("--seed", o->seed, "Seed of the views and the training");
-  cmd->add_option("--hidden", o->hiddenText,
+  cmd->add_option("--hidden", o->hidden,
                   "Hidden units of the MLP, one layer (40) or several, input side first (60,30); "
                   "a committee of networks of other layers with / between them (40/60,30)")
       ->check(CLI::Validator(
@@ -278,14 +276,9 @@ void addTrain(CLI::App& app, int* exitCode) {
   cmd->add_option("--fovea", o->fovea,
                   "Columns x rows of the foveal view (32x48; fewer rays make a faster look)")
       ->check(CLI::Validator(
-          [](const std::string& text) -> std::string {
+          [](const std::string& text) {
             int columns = 0, rows = 0;
-            char tail = 0;
-            if (std::sscanf(text.c_str(), "%dx%d%c", &columns, &rows, &tail) != 2)
-              return "expected COLUMNSxROWS, for example 24x32, got '" + text + "'";
-            if (columns < 4 || columns > 256 || rows < 4 || rows > 256)
-              return "each of columns and rows must be 4 to 256, got '" + text + "'";
-            return {};
+            return parseFovea(text, columns, rows);
           },
           "COLUMNSxROWS"));
   cmd->add_flag("--json", o->json, "End with a JSON summary");

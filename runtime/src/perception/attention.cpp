@@ -65,7 +65,7 @@ struct Geometry {
         verticalFocal(retina.verticalFocal()) {}
   const RetinaSpec& spec;
   Iso3 left, right;
-  double range = 1e3;           // metres: how far the eyes see
+  double range;                 // metres: how far the eyes see
   double focal, verticalFocal;  // pixels, worked out once (each is a tangent)
   // pixelDirection() with the focal lengths above: the same arithmetic, the same directions.
   Vec3 direction(double x, double y) const {

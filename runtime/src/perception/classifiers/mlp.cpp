@@ -341,7 +341,7 @@ class Mlp : public Classifier {
     for (const Network& n : nets_) {
       n.scores(sample, one);
       sum.resize(one.size(), 0.0f);
-      for (std::size_t k = 0; k < one.size() && k < sum.size(); ++k) sum[k] += one[k];
+      for (std::size_t k = 0; k < one.size(); ++k) sum[k] += one[k];
     }
     for (float& v : sum) v /= static_cast<float>(nets_.size());
   }
