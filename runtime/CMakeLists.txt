@@ -36,6 +36,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/perception/face_cues.cpp
   src/perception/features.cpp
   src/perception/foveal.cpp
+  src/perception/foveal_stereo.cpp
   src/perception/oracle.cpp
   src/perception/perceivers.cpp
   src/perception/retina_perceiver.cpp

@@ -134,8 +134,9 @@ void BM_PerceptionStep1DVaried(benchmark::State& bench) {
 BENCHMARK(BM_PerceptionStep1DVaried)->Unit(benchmark::kMicrosecond);
 
 // The same step with foveal views of other sizes (`somod train --fovea`; arg 0 columns, arg 1
-// rows): a model for each is trained at setup on a few views (its accuracy does not matter
-// here, only how many rays the look casts and how large a view the extractor reads).
+// rows), with or without foveal stereo (arg 2: 1 or 0, `--fovea-depth stereo|overview`): a
+// model for each is trained at setup on a few views (its accuracy does not matter here, only
+// how many rays the look casts and how large a view the extractor reads).
 void BM_PerceptionStep1DFovea(benchmark::State& bench) {
   const GraspScene& g = grasp();
   std::vector<ObjectModel> objects;
@@ -144,6 +145,7 @@ void BM_PerceptionStep1DFovea(benchmark::State& bench) {
   TrainingOptions options;
   options.pipeline.fovealColumns = static_cast<int>(bench.range(0));
   options.pipeline.fovealRows = static_cast<int>(bench.range(1));
+  options.pipeline.fovealStereo = bench.range(2) != 0;
   options.views = 12;
   options.classifierOptions.iterations = 20;
   TrainingReport report;
@@ -153,13 +155,15 @@ void BM_PerceptionStep1DFovea(benchmark::State& bench) {
   if (!classifier) return bench.SkipWithError(error.c_str());
   perceptionStep(bench, *g.model, classifier);
   bench.SetLabel("two 128 px strips, fovea " + std::to_string(bench.range(0)) + "x" +
-                 std::to_string(bench.range(1)));
+                 std::to_string(bench.range(1)) +
+                 (bench.range(2) != 0 ? ", foveal stereo" : ", depth from the overview"));
 }
 BENCHMARK(BM_PerceptionStep1DFovea)
-    ->Args({32, 48})
-    ->Args({24, 32})
-    ->Args({16, 24})
-    ->Args({16, 16})
+    ->Args({32, 48, 1})
+    ->Args({32, 48, 0})
+    ->Args({24, 32, 1})
+    ->Args({16, 24, 1})
+    ->Args({16, 16, 1})
     ->Unit(benchmark::kMicrosecond);
 
 // The look of a tick where nothing needs attending (every region in view was classified

@@ -101,6 +101,21 @@ def test_train_takes_the_foveal_views_size_and_refuses_a_malformed_one(somod, sa
     assert not (tmp_path / "m.yml").exists()
 
 
+def test_train_takes_sizes_from_foveal_stereo_unless_told_the_overview(somod, samples, tmp_path):
+    assert "foveal_stereo: 1" in trained_and_used(somod, samples, tmp_path, "stereo.yml")
+    text = trained_and_used(somod, samples, tmp_path, "overview.yml", "--fovea-depth", "overview")
+    assert "foveal_stereo: 0" in text and "; depth from the overview" in text
+    # A model from before foveal stereo (no such key) is still used, with the overview's depth.
+    old = tmp_path / "old.yml"
+    old.write_text(text.replace("   foveal_stereo: 0\n", ""))
+    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--model", old, "--png", tmp_path / "old.png")
+    assert r.returncode == 0, r.stderr
+    r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--fovea-depth", "both")
+    assert r.returncode == 2
+    assert "--fovea-depth: both not in {stereo,overview}" in r.stderr, r.stderr
+    assert not (tmp_path / "m.yml").exists()
+
+
 def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_path):
     png = tmp_path / "eyes.png"
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--png", png)

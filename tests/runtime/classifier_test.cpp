@@ -138,13 +138,23 @@ TEST(Classifier, SavedAndLoadedModelsPredictTheSame) {
     EXPECT_EQ(loaded->classes(), t.model->classes());
     EXPECT_EQ(loaded->kind(), kind);
     EXPECT_TRUE(loaded->pipeline() == t.model->pipeline());
+    EXPECT_TRUE(loaded->pipeline().fovealStereo);
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
     if (kind == "mlp") {
-      std::ifstream in(file);
-      const std::string text((std::istreambuf_iterator<char>(in)), {});
       EXPECT_NE(text.find(hidden.size() == 1 ? "[ 260, 40, 3 ]" : "[ 260, 16, 8, 3 ]"),
                 std::string::npos)
           << "the layer sizes in the file";
     }
+    // A model made before foveal stereo has no such key: it loads with the overview's depth.
+    const std::size_t key = text.find("   foveal_stereo: 1\n");
+    ASSERT_NE(key, std::string::npos);
+    text.erase(key, std::string("   foveal_stereo: 1\n").size());
+    std::ofstream(file) << text;
+    const auto old = PerceptionModel::load(file.string(), d);
+    ASSERT_TRUE(old);
+    EXPECT_FALSE(old->pipeline().fovealStereo);
+    EXPECT_FALSE(old->pipeline() == t.model->pipeline());
     for (const TrainingView& v : unseen(t, 10)) {
       const Prediction a = t.model->predict(v.features), b = loaded->predict(v.features);
       EXPECT_EQ(a.label, b.label) << kind;

@@ -288,5 +288,46 @@ TEST(Look, ClassifiesOnlyAFovealViewThatHoldsASilhouette) {
   EXPECT_GT(attended, 10) << "looks at a speck of noise";
 }
 
+// The depth the features' sizes in metres come from: both eyes' foveal views of a sphere
+// straight ahead measure how far its outline is (about its centre's distance, the limb) to a
+// fraction of a percent, several times closer than the overview strips' disparity does.
+TEST(Look, FovealStereoMeasuresTheDepthOfTheRegionInFocus) {
+  PipelineSettings settings;
+  for (const double distance : {1.0, 2.0, 3.0}) {  // metres to the sphere's centre
+    const auto model = world("sphere", Vec3(distance, 0, -0.06), Vec3(0, 0, 3));
+    RetinaRenderer renderer(*model);
+    const auto scene = renderer.scene(makeState(*model), {0});
+    double foveal = 0, overview = 0;
+    int looks = 0;
+    for (int seed = 0; seed < 20; ++seed) {
+      Rng rng(static_cast<std::uint64_t>(seed));
+      const Look l = look(renderer, *scene, eyesOn(Vec3(distance, 0, 0)), settings, 10.0, 0.02, rng,
+                          [](const std::vector<Region>& r) { return r.empty() ? -1 : 0; });
+      ASSERT_TRUE(l.observation.has_value()) << distance << " m, seed " << seed;
+      const Foveal& f = l.observation->fovea;
+      ASSERT_TRUE(f.stereoDepth) << distance << " m, seed " << seed;
+      const double truth = (Vec3(distance, 0, 0) - f.eye.translation()).norm();
+      foveal += std::abs(f.depth - truth) / truth;
+      overview += std::abs(l.observation->region.depth - truth) / truth;
+      ++looks;
+    }
+    foveal /= looks;
+    overview /= looks;
+    EXPECT_LT(foveal, 0.01) << distance << " m: mean error of the foveal depth, of range";
+    EXPECT_LT(foveal, 0.25 * overview) << distance << " m: against the overview's " << overview;
+  }
+  // Without foveal stereo the depth is the overview's.
+  settings.fovealStereo = false;
+  const auto model = world("sphere", Vec3(2.0, 0, -0.06), Vec3(0, 0, 3));
+  RetinaRenderer renderer(*model);
+  const auto scene = renderer.scene(makeState(*model), {0});
+  Rng rng(3);
+  const Look l = look(renderer, *scene, eyesOn(Vec3(2.0, 0, 0)), settings, 10.0, 0.02, rng,
+                      [](const std::vector<Region>& r) { return r.empty() ? -1 : 0; });
+  ASSERT_TRUE(l.observation.has_value());
+  EXPECT_FALSE(l.observation->fovea.stereoDepth);
+  EXPECT_DOUBLE_EQ(l.observation->fovea.depth, l.observation->region.depth);
+}
+
 }  // namespace
 }  // namespace somod::runtime

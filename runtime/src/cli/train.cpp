@@ -37,6 +37,7 @@ struct Options {
   std::string extractor = "shape_profile";
   double stretch = 1.6;
   std::string fovea;  // COLUMNSxROWS, empty: the pipeline's default
+  std::string foveaDepth = "stereo";
   bool json = false;
 };
 
@@ -156,6 +157,7 @@ int run(const Options& o) {
   t.stretch = o.stretch;
   if (!o.fovea.empty())  // checked by the option's validator
     parseFovea(o.fovea, t.pipeline.fovealColumns, t.pipeline.fovealRows);
+  t.pipeline.fovealStereo = o.foveaDepth == "stereo";
   if (o.retina == "2d") {
     t.pipeline.retina.width = o.width > 0 ? o.width : 64;
     t.pipeline.retina.height = t.pipeline.retina.width;
@@ -184,6 +186,7 @@ int run(const Options& o) {
         "; hidden layers " + o.hidden +
         (o.committee > 1 ? ", a committee of " + std::to_string(o.committee) : std::string());
   }
+  if (!t.pipeline.fovealStereo) model->notes += "; depth from the overview";
   const formats::Diagnostics saved = model->save(o.out);
   printDiagnostics(saved);
   if (saved.hasErrors()) return kUsage;
@@ -281,6 +284,10 @@ void addTrain(CLI::App& app, int* exitCode) {
             return parseFovea(text, columns, rows);
           },
           "COLUMNSxROWS"));
+  cmd->add_option("--fovea-depth", o->foveaDepth,
+                  "Where sizes in metres get their depth: both eyes' foveal views (stereo) or "
+                  "the overview strips only (overview, as models made before 18 December 2026)")
+      ->check(CLI::IsMember({"stereo", "overview"}));
   cmd->add_flag("--json", o->json, "End with a JSON summary");
   cmd->footer("Exit status: 0 trained, 1 training failed, 2 bad input.");
   cmd->callback([o, exitCode] { *exitCode = run(*o); });

@@ -388,7 +388,7 @@ bool PipelineSettings::operator==(const PipelineSettings& o) const {
          retina.fieldOfView == o.retina.fieldOfView && extractor == o.extractor &&
          threshold == o.threshold && edge == o.edge && depthStep == o.depthStep &&
          fovealColumns == o.fovealColumns && fovealRows == o.fovealRows &&
-         scanHalfHeight == o.scanHalfHeight;
+         scanHalfHeight == o.scanHalfHeight && fovealStereo == o.fovealStereo;
 }
 
 std::string PipelineSettings::describe() const {
@@ -442,7 +442,8 @@ Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, co
   if (out.focus < 0 || out.focus >= static_cast<int>(out.regions.size())) return out;
   Observation obs;
   obs.region = out.regions[static_cast<std::size_t>(out.focus)];
-  obs.fovea = detail::foveate(renderer, scene, g.left, obs.region, settings, range, noise, rng);
+  obs.fovea = detail::foveate(renderer, scene, g.left, g.right.translation(), obs.region, settings,
+                              range, noise, rng);
   const std::size_t centre = static_cast<std::size_t>(((obs.region.y0 + obs.region.y1) / 2) * w +
                                                       (obs.region.x0 + obs.region.x1) / 2);
   obs.truthInstance = out.left.instance[centre];

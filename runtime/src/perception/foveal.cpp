@@ -255,11 +255,11 @@ bool wideShapeAbove(const RetinaRenderer& renderer, const RetinaRenderer::Scene&
 }  // namespace
 
 Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
-               const Iso3& leftEye, const Region& region, const PipelineSettings& settings,
-               double range, double noise, Rng& rng) {
+               const Iso3& leftEye, const Vec3& rightEye, const Region& region,
+               const PipelineSettings& settings, double range, double noise, Rng& rng) {
   Foveal f;
   const RetinaSpec& overview = settings.retina;
-  const double depth = std::max(region.depth, 0.05);
+  double depth = std::max(region.depth, 0.05);
   // The saccade: the left eye's line of sight onto the region's centre.
   const Vec3 toCentre = region.position - leftEye.translation();
   const double angularWidth = (region.x1 - region.x0) / overview.focal();
@@ -321,6 +321,7 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     f.patch = std::move(first);
     f.mask = std::move(mask);
     f.eye = eye;
+    f.depth = depth;
     f.metresPerColumn = depth * coarse.fieldOfView / coarse.width;
     f.metresPerRow = depth * coarse.verticalFieldOfView / coarse.height;
     return f;
@@ -374,6 +375,14 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
                                        depth, range, noise, rng, settings);
     coarse = fine;
   }
+  // Last, so that the views above have the same noise with or without it.
+  if (settings.fovealStereo) {
+    const double refined =
+        fovealDepth(renderer, scene, f, coarse, rightEye, depth, range, noise, rng);
+    f.stereoDepth = !std::isnan(refined);
+    if (f.stereoDepth) depth = refined;
+  }
+  f.depth = depth;
   f.metresPerColumn = depth * coarse.fieldOfView / coarse.width;
   f.metresPerRow = depth * coarse.verticalFieldOfView / coarse.height;
   return f;

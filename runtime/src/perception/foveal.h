@@ -17,7 +17,19 @@ const FeatureExtractor* sharedExtractor(const std::string& name);
 /// coarse over ±scanHalfHeight at the region's depth to find its extent, then fine across
 /// it; for 2D retinas one view around the region's outline.
 Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
-               const Iso3& leftEye, const Region& region, const PipelineSettings& settings,
-               double range, double noise, Rng& rng);
+               const Iso3& leftEye, const Vec3& rightEye, const Region& region,
+               const PipelineSettings& settings, double range, double noise, Rng& rng);
+
+/// The depth of the region in focus (metres along the left eye's line of sight through the
+/// centre of its silhouette's box) from both eyes' foveal views: the right eye, at rightEye,
+/// verges on the point f.eye fixates at `depth` (the overview's) and renders `spec` as the
+/// left eye did. The silhouette's box, widened by a few columns, is matched against the
+/// right view by the mean absolute difference at each shift (those of depths from `depth` / 2
+/// to `depth` * 2), the best refined by a parabola, and triangulated. NaN when there is no
+/// silhouette, the best shift is at the end of the search, or the depth found is outside that
+/// range.
+double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
+                   const Foveal& f, const RetinaSpec& spec, const Vec3& rightEye, double depth,
+                   double range, double noise, Rng& rng);
 
 }  // namespace somod::runtime::detail

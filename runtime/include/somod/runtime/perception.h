@@ -24,6 +24,10 @@ struct SOMOD_RUNTIME_EXPORT PipelineSettings {
   int fovealColumns = 32;        ///< columns of the foveal view
   int fovealRows = 48;           ///< rows of the foveal view
   double scanHalfHeight = 0.35;  ///< metres above and below the fixation point first scanned
+  /// Whether the region's depth, and so its size in metres, comes from both eyes' foveal
+  /// views (true) or from the overview retinas' disparity only (models made before 18
+  /// December 2026).
+  bool fovealStereo = true;
   bool operator==(const PipelineSettings& o) const;
   bool operator!=(const PipelineSettings& o) const { return !(*this == o); }
   /// "1d 128 px, 1.000 rad, shape_profile", for messages.
@@ -52,6 +56,10 @@ struct Foveal {
   std::vector<unsigned char> mask;  ///< 1 where the region is, same layout
   double metresPerColumn = 0.0;     ///< at the region's depth
   double metresPerRow = 0.0;
+  /// Metres along the line of sight to the region: from the foveal views' disparity when
+  /// fovealDepth() found a match (stereoDepth), else the overview's.
+  double depth = 0.0;
+  bool stereoDepth = false;
   bool clippedTop = false, clippedBottom = false;  ///< the region runs past the view
   bool attachedAbove = false;  ///< object pixels continue right above the region
   /// The strip crossed a narrow piece of a shape much wider above it (a chair's leg under

@@ -145,7 +145,8 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
        << "field_of_view" << pipeline_.retina.fieldOfView << "extractor" << pipeline_.extractor
        << "threshold" << pipeline_.threshold << "edge" << pipeline_.edge << "depth_step"
        << pipeline_.depthStep << "foveal_columns" << pipeline_.fovealColumns << "foveal_rows"
-       << pipeline_.fovealRows << "scan_half_height" << pipeline_.scanHalfHeight;
+       << pipeline_.fovealRows << "scan_half_height" << pipeline_.scanHalfHeight << "foveal_stereo"
+       << (pipeline_.fovealStereo ? 1 : 0);
     fs << "}";
     fs << "feature_mean" << mean_ << "feature_scale" << scale_ << "notes" << notes;
     fs << "classifier_data"
@@ -389,6 +390,8 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
     s.fovealColumns = static_cast<int>(p["foveal_columns"]);
     s.fovealRows = static_cast<int>(p["foveal_rows"]);
     s.scanHalfHeight = static_cast<double>(p["scan_half_height"]);
+    // Models made before foveal stereo have no such key: their sizes came from the overview.
+    s.fovealStereo = !p["foveal_stereo"].empty() && static_cast<int>(p["foveal_stereo"]) != 0;
     fs["feature_mean"] >> model->mean_;
     fs["feature_scale"] >> model->scale_;
     model->notes = static_cast<std::string>(fs["notes"]);

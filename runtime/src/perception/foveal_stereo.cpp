@@ -1,0 +1,91 @@
+// The depth of the region in focus from both eyes' foveal views.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "foveal.h"
+
+namespace somod::runtime::detail {
+
+namespace {
+
+constexpr int kMatchMargin = 3;  // columns beside the silhouette's box that are matched too
+// The shifts searched cover depths from half the overview's to twice it: stereo on a few
+// pixels of the strips can be that far off.
+constexpr double kDepthSearch = 2.0;
+
+// Mean absolute difference of the left view against the right one shifted by s columns over
+// rows [y0, y1) and columns [x0, x1); infinity when less than half of it overlaps.
+double shiftCost(const RetinaImage& left, const RetinaImage& right, int x0, int x1, int y0, int y1,
+                 int s) {
+  const int from = std::max(x0, s), to = std::min(x1, right.width + s);
+  if (2 * (to - from) < x1 - x0) return std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (int y = y0; y < y1; ++y) {
+    const float* l = &left.intensity[static_cast<std::size_t>(y * left.width)];
+    const float* r = &right.intensity[static_cast<std::size_t>(y * right.width)];
+    for (int x = from; x < to; ++x) sum += std::abs(l[x] - r[x - s]);
+  }
+  return sum / ((to - from) * (y1 - y0));
+}
+
+}  // namespace
+
+double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
+                   const Foveal& f, const RetinaSpec& spec, const Vec3& rightEye, double depth,
+                   double range, double noise, Rng& rng) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const RetinaImage& left = f.patch;
+  int x0 = left.width, x1 = -1, y0 = left.height, y1 = -1;
+  for (int y = 0; y < left.height; ++y)
+    for (int x = 0; x < left.width; ++x)
+      if (f.mask[static_cast<std::size_t>(y * left.width + x)]) {
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+      }
+  if (x1 < 0 || depth <= 0) return nan;
+  // The right eye verged on the point the left one fixates at the overview's depth: that
+  // point is at disparity 0, nearer ones shift to the left in the right view.
+  const Vec3 fixation = f.eye.translation() + depth * f.eye.linear().col(0);
+  const Iso3 rightFrame = lookingAlong(rightEye, fixation - rightEye);
+  RetinaImage right;
+  renderer.render(scene, rightFrame, spec, range, noise, &rng, right);
+  const double baseline = (rightEye - f.eye.translation()).norm();
+  // Disparity, in pixels, of a point at depth z: focal * baseline * (1 / z - 1 / depth).
+  const int maxShift = std::clamp(
+      static_cast<int>(std::ceil(spec.focal() * baseline * (kDepthSearch - 1) / depth)) + 2, 2,
+      left.width / 2);
+  x0 = std::max(0, x0 - kMatchMargin);
+  x1 = std::min(left.width, x1 + 1 + kMatchMargin);
+  ++y1;
+  std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
+  int best = -1;
+  for (int k = 0; k <= 2 * maxShift; ++k) {
+    cost[static_cast<std::size_t>(k)] = shiftCost(left, right, x0, x1, y0, y1, k - maxShift);
+    if (best < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(best)])
+      best = k;
+  }
+  // A best match at the end of the search is no match (the overview was far off).
+  if (best <= 0 || best >= 2 * maxShift || !std::isfinite(cost[static_cast<std::size_t>(best)]))
+    return nan;
+  const double a = cost[static_cast<std::size_t>(best - 1)],
+               b = cost[static_cast<std::size_t>(best)],
+               c = cost[static_cast<std::size_t>(best + 1)];
+  double d = best - maxShift;
+  const double curvature = a - 2 * b + c;
+  if (std::isfinite(curvature) && curvature > 1e-9)
+    d += std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);
+  const double xc = 0.5 * (x0 + x1), yc = 0.5 * (y0 + y1);
+  const Vec3 origin = f.eye.translation();
+  const Vec3 point = triangulate(origin, f.eye.linear() * pixelDirection(spec, xc, yc), rightEye,
+                                 rightFrame.linear() * pixelDirection(spec, xc - d, yc));
+  const double refined = (point - origin).norm();
+  if (!std::isfinite(refined) || refined < depth / kDepthSearch || refined > depth * kDepthSearch)
+    return nan;
+  return refined;
+}
+
+}  // namespace somod::runtime::detail
