@@ -290,10 +290,13 @@ TEST(Look, ClassifiesOnlyAFovealViewThatHoldsASilhouette) {
 
 // The depth the features' sizes in metres come from: both eyes' foveal views of a sphere
 // straight ahead measure how far its outline is (about its centre's distance, the limb) to a
-// fraction of a percent, several times closer than the overview strips' disparity does.
+// fraction of a percent, several times closer than the overview strips' disparity does;
+// those of 64x64 images to about a percent, half the error of the images' own stereo.
 TEST(Look, FovealStereoMeasuresTheDepthOfTheRegionInFocus) {
-  PipelineSettings settings;
-  for (const double distance : {1.0, 2.0, 3.0}) {  // metres to the sphere's centre
+  PipelineSettings settings, images;
+  images.retina.width = images.retina.height = 64;
+  for (const auto& [distance, retina] : std::vector<std::pair<double, PipelineSettings>>{
+           {1.0, settings}, {2.0, settings}, {3.0, settings}, {2.0, images}}) {
     const auto model = world("sphere", Vec3(distance, 0, -0.06), Vec3(0, 0, 3));
     RetinaRenderer renderer(*model);
     const auto scene = renderer.scene(makeState(*model), {0});
@@ -301,7 +304,7 @@ TEST(Look, FovealStereoMeasuresTheDepthOfTheRegionInFocus) {
     int looks = 0;
     for (int seed = 0; seed < 20; ++seed) {
       Rng rng(static_cast<std::uint64_t>(seed));
-      const Look l = look(renderer, *scene, eyesOn(Vec3(distance, 0, 0)), settings, 10.0, 0.02, rng,
+      const Look l = look(renderer, *scene, eyesOn(Vec3(distance, 0, 0)), retina, 10.0, 0.02, rng,
                           [](const std::vector<Region>& r) { return r.empty() ? -1 : 0; });
       ASSERT_TRUE(l.observation.has_value()) << distance << " m, seed " << seed;
       const Foveal& f = l.observation->fovea;
@@ -313,8 +316,13 @@ TEST(Look, FovealStereoMeasuresTheDepthOfTheRegionInFocus) {
     }
     foveal /= looks;
     overview /= looks;
-    EXPECT_LT(foveal, 0.01) << distance << " m: mean error of the foveal depth, of range";
-    EXPECT_LT(foveal, 0.25 * overview) << distance << " m: against the overview's " << overview;
+    // Images' regions have rows of pixels to match, strips' a few pixels; the images' window
+    // frames the region with a wider margin than the strips' fine scan (fewer pixels on it).
+    const bool strips = retina.retina.height == 1;
+    EXPECT_LT(foveal, strips ? 0.01 : 0.015)
+        << distance << " m, " << retina.describe() << ": mean error of the foveal depth, of range";
+    EXPECT_LT(foveal, (strips ? 0.25 : 0.6) * overview)
+        << distance << " m, " << retina.describe() << ": against the overview's " << overview;
   }
   // Without foveal stereo the depth is the overview's.
   settings.fovealStereo = false;

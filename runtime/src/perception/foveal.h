@@ -22,9 +22,9 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
 
 /// The depth of the region in focus (metres along the left eye's line of sight through the
 /// centre of its silhouette's box) from both eyes' foveal views: the right eye, at rightEye,
-/// verges on the point f.eye fixates at `depth` (the overview's) and renders `spec` as the
-/// left eye did. The silhouette's box, widened by a few columns, is matched against the
-/// right view by the mean absolute difference at each shift (those of depths from `depth` / 2
+/// verges on the point f.eye fixates at `depth` (the overview's) and renders up to 16 rows
+/// of `spec` across the middle of the silhouette's box. Those rows of the box, widened by a
+/// few columns, are matched against the right view by the mean absolute difference at each shift (those of depths from `depth` / 2
 /// to `depth` * 2), the best refined by a parabola, and triangulated. NaN when there is no
 /// silhouette, the best shift is at the end of the search, or the depth found is outside that
 /// range.

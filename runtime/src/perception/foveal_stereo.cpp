@@ -11,6 +11,7 @@ namespace somod::runtime::detail {
 namespace {
 
 constexpr int kMatchMargin = 3;  // columns beside the silhouette's box that are matched too
+constexpr int kBandRows = 16;    // the rows matched: at most this many across the box's middle
 // The shifts searched cover depths from half the overview's to twice it: stereo on a few
 // pixels of the strips can be that far off.
 constexpr double kDepthSearch = 2.0;
@@ -51,8 +52,13 @@ double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& 
   // point is at disparity 0, nearer ones shift to the left in the right view.
   const Vec3 fixation = f.eye.translation() + depth * f.eye.linear().col(0);
   const Iso3 rightFrame = lookingAlong(rightEye, fixation - rightEye);
+  // Only a band of rows across the middle of the silhouette's box is rendered and matched:
+  // a third of the rays of the whole view, and about as good a match (the outline's sides).
+  const int band = std::min(kBandRows, y1 - y0 + 1);
+  y0 = (y0 + y1 + 1 - band) / 2;
+  y1 = y0 + band;
   RetinaImage right;
-  renderer.render(scene, rightFrame, spec, range, noise, &rng, right);
+  renderer.renderWindow(scene, rightFrame, spec, 0, spec.width, y0, y1, range, noise, &rng, right);
   const double baseline = (rightEye - f.eye.translation()).norm();
   // Disparity, in pixels, of a point at depth z: focal * baseline * (1 / z - 1 / depth).
   const int maxShift = std::clamp(
@@ -60,7 +66,6 @@ double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& 
       left.width / 2);
   x0 = std::max(0, x0 - kMatchMargin);
   x1 = std::min(left.width, x1 + 1 + kMatchMargin);
-  ++y1;
   std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
   int best = -1;
   for (int k = 0; k <= 2 * maxShift; ++k) {
