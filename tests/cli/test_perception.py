@@ -1,5 +1,6 @@
 """somod train, somod perceive and somod run with retinas: what a user sees, and what bad
 input gets."""
+import re
 import json
 import os
 
@@ -105,6 +106,15 @@ def test_train_takes_sizes_from_foveal_stereo_unless_told_the_overview(somod, sa
     assert "foveal_stereo: 1" in trained_and_used(somod, samples, tmp_path, "stereo.yml")
     text = trained_and_used(somod, samples, tmp_path, "overview.yml", "--fovea-depth", "overview")
     assert "foveal_stereo: 0" in text and "; depth from the overview" in text
+    # At tick 710 the agent attends a region 0.65 m away by the strips' stereo.
+    said = {}
+    for name in ("stereo.yml", "overview.yml"):
+        r = somod("perceive", world(samples, "grasp"), "--tick", 710, "--model", tmp_path / name, "--png", tmp_path / "eyes.png")
+        assert r.returncode == 0, r.stderr
+        assert "attended: " in r.stdout, r.stdout
+        said[name] = r.stdout
+    assert re.search(r"sizes at \d\.\d\d m by foveal stereo", said["stereo.yml"]), said["stereo.yml"]
+    assert "foveal stereo" not in said["overview.yml"]
     # A model from before foveal stereo (no such key) is still used, with the overview's depth.
     old = tmp_path / "old.yml"
     old.write_text(text.replace("   foveal_stereo: 0\n", ""))

@@ -138,6 +138,8 @@ int worldView(const Options& o) {
     }
     caption.push_back("attended: " + what + " at " + fixed(p.distance, 2) + " m (+/- " +
                       fixed(p.error, 3) + " m)");
+    const runtime::Foveal& f = g.look.observation->fovea;
+    if (f.stereoDepth) caption.push_back("sizes at " + fixed(f.depth, 2) + " m by foveal stereo");
     const int truth = g.look.observation->truthInstance;
     caption.push_back(
         "really there: " +
