@@ -359,6 +359,17 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   // Cut in half: OpenCV may still parse a prefix; the model must not load.
   write(scratch("half.yml"), text.substr(0, text.size() / 2));
   EXPECT_NE(loadError(scratch("half.yml")).find("half.yml"), std::string::npos);
+  // A foveal_stereo that is neither 0 nor 1.
+  for (const std::string bad : {"2", "abc", "[ 1, 2 ]", "0.5"}) {
+    std::string damaged = text;
+    const std::string key = "   foveal_stereo: 1\n";
+    ASSERT_NE(damaged.find(key), std::string::npos);
+    damaged.replace(damaged.find(key), key.size(), "   foveal_stereo: " + bad + "\n");
+    write(scratch("stereo.yml"), damaged);
+    EXPECT_NE(loadError(scratch("stereo.yml")).find("foveal_stereo is neither 0 nor 1"),
+              std::string::npos)
+        << bad;
+  }
   // A YAML file that is not a somod model.
   write(scratch("other.yml"), "%YAML:1.0\n---\nanswer: 42\n");
   EXPECT_NE(loadError(scratch("other.yml")).find("not a somod perception model"),

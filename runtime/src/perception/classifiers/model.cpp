@@ -391,7 +391,11 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
     s.fovealRows = static_cast<int>(p["foveal_rows"]);
     s.scanHalfHeight = static_cast<double>(p["scan_half_height"]);
     // Models made before foveal stereo have no such key: their sizes came from the overview.
-    s.fovealStereo = !p["foveal_stereo"].empty() && static_cast<int>(p["foveal_stereo"]) != 0;
+    const cv::FileNode stereo = p["foveal_stereo"];
+    const bool stereoKnown =
+        stereo.empty() ||
+        (stereo.isInt() && (static_cast<int>(stereo) == 0 || static_cast<int>(stereo) == 1));
+    s.fovealStereo = !stereo.empty() && stereoKnown && static_cast<int>(stereo) == 1;
     fs["feature_mean"] >> model->mean_;
     fs["feature_scale"] >> model->scale_;
     model->notes = static_cast<std::string>(fs["notes"]);
@@ -404,6 +408,8 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
     } else if (s.retina.width < 4 || s.retina.height < 1 || !(s.retina.fieldOfView > 0) ||
                s.fovealColumns < 2 || s.fovealRows < 2) {
       error = "the pipeline settings are incomplete";
+    } else if (!stereoKnown) {
+      error = "the pipeline's foveal_stereo is neither 0 nor 1";
     } else if (!std::isfinite(s.retina.fieldOfView) || !std::isfinite(s.threshold) ||
                !std::isfinite(s.edge) || !std::isfinite(s.depthStep) ||
                !std::isfinite(s.scanHalfHeight)) {
