@@ -114,6 +114,7 @@ def test_train_takes_sizes_from_foveal_stereo_unless_told_the_overview(somod, sa
         assert "attended: " in r.stdout, r.stdout
         said[name] = r.stdout
     assert re.search(r"sizes at \d\.\d\d m by foveal stereo", said["stereo.yml"]), said["stereo.yml"]
+    assert "1 rad, shape_profile, foveal stereo, 1 region(s)" in said["stereo.yml"]
     assert "foveal stereo" not in said["overview.yml"]
     # A model from before foveal stereo (no such key) is still used, with the overview's depth.
     old = tmp_path / "old.yml"

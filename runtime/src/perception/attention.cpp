@@ -395,7 +395,8 @@ std::string PipelineSettings::describe() const {
   std::ostringstream s;
   s << (retina.height > 1 ? std::to_string(retina.width) + "x" + std::to_string(retina.height)
                           : "1d " + std::to_string(retina.width))
-    << " px, " << retina.fieldOfView << " rad, " << extractor;
+    << " px, " << retina.fieldOfView << " rad, " << extractor
+    << (fovealStereo ? ", foveal stereo" : "");
   return s.str();
 }
 

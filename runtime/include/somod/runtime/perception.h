@@ -30,7 +30,7 @@ struct SOMOD_RUNTIME_EXPORT PipelineSettings {
   bool fovealStereo = true;
   bool operator==(const PipelineSettings& o) const;
   bool operator!=(const PipelineSettings& o) const { return !(*this == o); }
-  /// "1d 128 px, 1.000 rad, shape_profile", for messages.
+  /// "1d 128 px, 1 rad, shape_profile[, foveal stereo]", for messages.
   std::string describe() const;
 };
 
