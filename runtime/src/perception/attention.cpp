@@ -170,12 +170,8 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
     if (!(at(best) < 0.85 * narrowRival)) return 0.0;
   }
   double d = best - maxShift;
-  if (best > 0 && best < 2 * maxShift) {
-    const double a = at(best - 1), b = at(best), c = at(best + 1);
-    const double curvature = a - 2 * b + c;
-    if (std::isfinite(curvature) && curvature > 1e-9)
-      d += std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);
-  }
+  if (best > 0 && best < 2 * maxShift)
+    d += detail::parabolaOffset(at(best - 1), at(best), at(best + 1));
   return d;
 }
 

@@ -20,14 +20,19 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
                const Iso3& leftEye, const Vec3& rightEye, const Region& region,
                const PipelineSettings& settings, double range, double noise, Rng& rng);
 
+/// Where, within ±0.5 of the middle one, the parabola through three costs at neighbouring
+/// shifts has its least value (the middle cost the least of them); 0 when they are flat or
+/// not finite. Sub-pixel refinement of a best shift.
+double parabolaOffset(double a, double b, double c);
+
 /// The depth of the region in focus (metres along the left eye's line of sight through the
 /// centre of its silhouette's box) from both eyes' foveal views: the right eye, at rightEye,
 /// verges on the point f.eye fixates at `depth` (the overview's) and renders up to 16 rows
 /// of `spec` across the middle of the silhouette's box. Those rows of the box, widened by a
-/// few columns, are matched against the right view by the mean absolute difference at each shift (those of depths from `depth` / 2
-/// to `depth` * 2), the best refined by a parabola, and triangulated. NaN when there is no
-/// silhouette, the best shift is at the end of the search, or the depth found is outside that
-/// range.
+/// few columns, are matched against the right view by the mean absolute difference at each shift
+/// (those of depths from `depth` / 2 to `depth` * 2), the best refined by a parabola, and
+/// triangulated. NaN when there is no silhouette, the best shift is at the end of the search, or
+/// the depth found is outside that range.
 double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
                    const Foveal& f, const RetinaSpec& spec, const Vec3& rightEye, double depth,
                    double range, double noise, Rng& rng);

@@ -33,6 +33,13 @@ double shiftCost(const RetinaImage& left, const RetinaImage& right, int x0, int 
 
 }  // namespace
 
+double parabolaOffset(double a, double b, double c) {
+  const double curvature = a - 2 * b + c;
+  return std::isfinite(curvature) && curvature > 1e-9
+             ? std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5)
+             : 0.0;
+}
+
 double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
                    const Foveal& f, const RetinaSpec& spec, const Vec3& rightEye, double depth,
                    double range, double noise, Rng& rng) {
@@ -57,7 +64,7 @@ double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& 
   const int band = std::min(kBandRows, y1 - y0 + 1);
   y0 = (y0 + y1 + 1 - band) / 2;
   y1 = y0 + band;
-  RetinaImage right;
+  thread_local RetinaImage right;  // kept from look to look: no allocation per look
   renderer.renderWindow(scene, rightFrame, spec, 0, spec.width, y0, y1, range, noise, &rng, right);
   const double baseline = (rightEye - f.eye.translation()).norm();
   // Disparity, in pixels, of a point at depth z: focal * baseline * (1 / z - 1 / depth).
@@ -76,13 +83,10 @@ double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& 
   // A best match at the end of the search is no match (the overview was far off).
   if (best <= 0 || best >= 2 * maxShift || !std::isfinite(cost[static_cast<std::size_t>(best)]))
     return nan;
-  const double a = cost[static_cast<std::size_t>(best - 1)],
-               b = cost[static_cast<std::size_t>(best)],
-               c = cost[static_cast<std::size_t>(best + 1)];
-  double d = best - maxShift;
-  const double curvature = a - 2 * b + c;
-  if (std::isfinite(curvature) && curvature > 1e-9)
-    d += std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5);
+  const double d =
+      best - maxShift +
+      parabolaOffset(cost[static_cast<std::size_t>(best - 1)], cost[static_cast<std::size_t>(best)],
+                     cost[static_cast<std::size_t>(best + 1)]);
   const double xc = 0.5 * (x0 + x1), yc = 0.5 * (y0 + y1);
   const Vec3 origin = f.eye.translation();
   const Vec3 point = triangulate(origin, f.eye.linear() * pixelDirection(spec, xc, yc), rightEye,
