@@ -35,6 +35,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/perception/classifiers/som.cpp
   src/perception/face_cues.cpp
   src/perception/features.cpp
+  src/perception/strip_features.cpp
   src/perception/foveal.cpp
   src/perception/foveal_stereo.cpp
   src/perception/oracle.cpp

@@ -166,6 +166,27 @@ BENCHMARK(BM_PerceptionStep1DFovea)
     ->Args({16, 16, 1})
     ->Unit(benchmark::kMicrosecond);
 
+// The paper's own case: the region in focus classified from the overview strips themselves
+// (`somod train --extractor strip_profile`: no saccade, no ray beyond the two strips). The
+// model is trained at setup.
+void BM_PerceptionStep1DStrips(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  std::vector<ObjectModel> objects;
+  for (const ObjectModel& om : g.model->objects)
+    if (om.perceptible) objects.push_back(om);
+  TrainingOptions options;
+  options.pipeline.extractor = "strip_profile";
+  options.views = 300;  // a few seconds: the strips render fast (enough to be confident here)
+  TrainingReport report;
+  std::string error;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      trainPerception(objects, options, report, error);
+  if (!classifier) return bench.SkipWithError(error.c_str());
+  perceptionStep(bench, *g.model, classifier);
+  bench.SetLabel("two 128 px strips, strip_profile, no saccade");
+}
+BENCHMARK(BM_PerceptionStep1DStrips)->Unit(benchmark::kMicrosecond);
+
 // The look of a tick where nothing needs attending (every region in view was classified
 // recently): both strips, disparity and regions, no saccade.
 void BM_OverviewStep1D(benchmark::State& bench) {

@@ -127,6 +127,21 @@ def test_train_takes_sizes_from_foveal_stereo_unless_told_the_overview(somod, sa
     assert not (tmp_path / "m.yml").exists()
 
 
+def test_train_strip_profile_classifies_from_the_strips_without_a_saccade(somod, samples, tmp_path):
+    text = trained_and_used(somod, samples, tmp_path, "strips.yml", "--extractor", "strip_profile")
+    assert "extractor: strip_profile" in text and "; no saccade" in text
+    r = somod("perceive", world(samples, "grasp"), "--tick", 100, "--model", tmp_path / "strips.yml", "--png", tmp_path / "eyes.png")
+    assert r.returncode == 0, r.stderr
+    assert "1 rad, strip_profile, no saccade, " in r.stdout, r.stdout
+    assert "foveal stereo" not in r.stdout
+    # The foveal view's options mean nothing to it: refused, and nothing is written.
+    for option in (["--fovea", "16x16"], ["--fovea-depth", "overview"]):
+        r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--extractor", "strip_profile", *option)
+        assert r.returncode == 2, option
+        assert "--fovea and --fovea-depth set the foveal view, and 'strip_profile' reads the overview strips without a saccade" in r.stderr, r.stderr
+        assert not (tmp_path / "m.yml").exists()
+
+
 def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_path):
     png = tmp_path / "eyes.png"
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--png", png)

@@ -4,6 +4,7 @@ add_executable(runtime_tests
   classifier_test.cpp
   perceiver_test.cpp
   retina_test.cpp
+  strip_features_test.cpp
   scenario_test.cpp
   service_test.cpp
   threads_test.cpp

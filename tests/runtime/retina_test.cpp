@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "retina_util.h"
 #include "somod/runtime/compile.h"
 #include "somod/runtime/perception.h"
 #include "somod/runtime/random.h"
@@ -13,31 +14,9 @@
 namespace somod::runtime {
 namespace {
 
-// A world of one sample object at `at`, lit by one light, no agents.
-std::shared_ptr<const Model> world(const std::string& object, const Vec3& at, const Vec3& light) {
-  formats::WorldSpec w;
-  w.source.path = std::string(SOMOD_SAMPLES_DIR) + "/worlds/test.world.json";
-  w.ambient = 0.0;
-  formats::ObjectInstance o;
-  o.name = "it";
-  o.file = "../objects/" + object + ".smobj";
-  o.pose.translation = at;
-  w.objects.push_back(o);
-  formats::Light l;
-  l.position = light;
-  w.lights.push_back(l);
-  CompileResult r = compileWorld(w);
-  EXPECT_TRUE(r.ok()) << (r.diagnostics.empty()
-                              ? ""
-                              : formats::formatDiagnostic(r.diagnostics.items()[0]));
-  return r.model;
-}
-
-Iso3 eyeAt(const Vec3& p) {
-  Iso3 e = Iso3::Identity();
-  e.translation() = p;
-  return e;
-}
+using test::eyeAt;
+using test::eyesOn;
+using test::world;
 
 TEST(Retina, ASphereIsAsWideAsItsTangents) {
   // The sample sphere (radius 0.06 m) has its centre 0.06 m above its origin.
@@ -238,18 +217,6 @@ TEST(Retina, RaysInPacketsStreamsAndOneByOneAgree) {
   int hit = 0;
   for (int i : a.instance) hit += i == 0 ? 1 : 0;
   EXPECT_GT(hit, 10);
-}
-
-// Eyes 0.065 m apart at the origin, both verged on `target`.
-EyePoses eyesOn(const Vec3& target) {
-  EyePoses e;
-  e.left = Vec3(0, 0.0325, 0);
-  e.right = Vec3(0, -0.0325, 0);
-  e.center = Vec3::Zero();
-  e.gaze = target.normalized();
-  e.leftDir = (target - e.left).normalized();
-  e.rightDir = (target - e.right).normalized();
-  return e;
 }
 
 TEST(Look, ClassifiesOnlyAFovealViewThatHoldsASilhouette) {

@@ -36,8 +36,8 @@ struct Options {
   bool rprop = false;
   std::string extractor = "shape_profile";
   double stretch = 1.6;
-  std::string fovea;  // COLUMNSxROWS, empty: the pipeline's default
-  std::string foveaDepth = "stereo";
+  std::string fovea;       // COLUMNSxROWS, empty: the pipeline's default
+  std::string foveaDepth;  // "stereo" (when empty) or "overview"
   bool json = false;
 };
 
@@ -157,7 +157,13 @@ int run(const Options& o) {
   t.stretch = o.stretch;
   if (!o.fovea.empty())  // checked by the option's validator
     parseFovea(o.fovea, t.pipeline.fovealColumns, t.pipeline.fovealRows);
-  t.pipeline.fovealStereo = o.foveaDepth == "stereo";
+  const bool foveal = runtime::makeExtractor(o.extractor)->manifest().foveal;
+  if (!foveal && (!o.fovea.empty() || !o.foveaDepth.empty())) {
+    std::cerr << "somod train: --fovea and --fovea-depth set the foveal view, and '" << o.extractor
+              << "' reads the overview strips without a saccade\n";
+    return kUsage;
+  }
+  t.pipeline.fovealStereo = foveal && o.foveaDepth != "overview";
   if (o.retina == "2d") {
     t.pipeline.retina.width = o.width > 0 ? o.width : 64;
     t.pipeline.retina.height = t.pipeline.retina.width;
@@ -186,7 +192,10 @@ int run(const Options& o) {
         "; hidden layers " + o.hidden +
         (o.committee > 1 ? ", a committee of " + std::to_string(o.committee) : std::string());
   }
-  if (!t.pipeline.fovealStereo) model->notes += "; depth from the overview";
+  if (!foveal)
+    model->notes += "; no saccade";
+  else if (!t.pipeline.fovealStereo)
+    model->notes += "; depth from the overview";
   const formats::Diagnostics saved = model->save(o.out);
   printDiagnostics(saved);
   if (saved.hasErrors()) return kUsage;
@@ -286,7 +295,8 @@ void addTrain(CLI::App& app, int* exitCode) {
           "COLUMNSxROWS"));
   cmd->add_option("--fovea-depth", o->foveaDepth,
                   "Where sizes in metres get their depth: both eyes' foveal views (stereo) or "
-                  "the overview strips only (overview, as models made before 18 December 2026)")
+                  "the overview strips only (overview, as models made before 18 December 2026); "
+                  "stereo when not given")
       ->check(CLI::IsMember({"stereo", "overview"}));
   cmd->add_flag("--json", o->json, "End with a JSON summary");
   cmd->footer("Exit status: 0 trained, 1 training failed, 2 bad input.");

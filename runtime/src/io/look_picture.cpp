@@ -45,7 +45,8 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
   const cv::Mat left = grey(look.left, sx, sy), right = grey(look.right, sx, sy);
   cv::Mat fovea;
   const Observation* obs = look.observation ? &*look.observation : nullptr;
-  if (obs != nullptr && obs->fovea.patch.width > 0) {
+  // Without a saccade (an extractor that reads the strips) the strips above are all there is.
+  if (obs != nullptr && obs->fovea.saccade && obs->fovea.patch.width > 0) {
     const int fs = std::max(4, 200 / std::max(obs->fovea.patch.height, 1));
     fovea = grey(obs->fovea.patch, fs, fs);
     // Outline of the region's pixels in the foveal view.

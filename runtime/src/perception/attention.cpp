@@ -18,6 +18,7 @@ namespace {
 constexpr int kWindow = 7;          // pixels of the block matcher
 constexpr int kMinRegion = 2;       // pixels: narrower runs are noise
 constexpr int kMinArea = 5;         // pixels of a region in a 2D image
+constexpr int kMinStripPixels = 3;  // pixels of a region classified from the strip itself
 constexpr int kDepthSide = 4;       // pixels on each side of a depth step
 constexpr double kUniqueGap = 3.0;  // pixels of disparity between two matches that conflict
 // Insets (1D): pixels whose grey level differs by more than kInsetContrast from the median of
@@ -82,7 +83,11 @@ struct Geometry {
   // both eyes and within range: a shift whose rays diverge meets them behind the eyes (a
   // point above and behind the head when they look down), which no object can be.
   bool ahead(double x, double y, double d) const {
-    const Vec3 a = left.linear() * direction(x, y);
+    return ahead(left.linear() * direction(x, y), x, y, d);
+  }
+  // The same with the left ray's direction `a` (left.linear() * direction(x, y)) worked out
+  // once for every shift tried.
+  bool ahead(const Vec3& a, double x, double y, double d) const {
     const Vec3 b = right.linear() * direction(x - d, y);
     double sa = 0, sb = 0;
     return nearestParameters(left.translation(), a, right.translation(), b, sa, sb) && sa > 0 &&
@@ -113,22 +118,25 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
   const double xc = 0.5 * (r.x0 + r.x1), yc = 0.5 * (r.y0 + r.y1);
   const auto sad = [&](int margin, int s) {  // mean absolute difference at shift s, or inf
     const int x0 = std::max(0, r.x0 - margin), x1 = std::min(left.width, r.x1 + margin);
+    // The columns whose match x - s is inside the right retina, added in the same order as
+    // column by column with a bounds check.
+    const int from = std::max(x0, s), to = std::min(x1, left.width + s);
     double sum = 0;
     int n = 0;
-    for (int y = r.y0; y < r.y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        const int xr = x - s;
-        if (xr < 0 || xr >= left.width) continue;
-        sum += std::abs(left.at(x, y) - right.at(xr, y));
-        ++n;
-      }
+    for (int y = r.y0; y < r.y1; ++y) {
+      const float* const l = left.intensity.data() + static_cast<std::ptrdiff_t>(y) * left.width;
+      const float* const rr = right.intensity.data() + static_cast<std::ptrdiff_t>(y) * right.width;
+      for (int x = from; x < to; ++x) sum += std::abs(l[x] - rr[x - s]);
+      n += std::max(0, to - from);
+    }
     return n < (x1 - x0) * (r.y1 - r.y0) / 2 ? std::numeric_limits<double>::infinity() : sum / n;
   };
   std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
   int best = -1;
+  const Vec3 centre = g.left.linear() * g.direction(xc, yc);
   for (int k = 0; k <= 2 * maxShift; ++k) {
     // Shifts that put the region behind the eyes or out of range are not matches.
-    cost[static_cast<std::size_t>(k)] = g.ahead(xc, yc, k - maxShift)
+    cost[static_cast<std::size_t>(k)] = g.ahead(centre, xc, yc, k - maxShift)
                                             ? sad(kMargin, k - maxShift)
                                             : std::numeric_limits<double>::infinity();
     if (std::isfinite(cost[static_cast<std::size_t>(k)]) &&
@@ -377,6 +385,37 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
   return out;
 }
 
+// What is in focus for an extractor that reads the overview (no saccade): the left retina's
+// row through the region's middle, the region's columns as the mask, and each of its pixels'
+// depth triangulated from the overview's disparity.
+Foveal overviewFovea(const Look& l, const Region& r, const Geometry& g) {
+  Foveal f;
+  f.saccade = false;
+  const int w = l.left.width, y = (r.y0 + r.y1) / 2;
+  const auto row = static_cast<std::ptrdiff_t>(y) * w;
+  f.patch.width = w;
+  f.patch.height = 1;
+  f.patch.intensity.assign(l.left.intensity.begin() + row, l.left.intensity.begin() + row + w);
+  f.mask.assign(static_cast<std::size_t>(w), 0);
+  f.pixelDepth.assign(static_cast<std::size_t>(w), std::numeric_limits<float>::quiet_NaN());
+  for (int x = std::max(0, r.x0); x < std::min(w, r.x1); ++x) {
+    f.mask[static_cast<std::size_t>(x)] = 1;
+    const float d = l.disparity[static_cast<std::size_t>(row + x)];
+    if (std::isnan(d) || !g.ahead(x + 0.5, y + 0.5, d)) continue;
+    const Vec3 p = g.point(x + 0.5, y + 0.5, d);
+    const double metres = (p - g.left.translation()).norm();
+    if (metres < g.range) f.pixelDepth[static_cast<std::size_t>(x)] = static_cast<float>(metres);
+  }
+  f.depth = r.depth;
+  f.metresPerColumn = r.depth * g.spec.fieldOfView / w;
+  f.metresPerRow = g.spec.verticalFieldOfView > 0
+                       ? r.depth * g.spec.verticalFieldOfView / std::max(1, l.left.height)
+                       : f.metresPerColumn;  // square pixels
+  f.inset = r.inset;
+  f.eye = g.left;
+  return f;
+}
+
 }  // namespace
 
 bool PipelineSettings::operator==(const PipelineSettings& o) const {
@@ -391,8 +430,12 @@ std::string PipelineSettings::describe() const {
   std::ostringstream s;
   s << (retina.height > 1 ? std::to_string(retina.width) + "x" + std::to_string(retina.height)
                           : "1d " + std::to_string(retina.width))
-    << " px, " << retina.fieldOfView << " rad, " << extractor
-    << (fovealStereo ? ", foveal stereo" : "");
+    << " px, " << retina.fieldOfView << " rad, " << extractor;
+  const FeatureExtractor* e = detail::sharedExtractor(extractor);
+  if (e != nullptr && !e->manifest().foveal)
+    s << ", no saccade";
+  else if (fovealStereo)
+    s << ", foveal stereo";
   return s.str();
 }
 
@@ -413,7 +456,7 @@ int attendNearestCentre(const std::vector<Region>& regions, int width, int heigh
 
 bool recognisable(const Foveal& fovea, const PipelineSettings& settings) {
   const auto pixels = std::count(fovea.mask.begin(), fovea.mask.end(), 1);
-  return pixels >= std::max(1, settings.fovealRows / 2);
+  return pixels >= (fovea.saccade ? std::max(1, settings.fovealRows / 2) : kMinStripPixels);
 }
 
 Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, const EyePoses& eyes,
@@ -439,13 +482,15 @@ Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, co
   if (out.focus < 0 || out.focus >= static_cast<int>(out.regions.size())) return out;
   Observation obs;
   obs.region = out.regions[static_cast<std::size_t>(out.focus)];
-  obs.fovea = detail::foveate(renderer, scene, g.left, g.right.translation(), obs.region, settings,
-                              range, noise, rng);
+  const FeatureExtractor* extractor = detail::sharedExtractor(settings.extractor);
+  obs.fovea = extractor != nullptr && !extractor->manifest().foveal
+                  ? overviewFovea(out, obs.region, g)
+                  : detail::foveate(renderer, scene, g.left, g.right.translation(), obs.region,
+                                    settings, range, noise, rng);
   const std::size_t centre = static_cast<std::size_t>(((obs.region.y0 + obs.region.y1) / 2) * w +
                                                       (obs.region.x0 + obs.region.x1) / 2);
   obs.truthInstance = out.left.instance[centre];
   obs.truthPart = out.left.part[centre];
-  const FeatureExtractor* extractor = detail::sharedExtractor(settings.extractor);
   if (extractor != nullptr && recognisable(obs.fovea, settings)) {
     const auto start = std::chrono::steady_clock::now();
     extractor->extract(obs.region, obs.fovea, obs.features);

@@ -1,4 +1,4 @@
-// The extractor factory and the two built-in extractors.
+// The extractor factory and the built-in extractors.
 //
 // shape_profile: scale, silhouette and shading of the region in focus, at several
 //   resolutions: its physical height and width (from stereo depth), the width profile from
@@ -7,6 +7,7 @@
 //   of a Gaussian pyramid, and a coarse view of the patch.
 // patch: the foveal patch itself at the coarsest pyramid level plus the physical size; a
 //   baseline that learns from raw pixels.
+// strip_profile (strip_features.cpp): the region read from the overview strips, no saccade.
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -21,7 +22,34 @@ namespace somod::runtime {
 
 FeatureExtractor::~FeatureExtractor() = default;
 
+namespace detail {
+
+// Samples a function of t in [0, 1] at n points, then removes its mean and scales it.
+void normalised(const std::function<double(double)>& f, int n, std::vector<float>& out) {
+  std::vector<double> v(static_cast<std::size_t>(n));
+  double mean = 0;
+  for (int i = 0; i < n; ++i)
+    mean += v[static_cast<std::size_t>(i)] = f(n == 1 ? 0.5 : static_cast<double>(i) / (n - 1));
+  mean /= n;
+  double var = 0;
+  for (double x : v) var += (x - mean) * (x - mean);
+  const double scale = 1.0 / (std::sqrt(var / n) + 0.02);
+  for (double x : v) out.push_back(static_cast<float>((x - mean) * scale));
+}
+
+double lerpRow(const RetinaImage& p, int y, double x) {
+  const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, p.width - 1),
+            x1 = std::min(x0 + 1, p.width - 1);
+  const double t = x - std::floor(x);
+  return (1 - t) * p.at(x0, y) + t * p.at(x1, y);
+}
+
+}  // namespace detail
+
 namespace {
+
+using detail::lerpRow;
+using detail::normalised;
 
 constexpr int kWidthSamples = 10;
 constexpr int kShadeSamples = 8;
@@ -54,26 +82,6 @@ Extent extent(const Foveal& f) {
       e.maxWidth = std::max(e.maxWidth, e.right[static_cast<std::size_t>(y)] -
                                             e.left[static_cast<std::size_t>(y)] + 1);
   return e;
-}
-
-// Samples a function of t in [0, 1] at n points, then removes its mean and scales it.
-void normalised(const std::function<double(double)>& f, int n, std::vector<float>& out) {
-  std::vector<double> v(static_cast<std::size_t>(n));
-  double mean = 0;
-  for (int i = 0; i < n; ++i)
-    mean += v[static_cast<std::size_t>(i)] = f(n == 1 ? 0.5 : static_cast<double>(i) / (n - 1));
-  mean /= n;
-  double var = 0;
-  for (double x : v) var += (x - mean) * (x - mean);
-  const double scale = 1.0 / (std::sqrt(var / n) + 0.02);
-  for (double x : v) out.push_back(static_cast<float>((x - mean) * scale));
-}
-
-double lerpRow(const RetinaImage& p, int y, double x) {
-  const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, p.width - 1),
-            x1 = std::min(x0 + 1, p.width - 1);
-  const double t = x - std::floor(x);
-  return (1 - t) * p.at(x0, y) + t * p.at(x1, y);
 }
 
 class ShapeProfile : public FeatureExtractor {
@@ -328,6 +336,7 @@ const std::map<std::string, Factory>& registry() {
   static const std::map<std::string, Factory> factories = {
       {"shape_profile", [] { return std::make_unique<ShapeProfile>(); }},
       {"patch", [] { return std::make_unique<Patch>(); }},
+      {"strip_profile", [] { return detail::makeStripProfile(); }},
   };
   return factories;
 }

@@ -1,6 +1,11 @@
 // Internal: the saccade to a region and the foveal view of it.
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "somod/runtime/features.h"
 #include "somod/runtime/perception.h"
 
@@ -12,6 +17,16 @@ Iso3 lookingAlong(const Vec3& origin, const Vec3& direction);
 
 /// The registered extractor of that name, made once and shared (null for an unknown name).
 const FeatureExtractor* sharedExtractor(const std::string& name);
+
+/// The strip_profile extractor (strip_features.cpp): reads the overview strips, no saccade.
+std::unique_ptr<FeatureExtractor> makeStripProfile();
+
+/// Samples f(t) for t in [0, 1] at n points, removes their mean, divides them by their
+/// deviation (plus 0.02, a grey level near the noise) and appends them to out.
+void normalised(const std::function<double(double)>& f, int n, std::vector<float>& out);
+
+/// Row y of the patch at column x (pixel units, clamped to the row), linearly interpolated.
+double lerpRow(const RetinaImage& p, int y, double x);
 
 /// Verges on the region and scans it: for 1D retinas a fast vertical scan of strips, first
 /// coarse over ±scanHalfHeight at the region's depth to find its extent, then fine across

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 
 #include "somod/runtime/perceivers.h"
 
@@ -25,14 +26,46 @@ double matchRadius(const Percept& p) {
 
 }  // namespace
 
+struct RetinaPerceiver::SceneSlot {
+  std::mutex mutex;
+  std::vector<int> instances;
+  std::vector<Iso3> poses;  // every part of those instances, in turn
+  std::shared_ptr<const RetinaRenderer::Scene> scene;
+};
+
 RetinaPerceiver::RetinaPerceiver(const Model& model,
                                  std::shared_ptr<const PerceptionModel> classifier)
     : renderer_(model), classifier_(std::move(classifier)) {
   for (const std::string& name : classifier_->classes())
     classMap_.push_back(model.classIndex(name));
+  for (std::size_t a = 0; a < model.agents.size(); ++a)
+    scenes_.push_back(std::make_unique<SceneSlot>());
 }
 
 RetinaPerceiver::~RetinaPerceiver() = default;
+
+std::shared_ptr<const RetinaRenderer::Scene> RetinaPerceiver::sceneFor(
+    const State& state, int agent, const std::vector<int>& instances) const {
+  if (agent < 0 || agent >= static_cast<int>(scenes_.size()))
+    return renderer_.scene(state, instances);
+  std::vector<Iso3> poses;
+  for (int i : instances) {
+    const std::vector<Iso3>& parts = state.instances[static_cast<std::size_t>(i)].partWorld;
+    poses.insert(poses.end(), parts.begin(), parts.end());
+  }
+  SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
+  const std::lock_guard<std::mutex> lock(slot.mutex);
+  const bool same =
+      slot.scene && slot.instances == instances && slot.poses.size() == poses.size() &&
+      std::equal(poses.begin(), poses.end(), slot.poses.begin(),
+                 [](const Iso3& a, const Iso3& b) { return a.matrix() == b.matrix(); });
+  if (!same) {
+    slot.scene = renderer_.scene(state, instances);
+    slot.instances = instances;
+    slot.poses = std::move(poses);
+  }
+  return slot.scene;
+}
 
 RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State& state, int agent,
                                                 Rng& rng,
@@ -46,7 +79,7 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
     instances.push_back(instance);
   }
   const EyePoses eyes = eyePoses(model, state, agent);
-  const RetinaRenderer::ScenePtr scene = renderer_.scene(state, instances);
+  const std::shared_ptr<const RetinaRenderer::Scene> scene = sceneFor(state, agent, instances);
   // Attend the region known least: unknown first, else the one classified longest ago.
   const AttentionPolicy policy = [&](const std::vector<Region>& regions) {
     int best = -1;

@@ -7,8 +7,15 @@
 
 namespace somod::runtime {
 
-std::vector<float> stripDisparity(const float* left, const float* right, int width, int window,
-                                  int maxShift, double threshold) {
+// Built twice by GCC, for AVX2 and for the baseline, the one the CPU can run picked when the
+// library loads: the sums over all shifts at once then take four doubles an instruction
+// instead of two. They have no multiplication to fuse, so both give the same costs.
+#if SOMOD_OMP_SIMD
+__attribute__((target_clones("avx2", "default")))
+#endif
+std::vector<float>
+stripDisparity(const float* left, const float* right, int width, int window, int maxShift,
+               double threshold) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::vector<float> out(static_cast<std::size_t>(width), nan);
   const int half = window / 2;

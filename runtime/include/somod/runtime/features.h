@@ -19,6 +19,9 @@ struct ExtractorManifest {
   std::string description;
   std::vector<std::pair<std::string, std::string>> parameters;  ///< name, value as text
   int outputSize = 0;
+  /// Whether it reads the foveal view after a saccade (true), or the overview retinas as they
+  /// are (false: the look casts no ray beyond the two overview retinas, as in the paper).
+  bool foveal = true;
 };
 
 /// Computes one feature vector per observation. extract() must be safe to call from several

@@ -50,7 +50,14 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   // larger shape, `width` the region's width in metres.
   void associate(const Model& model, const State& state, const AgentState& a, Percept& p,
                  bool piece, double width) const;
+  // The scene an agent's eyes see: its near instances ray-traced where their parts are. An
+  // agent's last one is kept (scenes_, one per agent) and traced again while neither the list
+  // nor a pose in it has changed, as most ticks' near objects stand still.
+  std::shared_ptr<const RetinaRenderer::Scene> sceneFor(const State& state, int agent,
+                                                        const std::vector<int>& instances) const;
+  struct SceneSlot;
   RetinaRenderer renderer_;
+  std::vector<std::unique_ptr<SceneSlot>> scenes_;
   std::shared_ptr<const PerceptionModel> classifier_;
   std::vector<int> classMap_;  ///< classifier label to Model::classes index (-1: not in the world)
   // Nanoseconds of feature extraction and classification since takeStageSeconds(), added

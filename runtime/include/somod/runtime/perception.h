@@ -69,6 +69,12 @@ struct Foveal {
   /// the inset alone, a part of what holds it.
   bool inset = false;
   Iso3 eye = Iso3::Identity();  ///< the left eye after the saccade
+  /// False when the extractor reads the overview (ExtractorManifest::foveal false): no
+  /// saccade, the patch is the left overview retina's row through the region's middle, the
+  /// mask the region's columns of it, and pixelDepth each pixel's metres along its ray from
+  /// the overview's disparity (NaN where unmatched).
+  bool saccade = true;
+  std::vector<float> pixelDepth;
 };
 
 /// The region in focus, its foveal view and its features.
@@ -98,8 +104,9 @@ SOMOD_RUNTIME_EXPORT int attendNearestCentre(const std::vector<Region>& regions,
                                              int height);
 
 /// Whether the foveal view holds enough of a silhouette to classify: at least half a column
-/// of it (fovealRows / 2 pixels). Less is a speck of noise in the strip, or an object too dim
-/// to stand out of the noise; a look at it extracts no features and classifies nothing.
+/// of it (fovealRows / 2 pixels; 3 pixels of the strip without a saccade). Less is a speck of noise
+/// in the strip, or an object too dim to stand out of the noise; a look at it extracts no features
+/// and classifies nothing.
 SOMOD_RUNTIME_EXPORT bool recognisable(const Foveal& fovea, const PipelineSettings& settings);
 
 /// Senses once: renders both overview retinas (noise from rng), matches them into disparity,
