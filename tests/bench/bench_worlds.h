@@ -67,7 +67,8 @@ inline Eigen::Isometry3d clutterEye(bool image = false) {
 /// `agents` agents, each with the grasp mission and its own counter with a cone, a cylinder
 /// and a sphere (four objects per agent), on a grid 4 m apart; every agent perceives with
 /// `perceiver` ("oracle" or "retina", the shipped 1D model).
-inline std::shared_ptr<const runtime::Model> crowd(int agents, const std::string& perceiver) {
+inline std::shared_ptr<const runtime::Model> crowd(int agents, const std::string& perceiver,
+                                                   const std::string& modelFile = "") {
   formats::WorldSpec w = sampleWorld("crowd");
   const int side = static_cast<int>(std::ceil(std::sqrt(agents)));
   for (int i = 0; i < agents; ++i) {
@@ -89,6 +90,7 @@ inline std::shared_ptr<const runtime::Model> crowd(int agents, const std::string
     a.perception.perceiver = perceiver;
     a.perception.range = 3.0;  // metres: its own counter only
     a.perception.noise = 0.02;
+    a.perception.model = modelFile;  // empty: the shipped model
     a.mission = "../missions/grasp.mission";
     w.agents.push_back(a);
   }

@@ -8,19 +8,22 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 
 #include "bench_worlds.h"
 #include "somod/runtime/perceivers.h"
 #include "somod/runtime/step.h"
+#include "somod/runtime/training.h"
 
 namespace {
 
 using namespace somod;
 using Clock = std::chrono::steady_clock;
 
-void ticks(benchmark::State& bench, const std::string& perceiverName) {
+void ticks(benchmark::State& bench, const std::string& perceiverName,
+           const std::string& modelFile = "") {
   const int agents = static_cast<int>(bench.range(0));
-  const auto model = somod::bench::crowd(agents, perceiverName);
+  const auto model = somod::bench::crowd(agents, perceiverName, modelFile);
   formats::Diagnostics d;
   auto perceiver = runtime::makePerceivers(*model, perceiverName, d);
   if (!perceiver) return bench.SkipWithError("no perceiver");
@@ -80,6 +83,49 @@ BENCHMARK(BM_TickRetina)->Arg(30)->Iterations(500)->Unit(benchmark::kMillisecond
 BENCHMARK(BM_TickRetina)->Arg(100)->Iterations(300)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TickRetina)->Arg(300)->Iterations(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TickRetina)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same crowd with the paper's 1D case: a model of strip_profile (no saccade; trained
+// once, on 300 views of each of the crowd's primitives, into a temporary file).
+const std::string& stripModel() {
+  static const std::string path = [] {
+    const auto model = somod::bench::crowd(1, "oracle");
+    std::vector<runtime::ObjectModel> objects;
+    for (const runtime::ObjectModel& om : model->objects)
+      if (om.perceptible) objects.push_back(om);
+    runtime::TrainingOptions options;
+    options.pipeline.extractor = "strip_profile";
+    options.views = 300;
+    runtime::TrainingReport report;
+    std::string error;
+    const auto trained = runtime::trainPerception(objects, options, report, error);
+    if (!trained) return std::string();
+    const std::string file =
+        (std::filesystem::temp_directory_path() / "somod-bench-strips.yml").string();
+    return trained->save(file).hasErrors() ? std::string() : file;
+  }();
+  return path;
+}
+
+void BM_TickRetinaStrips(benchmark::State& bench) {
+  if (stripModel().empty()) return bench.SkipWithError("could not train a strip_profile model");
+  ticks(bench, "retina", stripModel());
+  bench.SetLabel("strip_profile, no saccade");
+}
+BENCHMARK(BM_TickRetinaStrips)
+    ->Arg(1)
+    ->Iterations(2000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_TickRetinaStrips)
+    ->Arg(100)
+    ->Iterations(300)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_TickRetinaStrips)
+    ->Arg(1000)
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -3,6 +3,7 @@ vanishing clients are cut off; 100 clients at once; memory stays bounded; SIGTER
 what is in flight. Real sockets on 127.0.0.1; every wait is bounded."""
 import json
 import os
+import signal
 import socket
 import threading
 import time
@@ -239,6 +240,20 @@ def test_max_clients_and_tokens(tmp_path):
 def test_off_loopback_needs_a_token(somod):
     r = somod("serve", "--listen", "0.0.0.0:0")
     assert r.returncode == 2 and "needs a token" in r.stderr
+
+
+def test_signals_repeated_while_it_stops_still_end_in_a_clean_exit():
+    # A supervisor that keeps signalling until the process is gone: the first signal stops
+    # the server, the next close what is left, and none on the way out may kill it.
+    for _ in range(5):
+        s = Server()
+        s.proc.send_signal(signal.SIGTERM)
+        deadline = time.time() + 30
+        while s.proc.poll() is None and time.time() < deadline:
+            s.proc.send_signal(signal.SIGTERM)
+            time.sleep(0.0005)
+        assert s.proc.poll() == 0, s.proc.returncode
+        assert "somod serve: stopped" in s.proc.stderr.read()
 
 
 def test_sigterm_answers_the_queries_in_flight():

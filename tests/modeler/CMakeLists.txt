@@ -9,6 +9,7 @@ function(somod_modeler_test name)
   target_link_libraries(${name} PRIVATE somod::modeler Qt5::Test)
   target_compile_definitions(${name} PRIVATE
     SOMOD_SAMPLES_DIR="${SOMOD_SAMPLES_DIR}"
+    SOMOD_TESTS_DIR="${SOMOD_TESTS_DIR}"
     SOMOD_RESOURCE_DIR="${SOMOD_RESOURCE_DIR}"
     SOMOD_MODELER_EXE="$<TARGET_FILE:somod-modeler>"
     SOMOD_CLI_EXE="$<TARGET_FILE:somod>"

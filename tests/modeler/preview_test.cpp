@@ -191,6 +191,30 @@ class PreviewTest : public QObject {
     }
   }
 
+  // A model of strip_profile looks with no saccade: the picture shows the strips and says
+  // so, with no foveal panel (a 128 x 1 "view" stretched to the panel's height before).
+  void aStripModelIsPicturedWithoutAFovealView() {
+    auto doc = test::openSample("cone.smobj");
+    PerceptionPreview p(doc.get(), nullptr);
+    QVERIFY(p.loadModel(PerceptionPreview::defaultModel("1d")));
+    QVERIFY(p.refresh());
+    const QImage foveal = lookPicture(p.glance()->look);
+    const QString strips =
+        QStringLiteral(SOMOD_TESTS_DIR) + "/fuzz/seeds/models/mlp-strip-profile.yml";
+    QVERIFY2(p.loadModel(strips), qPrintable(test::joined(p.problems())));
+    QVERIFY2(p.refresh(), qPrintable(test::joined(p.problems())));
+    const runtime::RetinaPerceiver::Glance* g = p.glance();
+    QVERIFY(g != nullptr && g->look.observation.has_value());
+    QVERIFY(!g->look.observation->fovea.saccade);
+    QVERIFY(!g->look.observation->features.empty());
+    const QImage picture = lookPicture(g->look);
+    QVERIFY(hasContent(picture));
+    QCOMPARE(picture.width(), foveal.width());
+    QVERIFY2(picture.height() < foveal.height(),
+             qPrintable(QStringLiteral("%1 %2").arg(picture.height()).arg(foveal.height())));
+    QVERIFY(picture.save(outputPath(QStringLiteral("look-cone-strips.png"))));
+  }
+
   void viewpointsChangeWhatIsSeen() {
     auto doc = test::openSample("cone.smobj");
     PerceptionPreview p(doc.get(), nullptr);

@@ -37,7 +37,8 @@ QImage lookPicture(const runtime::Look& look, int width) {
       strips ? kStripHeight
              : int(std::lround(retinaW * double(look.left.height) / std::max(look.left.width, 1)));
   const runtime::Observation* obs = look.observation ? &*look.observation : nullptr;
-  const bool fovea = obs != nullptr && obs->fovea.patch.width > 0;
+  // A model that reads the strips (no saccade) has no foveal view: the strips are all it saw.
+  const bool fovea = obs != nullptr && obs->fovea.saccade && obs->fovea.patch.width > 0;
   const int foveaH = fovea ? std::min(180, inner / 3) : 0;
   const int foveaW = fovea ? int(std::lround(foveaH * double(obs->fovea.patch.width) /
                                              std::max(obs->fovea.patch.height, 1)))
@@ -79,7 +80,9 @@ QImage lookPicture(const runtime::Look& look, int width) {
   }
   const int y = kMargin + retinasH + kText;
   if (!fovea) {
-    caption(kMargin, y, QObject::tr("no region in focus"));
+    caption(kMargin, y,
+            obs != nullptr ? QObject::tr("the attended region read from the strips, no saccade")
+                           : QObject::tr("no region in focus"));
     return out;
   }
   const runtime::Foveal& f = obs->fovea;

@@ -1,4 +1,5 @@
 // somod serve — perception as a service over TCP (docs/protocol.md).
+#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -64,17 +65,25 @@ int serve(const Options& o) {
   s.log = o.quiet     ? svc::ServerOptions::Log::Quiet
           : o.verbose ? svc::ServerOptions::Log::Verbose
                       : svc::ServerOptions::Log::Normal;
-  svc::Server server(s);
-  try {
-    server.listen();
-  } catch (const svc::ServiceError& e) {
-    std::cerr << "somod serve: " << e.what() << "\n";
-    return kUsage;
+  {
+    svc::Server server(s);
+    try {
+      server.listen();
+    } catch (const svc::ServiceError& e) {
+      std::cerr << "somod serve: " << e.what() << "\n";
+      return kUsage;
+    }
+    // Signals are caught from before the first line of stdout, which says where (so that
+    // scripts can use --listen HOST:0) and that the server may be signalled.
+    server.handleSignals(true);
+    std::cout << "listening on " << s.host << ":" << server.port() << std::endl;
+    server.run();
   }
-  // The first line of stdout says where, so that scripts can use --listen HOST:0.
-  std::cout << "listening on " << s.host << ":" << server.port() << std::endl;
-  server.handleSignals(true);
-  server.run();
+  // Every request is answered and the server is gone (its signal set with it, which gives
+  // the signals their default action back): one more SIGINT or SIGTERM on the way out (a
+  // supervisor asking again while the process exits) must not turn this exit into a kill.
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
   std::cerr << "somod serve: stopped\n";
   return kOk;
 }

@@ -175,16 +175,22 @@ unsigned short Server::port() const {
 }
 
 void Server::handleSignals(bool on) {
-  impl_->handleSignals = on;
+  Impl& s = *impl_;
+  if (on && !s.handleSignals) {
+    // Registered now, not when run() starts: a signal from the moment the caller says it is
+    // listening waits in the set for run() instead of killing the process.
+    s.signals.add(SIGINT);
+    s.signals.add(SIGTERM);
+  } else if (!on && s.handleSignals) {
+    asio::error_code ec;
+    s.signals.clear(ec);
+  }
+  s.handleSignals = on;
 }
 
 void Server::run() {
   Impl& s = *impl_;
-  if (s.handleSignals) {
-    s.signals.add(SIGINT);
-    s.signals.add(SIGTERM);
-    s.waitSignal();
-  }
+  if (s.handleSignals) s.waitSignal();
   s.accept();
   s.io.run();
   // Requests of connections that went away may still run: let them end, then drop the

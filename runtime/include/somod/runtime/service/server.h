@@ -47,7 +47,8 @@ class SOMOD_RUNTIME_EXPORT Server {
   /// every client gets goodbye. Thread-safe; also what SIGINT and SIGTERM do during run()
   /// when handleSignals was asked for.
   void stop();
-  /// Whether run() stops on SIGINT and SIGTERM (default false).
+  /// Whether run() stops on SIGINT and SIGTERM (default false). They are caught from this
+  /// call on: one that comes before run() is acted on when it starts.
   void handleSignals(bool on);
 
  private:
