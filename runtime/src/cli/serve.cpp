@@ -1,8 +1,12 @@
 // somod serve — perception as a service over TCP (docs/protocol.md).
+#include <pthread.h>
+
+#include <atomic>
 #include <csignal>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "cli_common.h"
 #include "somod/runtime/service/server.h"
@@ -65,25 +69,37 @@ int serve(const Options& o) {
   s.log = o.quiet     ? svc::ServerOptions::Log::Quiet
           : o.verbose ? svc::ServerOptions::Log::Verbose
                       : svc::ServerOptions::Log::Normal;
-  {
-    svc::Server server(s);
-    try {
-      server.listen();
-    } catch (const svc::ServiceError& e) {
-      std::cerr << "somod serve: " << e.what() << "\n";
-      return kUsage;
-    }
-    // Signals are caught from before the first line of stdout, which says where (so that
-    // scripts can use --listen HOST:0) and that the server may be signalled.
-    server.handleSignals(true);
-    std::cout << "listening on " << s.host << ":" << server.port() << std::endl;
-    server.run();
+  // SIGINT and SIGTERM are blocked in this thread before the server starts any, so in every
+  // thread, and taken by one thread that waits for them (sigwait): no signal meets its
+  // default action (killing the process) between the first line of stdout and the exit.
+  sigset_t stops;
+  sigemptyset(&stops);
+  sigaddset(&stops, SIGINT);
+  sigaddset(&stops, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stops, nullptr);
+  svc::Server server(s);
+  try {
+    server.listen();
+  } catch (const svc::ServiceError& e) {
+    std::cerr << "somod serve: " << e.what() << "\n";
+    return kUsage;
   }
-  // Every request is answered and the server is gone (its signal set with it, which gives
-  // the signals their default action back): one more SIGINT or SIGTERM on the way out (a
-  // supervisor asking again while the process exits) must not turn this exit into a kill.
-  std::signal(SIGINT, SIG_IGN);
-  std::signal(SIGTERM, SIG_IGN);
+  std::atomic<bool> done{false};
+  std::thread waiter([&] {
+    for (;;) {
+      int signal = 0;
+      if (sigwait(&stops, &signal) != 0) continue;
+      if (done) return;
+      server.signalled(signal);
+    }
+  });
+  // The first line of stdout says where, so that scripts can use --listen HOST:0.
+  std::cout << "listening on " << s.host << ":" << server.port() << std::endl;
+  server.run();
+  // Wake the waiter; signals from now on stay blocked and pending, and go with the process.
+  done = true;
+  pthread_kill(waiter.native_handle(), SIGTERM);
+  waiter.join();
   std::cerr << "somod serve: stopped\n";
   return kOk;
 }

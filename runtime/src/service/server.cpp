@@ -26,7 +26,6 @@ struct Server::Impl {
                                           ? options.threads
                                           : std::max(1u, std::thread::hardware_concurrency()))),
         acceptor(io),
-        signals(io),
         shutdownTimer(io),
         shared{io, pool, options, {}, {}, {}} {}
 
@@ -34,14 +33,12 @@ struct Server::Impl {
   asio::io_context io;
   asio::thread_pool pool;
   asio::ip::tcp::acceptor acceptor;
-  asio::signal_set signals;
   asio::steady_timer shutdownTimer;
   std::unique_ptr<detail::WorldCache> worlds;
   detail::ServerShared shared;
   std::map<int, std::shared_ptr<detail::Connection>> connections;
   int nextId = 1;
   bool stopping = false;
-  bool handleSignals = false;
   std::mutex logMutex;
 
   void log(ServerOptions::Log level, const std::string& text) {
@@ -78,20 +75,18 @@ struct Server::Impl {
     });
   }
 
-  void waitSignal() {
-    signals.async_wait([this](const asio::error_code& ec, int signal) {
-      if (ec) return;
-      if (stopping) {
-        log(ServerOptions::Log::Quiet, "second signal: closing every connection now");
-        for (auto& [id, c] : std::map(connections)) c->abort("server killed");
-        return;
-      }
-      log(ServerOptions::Log::Quiet, std::string("signal ") +
-                                         (signal == SIGINT ? "SIGINT" : "SIGTERM") +
-                                         ": finishing the requests in flight");
-      waitSignal();  // a second one closes every connection; stop() cancels the wait when done
-      stop();
-    });
+  // A stop signal (Server::signalled): the first stops gracefully, a later one closes every
+  // connection at once.
+  void onSignal(int signal) {
+    if (stopping) {
+      log(ServerOptions::Log::Quiet, "second signal: closing every connection now");
+      for (auto& [id, c] : std::map(connections)) c->abort("server killed");
+      return;
+    }
+    log(ServerOptions::Log::Quiet, std::string("signal ") +
+                                       (signal == SIGINT ? "SIGINT" : "SIGTERM") +
+                                       ": finishing the requests in flight");
+    stop();
   }
 
   void stop() {
@@ -113,8 +108,6 @@ struct Server::Impl {
   void finishIfDone() {
     if (!stopping || !connections.empty()) return;
     shutdownTimer.cancel();
-    asio::error_code ec;
-    signals.cancel(ec);
   }
 };
 
@@ -174,23 +167,12 @@ unsigned short Server::port() const {
   return impl_->acceptor.local_endpoint(ec).port();
 }
 
-void Server::handleSignals(bool on) {
-  Impl& s = *impl_;
-  if (on && !s.handleSignals) {
-    // Registered now, not when run() starts: a signal from the moment the caller says it is
-    // listening waits in the set for run() instead of killing the process.
-    s.signals.add(SIGINT);
-    s.signals.add(SIGTERM);
-  } else if (!on && s.handleSignals) {
-    asio::error_code ec;
-    s.signals.clear(ec);
-  }
-  s.handleSignals = on;
+void Server::signalled(int signal) {
+  asio::post(impl_->io, [this, signal] { impl_->onSignal(signal); });
 }
 
 void Server::run() {
   Impl& s = *impl_;
-  if (s.handleSignals) s.waitSignal();
   s.accept();
   s.io.run();
   // Requests of connections that went away may still run: let them end, then drop the

@@ -44,12 +44,12 @@ class SOMOD_RUNTIME_EXPORT Server {
   /// Serves until stopped; returns once every connection is closed.
   void run();
   /// Stops gracefully: no new connections or requests; in-flight requests are answered, then
-  /// every client gets goodbye. Thread-safe; also what SIGINT and SIGTERM do during run()
-  /// when handleSignals was asked for.
+  /// every client gets goodbye. Thread-safe.
   void stop();
-  /// Whether run() stops on SIGINT and SIGTERM (default false). They are caught from this
-  /// call on: one that comes before run() is acted on when it starts.
-  void handleSignals(bool on);
+  /// What a SIGINT or SIGTERM asks of a running server (`somod serve` takes them in a thread
+  /// of its own and calls this): the first is stop(), a later one closes every connection at
+  /// once. Thread-safe, and safe from any thread but a signal handler.
+  void signalled(int signal);
 
  private:
   struct Impl;
