@@ -7,8 +7,10 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "somod/runtime/compile.h"
+#include "somod/runtime/training.h"
 
 namespace somod::bench {
 
@@ -17,6 +19,17 @@ inline std::shared_ptr<const runtime::Model> compiled(const formats::WorldSpec& 
   runtime::CompileResult r = runtime::compileWorld(w);
   if (!r.ok()) throw std::runtime_error(formats::formatDiagnostic(r.diagnostics.items()[0]));
   return r.model;
+}
+
+/// A perception model trained at set-up on the perceptible objects of `of`; null with
+/// `error` when training fails.
+inline std::shared_ptr<const runtime::PerceptionModel> trainedOn(
+    const runtime::Model& of, const runtime::TrainingOptions& options, std::string& error) {
+  std::vector<runtime::ObjectModel> objects;
+  for (const runtime::ObjectModel& om : of.objects)
+    if (om.perceptible) objects.push_back(om);
+  runtime::TrainingReport report;
+  return runtime::trainPerception(objects, options, report, error);
 }
 
 /// An empty world whose relative paths resolve against samples/worlds.

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "bench_worlds.h"
 #include "somod/runtime/compile.h"
 #include "somod/runtime/features.h"
 #include "somod/runtime/perceivers.h"
@@ -137,16 +138,6 @@ BENCHMARK(BM_PerceptionStep1DVaried)->Unit(benchmark::kMicrosecond);
 // rows), with or without foveal stereo (arg 2: 1 or 0, `--fovea-depth stereo|overview`): a
 // model for each is trained at setup on a few views (its accuracy does not matter here, only
 // how many rays the look casts and how large a view the extractor reads).
-// A model trained at setup on the grasp world's perceptible objects; null with `error`.
-std::shared_ptr<const PerceptionModel> trainedOnGrasp(const TrainingOptions& options,
-                                                      std::string& error) {
-  std::vector<ObjectModel> objects;
-  for (const ObjectModel& om : grasp().model->objects)
-    if (om.perceptible) objects.push_back(om);
-  TrainingReport report;
-  return trainPerception(objects, options, report, error);
-}
-
 void BM_PerceptionStep1DFovea(benchmark::State& bench) {
   const GraspScene& g = grasp();
   TrainingOptions options;
@@ -156,7 +147,8 @@ void BM_PerceptionStep1DFovea(benchmark::State& bench) {
   options.views = 12;
   options.classifierOptions.iterations = 20;
   std::string error;
-  const std::shared_ptr<const PerceptionModel> classifier = trainedOnGrasp(options, error);
+  const std::shared_ptr<const PerceptionModel> classifier =
+      bench::trainedOn(*g.model, options, error);
   if (!classifier) return bench.SkipWithError(error.c_str());
   perceptionStep(bench, *g.model, classifier);
   bench.SetLabel("two 128 px strips, fovea " + std::to_string(bench.range(0)) + "x" +
@@ -180,7 +172,8 @@ void BM_PerceptionStep1DStrips(benchmark::State& bench) {
   options.pipeline.extractor = "strip_profile";
   options.views = 300;  // a few seconds: the strips render fast (enough to be confident here)
   std::string error;
-  const std::shared_ptr<const PerceptionModel> classifier = trainedOnGrasp(options, error);
+  const std::shared_ptr<const PerceptionModel> classifier =
+      bench::trainedOn(*g.model, options, error);
   if (!classifier) return bench.SkipWithError(error.c_str());
   perceptionStep(bench, *g.model, classifier);
   bench.SetLabel("two 128 px strips, strip_profile, no saccade");

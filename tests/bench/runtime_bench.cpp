@@ -88,16 +88,11 @@ BENCHMARK(BM_TickRetina)->Arg(1000)->Iterations(100)->Unit(benchmark::kMilliseco
 // once, on 300 views of each of the crowd's primitives, into a temporary file).
 const std::string& stripModel() {
   static const std::string path = [] {
-    const auto model = somod::bench::crowd(1, "oracle");
-    std::vector<runtime::ObjectModel> objects;
-    for (const runtime::ObjectModel& om : model->objects)
-      if (om.perceptible) objects.push_back(om);
     runtime::TrainingOptions options;
     options.pipeline.extractor = "strip_profile";
     options.views = 300;
-    runtime::TrainingReport report;
     std::string error;
-    const auto trained = runtime::trainPerception(objects, options, report, error);
+    const auto trained = somod::bench::trainedOn(*somod::bench::crowd(1, "oracle"), options, error);
     if (!trained) return std::string();
     const std::string file =
         (std::filesystem::temp_directory_path() / "somod-bench-strips.yml").string();

@@ -40,22 +40,26 @@ def test_train_refuses_one_class_and_bad_objects(somod, samples, invalid, tmp_pa
     assert not (tmp_path / "m.yml").exists()
 
 
+def refused(somod, samples, tmp_path, says, *options):
+    """somod train on two objects with these options is refused: exit 2, `says` on stderr,
+    and no model file written."""
+    r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", *options)
+    assert r.returncode == 2, options
+    assert says in r.stderr, r.stderr
+    assert not (tmp_path / "m.yml").exists()
+
+
 def test_train_takes_several_hidden_layers_and_refuses_too_many(somod, samples, tmp_path):
     model = tmp_path / "deep.yml"
     r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", model, "--views", 40, "--hidden", "20,10")
     assert r.returncode == 0, r.stderr
     assert "layer_sizes: [ 260, 20, 10, 3 ]" in model.read_text()
-    r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", tmp_path / "m.yml", "--hidden", "9,8,7,6,5")
-    assert r.returncode == 2
-    assert "--hidden: 5 hidden layers in one network (at most 4)" in r.stderr
+    refused(somod, samples, tmp_path, "--hidden: 5 hidden layers in one network (at most 4)", "--hidden", "9,8,7,6,5")
     for bad, says in (("20,1", "a hidden layer of 1 unit (each 2 to 1000)"),
                       ("20,,10", "expected units of each hidden layer, as 40 or 60,30, or of several networks, as 40/60,30; got '20,,10'"),
                       ("40/", "expected units of each hidden layer, as 40 or 60,30, or of several networks, as 40/60,30; got '40/'"),
                       ("/".join(["4"] * 9), "9 networks (at most 8)")):
-        r = somod("train", *objects(samples, "cone", "sphere", "box"), "--out", tmp_path / "m.yml", "--hidden", bad)
-        assert r.returncode == 2, bad
-        assert "--hidden: " + says in r.stderr, r.stderr
-    assert not (tmp_path / "m.yml").exists()
+        refused(somod, samples, tmp_path, "--hidden: " + says, "--hidden", bad)
 
 
 def trained_and_used(somod, samples, tmp_path, name, *options):
@@ -73,20 +77,15 @@ def test_train_makes_a_committee_of_networks_of_other_layers(somod, samples, tmp
     text = trained_and_used(somod, samples, tmp_path, "mixed.yml", "--hidden", "20/12,6")
     assert "networks:" in text and "layer_sizes: [ 260, 20, 3 ]" in text and "layer_sizes: [ 260, 12, 6, 3 ]" in text
     assert "hidden layers 20/12,6" in text
-    r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--hidden", "20/12,6", "--committee", 2)
-    assert r.returncode == 2
-    assert "--committee 2 with 2 networks in --hidden 20/12,6: give one or the other" in r.stderr
-    assert not (tmp_path / "m.yml").exists()
+    refused(somod, samples, tmp_path, "--committee 2 with 2 networks in --hidden 20/12,6: give one or the other",
+            "--hidden", "20/12,6", "--committee", 2)
 
 
 def test_train_makes_a_committee_of_mlps_and_refuses_too_large_a_one(somod, samples, tmp_path):
     text = trained_and_used(somod, samples, tmp_path, "committee.yml", "--committee", 2)
     assert "networks:" in text and text.count("layer_sizes: [ 260, 40, 3 ]") == 2
     assert "hidden layers 40, a committee of 2" in text
-    r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--committee", 9)
-    assert r.returncode == 2
-    assert "--committee: Value 9 not in range 1 to 8" in r.stderr, r.stderr
-    assert not (tmp_path / "m.yml").exists()
+    refused(somod, samples, tmp_path, "--committee: Value 9 not in range 1 to 8", "--committee", 9)
 
 
 def test_train_takes_the_foveal_views_size_and_refuses_a_malformed_one(somod, samples, tmp_path):
@@ -96,10 +95,7 @@ def test_train_takes_the_foveal_views_size_and_refuses_a_malformed_one(somod, sa
                       ("16x24x2", "expected COLUMNSxROWS, for example 24x32, got '16x24x2'"),
                       ("2x24", "each of columns and rows must be 4 to 256, got '2x24'"),
                       ("16x1000", "each of columns and rows must be 4 to 256, got '16x1000'")):
-        r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--fovea", bad)
-        assert r.returncode == 2, bad
-        assert says in r.stderr, r.stderr
-    assert not (tmp_path / "m.yml").exists()
+        refused(somod, samples, tmp_path, says, "--fovea", bad)
 
 
 def test_train_takes_sizes_from_foveal_stereo_unless_told_the_overview(somod, samples, tmp_path):
@@ -121,10 +117,7 @@ def test_train_takes_sizes_from_foveal_stereo_unless_told_the_overview(somod, sa
     old.write_text(text.replace("   foveal_stereo: 0\n", ""))
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--model", old, "--png", tmp_path / "old.png")
     assert r.returncode == 0, r.stderr
-    r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--fovea-depth", "both")
-    assert r.returncode == 2
-    assert "--fovea-depth: both not in {stereo,overview}" in r.stderr, r.stderr
-    assert not (tmp_path / "m.yml").exists()
+    refused(somod, samples, tmp_path, "--fovea-depth: both not in {stereo,overview}", "--fovea-depth", "both")
 
 
 def test_train_strip_profile_classifies_from_the_strips_without_a_saccade(somod, samples, tmp_path):
@@ -136,10 +129,9 @@ def test_train_strip_profile_classifies_from_the_strips_without_a_saccade(somod,
     assert "foveal stereo" not in r.stdout
     # The foveal view's options mean nothing to it: refused, and nothing is written.
     for option in (["--fovea", "16x16"], ["--fovea-depth", "overview"]):
-        r = somod("train", *objects(samples, "cone", "sphere"), "--out", tmp_path / "m.yml", "--extractor", "strip_profile", *option)
-        assert r.returncode == 2, option
-        assert "--fovea and --fovea-depth set the foveal view, and 'strip_profile' reads the overview strips without a saccade" in r.stderr, r.stderr
-        assert not (tmp_path / "m.yml").exists()
+        refused(somod, samples, tmp_path,
+                "--fovea and --fovea-depth set the foveal view, and 'strip_profile' reads the overview strips without a saccade",
+                "--extractor", "strip_profile", *option)
 
 
 def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_path):

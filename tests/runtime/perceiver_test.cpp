@@ -3,6 +3,7 @@
 // is refused with the world file and the agent's perception pointer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "run_util.h"
@@ -407,6 +408,38 @@ TEST(PartDetection, AHandleSeenFromNearOrAtASlantIsAPartToo) {
   });
   // 273; 264 before such a region was an inset and before narrow regions were parts.
   EXPECT_GE(found, 268) << "of 300 looks at the handle";
+}
+
+// Each agent's scene is kept from look to look while nothing near it moves: a look after an
+// object moved sees it where it is now, exactly as a perceiver that never looked before.
+TEST(RetinaRuns, AKeptSceneFollowsWhatMoves) {
+  const std::shared_ptr<const Model> model = compiled("grasp.world.json");
+  const int cone = model->findInstance("cone");
+  ASSERT_GE(cone, 0);
+  formats::Diagnostics d;
+  const auto kept = makePerceivers(*model, "retina", d);
+  ASSERT_TRUE(kept);
+  const auto& retina = static_cast<const RetinaPerceiver&>(kept->of(0));
+  State state = makeState(*model);
+  test::aim(*model, state, Vec3::Zero(),
+            state.instances[static_cast<std::size_t>(cone)].bounds.center());
+  auto glance = [&](const RetinaPerceiver& p) {
+    Rng rng(3);
+    return p.glance(*model, state, 0, rng, {}).look.left;
+  };
+  const RetinaImage before = glance(retina);
+  EXPECT_EQ(glance(retina).intensity, before.intensity) << "the same scene, the same look";
+  ASSERT_GT(std::count(before.instance.begin(), before.instance.end(), cone), 0);
+  // The cone 0.3 m to the side (metres, in the world's frame), the rest where it was.
+  for (Iso3& pose : state.instances[static_cast<std::size_t>(cone)].partWorld)
+    pose.pretranslate(Vec3(0, 0.3, 0));
+  const RetinaImage after = glance(retina);
+  EXPECT_NE(after.instance, before.instance) << "the kept scene was not rebuilt";
+  const auto fresh = makePerceivers(*model, "retina", d);
+  ASSERT_TRUE(fresh);
+  const RetinaImage first = glance(static_cast<const RetinaPerceiver&>(fresh->of(0)));
+  EXPECT_EQ(after.intensity, first.intensity);
+  EXPECT_EQ(after.instance, first.instance);
 }
 
 }  // namespace

@@ -116,20 +116,9 @@ constexpr double kTie = 3.0;
 double regionDisparity(const RetinaImage& left, const RetinaImage& right, const Region& r,
                        int maxShift, const Geometry& g) {
   const double xc = 0.5 * (r.x0 + r.x1), yc = 0.5 * (r.y0 + r.y1);
-  const auto sad = [&](int margin, int s) {  // mean absolute difference at shift s, or inf
-    const int x0 = std::max(0, r.x0 - margin), x1 = std::min(left.width, r.x1 + margin);
-    // The columns whose match x - s is inside the right retina, added in the same order as
-    // column by column with a bounds check.
-    const int from = std::max(x0, s), to = std::min(x1, left.width + s);
-    double sum = 0;
-    int n = 0;
-    for (int y = r.y0; y < r.y1; ++y) {
-      const float* const l = left.intensity.data() + static_cast<std::ptrdiff_t>(y) * left.width;
-      const float* const rr = right.intensity.data() + static_cast<std::ptrdiff_t>(y) * right.width;
-      for (int x = from; x < to; ++x) sum += std::abs(l[x] - rr[x - s]);
-      n += std::max(0, to - from);
-    }
-    return n < (x1 - x0) * (r.y1 - r.y0) / 2 ? std::numeric_limits<double>::infinity() : sum / n;
+  const auto sad = [&](int margin, int s) {  // over the region widened by margin columns
+    return detail::meanAbsoluteDifference(left, right, std::max(0, r.x0 - margin),
+                                          std::min(left.width, r.x1 + margin), r.y0, r.y1, s);
   };
   std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
   int best = -1;

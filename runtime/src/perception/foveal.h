@@ -35,6 +35,13 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
                const Iso3& leftEye, const Vec3& rightEye, const Region& region,
                const PipelineSettings& settings, double range, double noise, Rng& rng);
 
+/// Mean absolute difference of rows [y0, y1), columns [x0, x1) of `left` against `right`
+/// shifted s columns to the right (left x against right x - s), over the columns whose match
+/// is inside `right`; infinity when that is less than half of the window. Block matching of a
+/// region (the overview's, the foveal views').
+double meanAbsoluteDifference(const RetinaImage& left, const RetinaImage& right, int x0, int x1,
+                              int y0, int y1, int s);
+
 /// Where, within ±0.5 of the middle one, the parabola through three costs at neighbouring
 /// shifts has its least value (the middle cost the least of them); 0 when they are flat or
 /// not finite. Sub-pixel refinement of a best shift.

@@ -16,22 +16,22 @@ constexpr int kBandRows = 16;    // the rows matched: at most this many across t
 // pixels of the strips can be that far off.
 constexpr double kDepthSearch = 2.0;
 
-// Mean absolute difference of the left view against the right one shifted by s columns over
-// rows [y0, y1) and columns [x0, x1); infinity when less than half of it overlaps.
-double shiftCost(const RetinaImage& left, const RetinaImage& right, int x0, int x1, int y0, int y1,
-                 int s) {
-  const int from = std::max(x0, s), to = std::min(x1, right.width + s);
-  if (2 * (to - from) < x1 - x0) return std::numeric_limits<double>::infinity();
-  double sum = 0;
-  for (int y = y0; y < y1; ++y) {
-    const float* l = &left.intensity[static_cast<std::size_t>(y * left.width)];
-    const float* r = &right.intensity[static_cast<std::size_t>(y * right.width)];
-    for (int x = from; x < to; ++x) sum += std::abs(l[x] - r[x - s]);
-  }
-  return sum / ((to - from) * (y1 - y0));
-}
-
 }  // namespace
+
+double meanAbsoluteDifference(const RetinaImage& left, const RetinaImage& right, int x0, int x1,
+                              int y0, int y1, int s) {
+  // The columns whose match x - s is inside the right image, summed row by row.
+  const int from = std::max(x0, s), to = std::min(x1, right.width + s);
+  double sum = 0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y) {
+    const float* const l = left.intensity.data() + static_cast<std::ptrdiff_t>(y) * left.width;
+    const float* const r = right.intensity.data() + static_cast<std::ptrdiff_t>(y) * right.width;
+    for (int x = from; x < to; ++x) sum += std::abs(l[x] - r[x - s]);
+    n += std::max(0, to - from);
+  }
+  return n < (x1 - x0) * (y1 - y0) / 2 ? std::numeric_limits<double>::infinity() : sum / n;
+}
 
 double parabolaOffset(double a, double b, double c) {
   const double curvature = a - 2 * b + c;
@@ -76,7 +76,8 @@ double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& 
   std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
   int best = -1;
   for (int k = 0; k <= 2 * maxShift; ++k) {
-    cost[static_cast<std::size_t>(k)] = shiftCost(left, right, x0, x1, y0, y1, k - maxShift);
+    cost[static_cast<std::size_t>(k)] =
+        meanAbsoluteDifference(left, right, x0, x1, y0, y1, k - maxShift);
     if (best < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(best)])
       best = k;
   }

@@ -48,21 +48,26 @@ std::shared_ptr<const RetinaRenderer::Scene> RetinaPerceiver::sceneFor(
     const State& state, int agent, const std::vector<int>& instances) const {
   if (agent < 0 || agent >= static_cast<int>(scenes_.size()))
     return renderer_.scene(state, instances);
-  std::vector<Iso3> poses;
-  for (int i : instances) {
-    const std::vector<Iso3>& parts = state.instances[static_cast<std::size_t>(i)].partWorld;
-    poses.insert(poses.end(), parts.begin(), parts.end());
-  }
   SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
   const std::lock_guard<std::mutex> lock(slot.mutex);
-  const bool same =
-      slot.scene && slot.instances == instances && slot.poses.size() == poses.size() &&
-      std::equal(poses.begin(), poses.end(), slot.poses.begin(),
-                 [](const Iso3& a, const Iso3& b) { return a.matrix() == b.matrix(); });
-  if (!same) {
-    slot.scene = renderer_.scene(state, instances);
-    slot.instances = instances;
-    slot.poses = std::move(poses);
+  // Compared in place: most ticks nothing moved, and they allocate nothing.
+  bool same = slot.scene && slot.instances == instances;
+  std::size_t k = 0;
+  for (std::size_t n = 0; same && n < instances.size(); ++n)
+    for (const Iso3& pose : state.instances[static_cast<std::size_t>(instances[n])].partWorld) {
+      if (k >= slot.poses.size() || pose.matrix() != slot.poses[k].matrix()) {
+        same = false;
+        break;
+      }
+      ++k;
+    }
+  if (same && k == slot.poses.size()) return slot.scene;
+  slot.scene = renderer_.scene(state, instances);
+  slot.instances = instances;
+  slot.poses.clear();
+  for (int i : instances) {
+    const std::vector<Iso3>& parts = state.instances[static_cast<std::size_t>(i)].partWorld;
+    slot.poses.insert(slot.poses.end(), parts.begin(), parts.end());
   }
   return slot.scene;
 }
