@@ -19,7 +19,7 @@ PerceptionSettings readPerception(const Json& json, const std::string& pointer, 
   PerceptionSettings p;
   Fields f(json, pointer, ctx,
            {"perceiver", "retina", "width", "height", "field_of_view", "noise", "range", "model",
-            "confidence", "odometry_noise"});
+            "confidence", "odometry_noise", "memory", "refresh", "saccade_interval"});
   p.perceiver = f.string("perceiver", p.perceiver);
   p.retina = f.string("retina", p.retina);
   p.width = f.integer("width", p.width);
@@ -30,13 +30,17 @@ PerceptionSettings readPerception(const Json& json, const std::string& pointer, 
   p.model = f.string("model");
   p.confidence = f.number("confidence", p.confidence);
   p.odometryNoise = f.number("odometry_noise", p.odometryNoise);
+  p.memory = f.number("memory", p.memory);
+  p.refresh = f.number("refresh", p.refresh);
+  p.saccadeInterval = f.number("saccade_interval", p.saccadeInterval);
   p.extra = f.extra();
   return p;
 }
 
 }  // namespace
 
-WorldRead readWorldText(std::string_view text, const std::string& path, const ReadOptions& options) {
+WorldRead readWorldText(std::string_view text, const std::string& path,
+                        const ReadOptions& options) {
   WorldRead result;
   detail::ParsedJson parsed = detail::parseJsonText(text, path, options, result.diagnostics);
   if (!parsed.root) return result;
@@ -84,7 +88,8 @@ WorldRead readWorldText(std::string_view text, const std::string& path, const Re
   }
   if (const Json* objects = f.array("objects")) {
     for (std::size_t i = 0; i < objects->size(); ++i) {
-      Fields o((*objects)[i], pointerJoin("/objects", i), ctx, {"name", "file", "pose", "variables"});
+      Fields o((*objects)[i], pointerJoin("/objects", i), ctx,
+               {"name", "file", "pose", "variables"});
       ObjectInstance inst;
       inst.name = o.string("name", "", true);
       inst.file = o.string("file", "", true);
@@ -113,8 +118,9 @@ WorldRead readWorldText(std::string_view text, const std::string& path, const Re
         if (body->is_string() || body->is_object()) {
           agent.body = *body;
         } else {
-          ctx.error(a.pointerOf("body"), "wrong-type",
-                    "'body' must be a preset name or an object, not " + detail::jsonKindName(*body));
+          ctx.error(
+              a.pointerOf("body"), "wrong-type",
+              "'body' must be a preset name or an object, not " + detail::jsonKindName(*body));
         }
       } else {
         ctx.error(pointer, "missing-field", "missing required field 'body'");
@@ -134,7 +140,8 @@ WorldRead readWorldText(std::string_view text, const std::string& path, const Re
 
 WorldRead readWorldFile(const std::string& path, const ReadOptions& options) {
   WorldRead result;
-  const std::optional<std::string> text = readTextFile(path, options.maxFileBytes, result.diagnostics);
+  const std::optional<std::string> text =
+      readTextFile(path, options.maxFileBytes, result.diagnostics);
   if (!text) return result;
   return readWorldText(*text, path, options);
 }
@@ -149,8 +156,8 @@ std::string writeWorld(const WorldSpec& w) {
   root["ambient"] = w.ambient;
   OJson lights = OJson::array();
   for (const Light& l : w.lights) {
-    OJson j = {{"position", toJson(l.position)}, {"color", toJson(l.color)},
-               {"intensity", l.intensity}};
+    OJson j = {
+        {"position", toJson(l.position)}, {"color", toJson(l.color)}, {"intensity", l.intensity}};
     detail::appendExtra(j, l.extra);
     lights.push_back(std::move(j));
   }
@@ -182,12 +189,22 @@ std::string writeWorld(const WorldSpec& w) {
     j["body"] = OJson::parse(a.body.dump());
     j["pose"] = toJson(a.pose);
     const PerceptionSettings& p = a.perception;
-    OJson per = {{"perceiver", p.perceiver}, {"retina", p.retina}, {"width", p.width},
-                 {"height", p.height}, {"field_of_view", p.fieldOfView}, {"noise", p.noise},
+    OJson per = {{"perceiver", p.perceiver},
+                 {"retina", p.retina},
+                 {"width", p.width},
+                 {"height", p.height},
+                 {"field_of_view", p.fieldOfView},
+                 {"noise", p.noise},
                  {"range", p.range}};
     if (!p.model.empty()) per["model"] = p.model;
     per["confidence"] = p.confidence;
     per["odometry_noise"] = p.odometryNoise;
+    // The visual memory's pacing, written when it is not the default (files before it stay
+    // as they were).
+    const PerceptionSettings defaults;
+    if (p.memory != defaults.memory) per["memory"] = p.memory;
+    if (p.refresh != defaults.refresh) per["refresh"] = p.refresh;
+    if (p.saccadeInterval != defaults.saccadeInterval) per["saccade_interval"] = p.saccadeInterval;
     detail::appendExtra(per, p.extra);
     j["perception"] = std::move(per);
     if (!a.mission.empty()) j["mission"] = a.mission;
@@ -214,10 +231,10 @@ bool ObjectInstance::operator==(const ObjectInstance& o) const {
          extra == o.extra;
 }
 bool PerceptionSettings::operator==(const PerceptionSettings& o) const {
-  return perceiver == o.perceiver && retina == o.retina && width == o.width &&
-         height == o.height && fieldOfView == o.fieldOfView && noise == o.noise &&
-         range == o.range && model == o.model && confidence == o.confidence &&
-         odometryNoise == o.odometryNoise && extra == o.extra;
+  return perceiver == o.perceiver && retina == o.retina && width == o.width && height == o.height &&
+         fieldOfView == o.fieldOfView && noise == o.noise && range == o.range && model == o.model &&
+         confidence == o.confidence && odometryNoise == o.odometryNoise && memory == o.memory &&
+         refresh == o.refresh && saccadeInterval == o.saccadeInterval && extra == o.extra;
 }
 bool AgentSpec::operator==(const AgentSpec& o) const {
   return name == o.name && body == o.body && pose == o.pose && perception == o.perception &&
@@ -225,8 +242,8 @@ bool AgentSpec::operator==(const AgentSpec& o) const {
 }
 bool WorldSpec::operator==(const WorldSpec& o) const {
   return version == o.version && name == o.name && timeStep == o.timeStep && seed == o.seed &&
-         ambient == o.ambient && lights == o.lights && places == o.places &&
-         objects == o.objects && agents == o.agents && extra == o.extra;
+         ambient == o.ambient && lights == o.lights && places == o.places && objects == o.objects &&
+         agents == o.agents && extra == o.extra;
 }
 
 }  // namespace somod::formats

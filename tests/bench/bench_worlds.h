@@ -81,7 +81,8 @@ inline Eigen::Isometry3d clutterEye(bool image = false) {
 /// and a sphere (four objects per agent), on a grid 4 m apart; every agent perceives with
 /// `perceiver` ("oracle" or "retina", the shipped 1D model).
 inline std::shared_ptr<const runtime::Model> crowd(int agents, const std::string& perceiver,
-                                                   const std::string& modelFile = "") {
+                                                   const std::string& modelFile = "",
+                                                   double saccadeInterval = 0.0) {
   formats::WorldSpec w = sampleWorld("crowd");
   const int side = static_cast<int>(std::ceil(std::sqrt(agents)));
   for (int i = 0; i < agents; ++i) {
@@ -103,7 +104,8 @@ inline std::shared_ptr<const runtime::Model> crowd(int agents, const std::string
     a.perception.perceiver = perceiver;
     a.perception.range = 3.0;  // metres: its own counter only
     a.perception.noise = 0.02;
-    a.perception.model = modelFile;  // empty: the shipped model
+    a.perception.model = modelFile;                  // empty: the shipped model
+    a.perception.saccadeInterval = saccadeInterval;  // seconds (perception.md, "Pacing")
     a.mission = "../missions/grasp.mission";
     w.agents.push_back(a);
   }

@@ -21,9 +21,9 @@ using namespace somod;
 using Clock = std::chrono::steady_clock;
 
 void ticks(benchmark::State& bench, const std::string& perceiverName,
-           const std::string& modelFile = "") {
+           const std::string& modelFile = "", double saccadeInterval = 0.0) {
   const int agents = static_cast<int>(bench.range(0));
-  const auto model = somod::bench::crowd(agents, perceiverName, modelFile);
+  const auto model = somod::bench::crowd(agents, perceiverName, modelFile, saccadeInterval);
   formats::Diagnostics d;
   auto perceiver = runtime::makePerceivers(*model, perceiverName, d);
   if (!perceiver) return bench.SkipWithError("no perceiver");
@@ -83,6 +83,28 @@ BENCHMARK(BM_TickRetina)->Arg(30)->Iterations(500)->Unit(benchmark::kMillisecond
 BENCHMARK(BM_TickRetina)->Arg(100)->Iterations(300)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TickRetina)->Arg(300)->Iterations(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TickRetina)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same crowd whose agents saccade at most every 0.08 s (4 ticks), taking turns
+// (perception.md, "Pacing"): the worst ticks against BM_TickRetina's.
+void BM_TickRetinaPaced(benchmark::State& bench) {
+  ticks(bench, "retina", "", 0.08);
+  bench.SetLabel("retina, saccade_interval 0.08 s");
+}
+BENCHMARK(BM_TickRetinaPaced)
+    ->Arg(1)
+    ->Iterations(2000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_TickRetinaPaced)
+    ->Arg(100)
+    ->Iterations(300)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_TickRetinaPaced)
+    ->Arg(1000)
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The same crowd with the paper's 1D case: a model of strip_profile (no saccade; trained
 // once, on 300 views of each of the crowd's primitives, into a temporary file).

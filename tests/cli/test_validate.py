@@ -77,3 +77,32 @@ def test_warnings_do_not_fail(somod, samples, tmp_path):
     r = somod("validate", str(path))
     assert r.returncode == 0
     assert "warning: unknown field 'capacty' is kept as it is (did you mean 'capacity'?)" in r.stderr
+
+
+def paced_world(samples, tmp_path, **pacing):
+    """The grasp world in tmp_path (its files found through samples) with pacing set."""
+    world = json.load(open(os.path.join(samples, "worlds", "grasp.world.json")))
+    base = os.path.join(samples, "worlds")
+    for o in world["objects"]:
+        o["file"] = os.path.join(base, o["file"])
+    agent = world["agents"][0]
+    agent["mission"] = os.path.join(base, agent["mission"])
+    agent["perception"].update(pacing)
+    path = tmp_path / "paced.world.json"
+    path.write_text(json.dumps(world, indent=2))
+    return path
+
+
+def test_perception_pacing_out_of_range_and_refresh_after_memory(somod, samples, tmp_path):
+    r = somod("validate", paced_world(samples, tmp_path, saccade_interval=0.1, memory=4.0))
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+    r = somod("validate", paced_world(samples, tmp_path, saccade_interval=-0.5))
+    assert r.returncode == 1
+    assert "error: 'saccade_interval' must be in [0, 60] seconds" in r.stderr
+    assert "paced.world.json:" in r.stderr.split("error")[0]
+    r = somod("validate", "--format", "json", paced_world(samples, tmp_path, refresh=3.0))
+    assert r.returncode == 0, r.stdout
+    d = json.loads(r.stdout)["files"][0]["diagnostics"]
+    assert [(x["severity"], x["pointer"]) for x in d] == [("warning", "/agents/0/perception/refresh")]
+    assert "is not shorter than 'memory' (2.5 s)" in d[0]["message"]
+    assert d[0]["line"] > 0

@@ -45,9 +45,33 @@ TEST(World, WritesCanonicallyAndStably) {
   EXPECT_EQ(writeWorld(*again.world), once);
 }
 
+TEST(World, PerceptionPacingIsReadAndWrittenOnlyWhenSet) {
+  WorldRead r = readWorldText(kWorld);
+  ASSERT_TRUE(r.ok());
+  const PerceptionSettings defaults;
+  EXPECT_EQ(r.world->agents[0].perception.memory, 2.5);
+  EXPECT_EQ(r.world->agents[0].perception.refresh, 1.0);
+  EXPECT_EQ(r.world->agents[0].perception.saccadeInterval, 0.0);
+  const std::string plain = writeWorld(*r.world);
+  EXPECT_EQ(plain.find("saccade_interval"), std::string::npos)
+      << "files without it stay as they were";
+  EXPECT_EQ(plain.find("\"memory\""), std::string::npos);
+  WorldSpec paced = *r.world;
+  paced.agents[0].perception.memory = 6.0;
+  paced.agents[0].perception.refresh = 2.0;
+  paced.agents[0].perception.saccadeInterval = 0.08;
+  const std::string text = writeWorld(paced);
+  EXPECT_NE(text.find("\"saccade_interval\": 0.08"), std::string::npos) << text;
+  WorldRead again = readWorldText(text);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(*again.world, paced);
+  EXPECT_FALSE(*again.world == *r.world);
+}
+
 TEST(World, BadMembersAreDiagnosed) {
   WorldRead r = readWorldText(R"({"format": "somod-world", "version": 1, "seed": -3,
-    "agents": [{"name": "a", "body": 3}], "objects": [{"file": "x.smobj"}]})", "bad.world.json");
+    "agents": [{"name": "a", "body": 3}], "objects": [{"file": "x.smobj"}]})",
+                              "bad.world.json");
   ASSERT_FALSE(r.ok());
   std::vector<std::string> pointers;
   for (const Diagnostic& d : r.diagnostics.items()) pointers.push_back(d.pointer);

@@ -301,6 +301,19 @@ class WorldRunTest : public QObject {
     // The edit recompiles the world (half a second later) and shows its initial state.
     QVERIFY(waitUntil([&] { return window->session()->frame() != nullptr; }, 10000));
 
+    // An agent's perception pacing (perception.md, "Pacing") is edited there too, in seconds.
+    doc->setCurrentItem({WorldItem::Kind::Agent, 0});
+    QDoubleSpinBox* interval = nullptr;
+    for (QDoubleSpinBox* s : window->properties()->findChildren<QDoubleSpinBox*>())
+      if (s->accessibleName() == "Saccade interval") interval = s;
+    QVERIFY(interval != nullptr);
+    QCOMPARE(interval->suffix(), QString(" s"));
+    interval->setValue(0.25);
+    QCOMPARE(doc->world().agents[0].perception.saccadeInterval, 0.25);
+    QCOMPARE(doc->undoStack()->count(), 1);
+    doc->undoStack()->undo();
+    QCOMPARE(doc->world().agents[0].perception.saccadeInterval, 0.0);
+
     // An object window opens a world in a window of its own and keeps its object.
     MainWindow main(WindowOptions{QString(), 0, false, false});
     const QString before = main.document()->displayName();

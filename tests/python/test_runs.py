@@ -15,6 +15,18 @@ def test_world_reads_and_round_trips(samples):
     assert somod.write_world(world) == path.read_text(encoding="utf-8")
 
 
+def test_perception_pacing_round_trips(samples):
+    world = somod.load_world(samples / "worlds" / "grasp.world.json")
+    p = world.agents[0].perception
+    assert (p.memory, p.refresh, p.saccade_interval) == (2.5, 1.0, 0.0)
+    p.saccade_interval, p.refresh = 0.08, 0.5
+    text = somod.write_world(world)
+    assert '"saccade_interval": 0.08' in text and '"refresh": 0.5' in text
+    assert '"memory"' not in text
+    again = somod.read_world_text(text).value
+    assert again == world
+
+
 def test_the_papers_grasp_experiment(samples):
     run = somod.Run(samples / "worlds" / "grasp.world.json")
     assert run.perceiver == "retina" and run.tick == 0

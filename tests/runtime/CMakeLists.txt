@@ -2,6 +2,7 @@ add_executable(runtime_tests
   geometry_test.cpp
   kinematics_test.cpp
   classifier_test.cpp
+  pacing_test.cpp
   perceiver_test.cpp
   retina_test.cpp
   strip_features_test.cpp

@@ -257,9 +257,14 @@ void WorldProperties::buildAgent(int index) {
       {tr("Range"), &formats::PerceptionSettings::range, 0.1, 100, 1, 2, tr(" m")},
       {tr("Retina noise"), &formats::PerceptionSettings::noise, 0, 1, 1, 3, QString()},
       {tr("Confidence"), &formats::PerceptionSettings::confidence, 0, 1, 1, 2, QString()},
-      {tr("Odometry noise"), &formats::PerceptionSettings::odometryNoise, 0, 1, 1, 3, tr(" m/m")}};
+      {tr("Odometry noise"), &formats::PerceptionSettings::odometryNoise, 0, 1, 1, 3, tr(" m/m")},
+      {tr("Memory"), &formats::PerceptionSettings::memory, 0.01, 3600, 1, 2, tr(" s")},
+      {tr("Refresh"), &formats::PerceptionSettings::refresh, 0.01, 3600, 1, 2, tr(" s")},
+      {tr("Saccade interval"), &formats::PerceptionSettings::saccadeInterval, 0, 60, 1, 2,
+       tr(" s")}};
   for (const Field& f : fields) {
     QDoubleSpinBox* s = spin(p.*(f.member) * f.scale, f.lo, f.hi, f.decimals, f.suffix);
+    s->setAccessibleName(f.label);
     form->addRow(f.label, s);
     connect(s, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [edit, f](double v) {
       edit(f.label, [&](formats::AgentSpec& x) { x.perception.*(f.member) = v / f.scale; });

@@ -72,6 +72,12 @@ class Perception:
     """Below this a classification is "unknown"."""
     odometry_noise: float = 0.0
     """Standard deviation, metres per metre walked."""
+    memory: float = 2.5
+    """Seconds a percept not seen again is remembered."""
+    refresh: float = 1.0
+    """Seconds after which a region already classified is classified again."""
+    saccade_interval: float = 0.0
+    """Seconds between two saccades of the agent (0: one every tick); agents take turns."""
     extra: Dict[str, Any] = field(default_factory=dict)
 
 

@@ -64,7 +64,8 @@ f::ObjectInstance instanceFromPy(py::handle value, const std::string& where) {
 
 py::object perceptionToPy(const f::PerceptionSettings& p) {
   return cls("Perception")(p.perceiver, p.retina, p.width, p.height, p.fieldOfView, p.noise,
-                           p.range, p.model, p.confidence, p.odometryNoise, jsonToPy(p.extra));
+                           p.range, p.model, p.confidence, p.odometryNoise, p.memory, p.refresh,
+                           p.saccadeInterval, jsonToPy(p.extra));
 }
 
 f::PerceptionSettings perceptionFromPy(py::handle value, const std::string& where) {
@@ -80,6 +81,9 @@ f::PerceptionSettings perceptionFromPy(py::handle value, const std::string& wher
   p.model = in.as<std::string>("model");
   p.confidence = in.as<double>("confidence");
   p.odometryNoise = in.as<double>("odometry_noise");
+  p.memory = in.as<double>("memory");
+  p.refresh = in.as<double>("refresh");
+  p.saccadeInterval = in.as<double>("saccade_interval");
   p.extra = extraFromPy(in);
   return p;
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "compile_internal.h"
 #include "somod/formats/io.h"
@@ -100,6 +101,21 @@ void checkPerception(const formats::PerceptionSettings& p, const std::string& pt
     r.error(ptr + "/confidence", "out-of-range", "'confidence' must be in [0, 1]");
   if (!(p.odometryNoise >= 0.0))
     r.error(ptr + "/odometry_noise", "out-of-range", "'odometry_noise' must be >= 0");
+  if (!(p.memory > 0.0 && p.memory <= 3600.0))
+    r.error(ptr + "/memory", "out-of-range", "'memory' must be in (0, 3600] seconds");
+  if (!(p.refresh > 0.0 && p.refresh <= 3600.0))
+    r.error(ptr + "/refresh", "out-of-range", "'refresh' must be in (0, 3600] seconds");
+  if (!(p.saccadeInterval >= 0.0 && p.saccadeInterval <= 60.0))
+    r.error(ptr + "/saccade_interval", "out-of-range",
+            "'saccade_interval' must be in [0, 60] seconds");
+  if (p.memory > 0.0 && p.memory <= 3600.0 && p.refresh >= p.memory && p.refresh <= 3600.0) {
+    std::ostringstream m;
+    m << "'refresh' (" << p.refresh << " s) is not shorter than 'memory' (" << p.memory
+      << " s): a percept is forgotten before it is classified again, so every region in view "
+         "is looked at as new";
+    r.warning(ptr + "/refresh", "refresh-after-memory", m.str(),
+              "make 'refresh' shorter than 'memory'");
+  }
 }
 
 template <typename T>

@@ -14,17 +14,21 @@ namespace somod::runtime {
 
 namespace {
 
-constexpr double kMemorySeconds = 2.5;   // percepts not seen again for this long are forgotten
-constexpr double kRefreshSeconds = 1.0;  // a known region is classified again after this long
-constexpr double kSameObject = 0.15;     // metres: a region this near a percept is that percept
-constexpr double kPartMargin = 0.05;     // metres around an instance's bounds for parts
-constexpr double kNarrowShare = 0.25;    // of an instance's widest extent: narrower is a part
+constexpr double kSameObject = 0.15;   // metres: a region this near a percept is that percept
+constexpr double kPartMargin = 0.05;   // metres around an instance's bounds for parts
+constexpr double kNarrowShare = 0.25;  // of an instance's widest extent: narrower is a part
 
 double matchRadius(const Percept& p) {
   return std::max(kSameObject, 3.0 * p.error);
 }
 
 }  // namespace
+
+bool saccadeTurn(const Model& model, const State& state, int agent) {
+  const double interval = model.agents[static_cast<std::size_t>(agent)].perception.saccadeInterval;
+  const long every = std::max(1L, std::lround(interval / model.timeStep));
+  return (state.tick + agent) % every == 0;
+}
 
 struct RetinaPerceiver::SceneSlot {
   std::mutex mutex;
@@ -73,8 +77,8 @@ std::shared_ptr<const RetinaRenderer::Scene> RetinaPerceiver::sceneFor(
 }
 
 RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State& state, int agent,
-                                                Rng& rng,
-                                                const std::vector<Percept>& memory) const {
+                                                Rng& rng, const std::vector<Percept>& memory,
+                                                bool saccade) const {
   const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
   const formats::PerceptionSettings& settings =
       model.agents[static_cast<std::size_t>(agent)].perception;
@@ -87,6 +91,7 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
   const std::shared_ptr<const RetinaRenderer::Scene> scene = sceneFor(state, agent, instances);
   // Attend the region known least: unknown first, else the one classified longest ago.
   const AttentionPolicy policy = [&](const std::vector<Region>& regions) {
+    if (!saccade) return -1;  // not the agent's turn (perception.md, "Pacing")
     int best = -1;
     double bestScore = -1e18;
     for (std::size_t i = 0; i < regions.size(); ++i) {
@@ -101,7 +106,7 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
         best = static_cast<int>(i);
       }
     }
-    if (best >= 0 && bestScore < kRefreshSeconds) return -1;  // everything in view is fresh
+    if (best >= 0 && bestScore < settings.refresh) return -1;  // everything in view is fresh
     return best;
   };
   Glance g;
@@ -142,11 +147,13 @@ Perceiver::StageSeconds RetinaPerceiver::takeStageSeconds() {
 void RetinaPerceiver::perceive(const Model& model, const State& state, int agent, Rng& rng,
                                std::vector<Percept>& out) {
   const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
+  const formats::PerceptionSettings& settings =
+      model.agents[static_cast<std::size_t>(agent)].perception;
   // Memory: what was seen recently.
   out.clear();
   for (const Percept& p : a.percepts)
-    if (state.time - p.seenAt < kMemorySeconds) out.push_back(p);
-  const Glance g = glance(model, state, agent, rng, out);
+    if (state.time - p.seenAt < settings.memory) out.push_back(p);
+  const Glance g = glance(model, state, agent, rng, out, saccadeTurn(model, state, agent));
   // Every region in view refreshes the percept it matches.
   for (const Region& r : g.look.regions)
     for (Percept& p : out)

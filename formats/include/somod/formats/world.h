@@ -38,9 +38,9 @@ struct Place {
 
 /// One smart object placed in the world.
 struct ObjectInstance {
-  std::string name;   ///< unique in the world
-  std::string file;   ///< .smobj path, relative to the world file
-  Transform pose;     ///< object frame in the world
+  std::string name;  ///< unique in the world
+  std::string file;  ///< .smobj path, relative to the world file
+  Transform pose;    ///< object frame in the world
   std::vector<std::pair<std::string, Value>> variables;  ///< initial value overrides
   Json extra = Json::object();
   SOMOD_FORMATS_EXPORT bool operator==(const ObjectInstance& o) const;
@@ -58,6 +58,11 @@ struct PerceptionSettings {
   std::string model;                 ///< trained classifier file; empty for the default
   double confidence = 0.6;           ///< below this a classification is "unknown"
   double odometryNoise = 0.0;        ///< standard deviation, metres per metre walked
+  double memory = 2.5;               ///< seconds a percept not seen again is remembered
+  double refresh = 1.0;              ///< seconds after which a known region is classified again
+  /// Seconds between two saccades of the agent, at least one tick: 0 lets it make one every
+  /// tick. Agents take their turns staggered (docs/perception.md, "Pacing").
+  double saccadeInterval = 0.0;
   Json extra = Json::object();
   SOMOD_FORMATS_EXPORT bool operator==(const PerceptionSettings& o) const;
 };
@@ -65,10 +70,10 @@ struct PerceptionSettings {
 /// One agent: its body, where it starts, how it perceives and what it is after.
 struct AgentSpec {
   std::string name;
-  Json body = "humanoid";      ///< as written: a preset name, or {"preset": ...} plus overrides
-  Transform pose;              ///< base pose on the floor (z and roll/pitch are ignored)
+  Json body = "humanoid";  ///< as written: a preset name, or {"preset": ...} plus overrides
+  Transform pose;          ///< base pose on the floor (z and roll/pitch are ignored)
   PerceptionSettings perception;
-  std::string mission;         ///< .mission path, relative to the world file
+  std::string mission;  ///< .mission path, relative to the world file
   Json extra = Json::object();
   SOMOD_FORMATS_EXPORT bool operator==(const AgentSpec& o) const;
 };
@@ -77,9 +82,9 @@ struct AgentSpec {
 struct WorldSpec {
   int version = kWorldFormatVersion;
   std::string name;
-  double timeStep = 0.02;        ///< seconds per tick, > 0
-  std::uint64_t seed = 1;        ///< default seed of the run's random generator
-  double ambient = 0.2;          ///< ambient light level in [0, 1]
+  double timeStep = 0.02;  ///< seconds per tick, > 0
+  std::uint64_t seed = 1;  ///< default seed of the run's random generator
+  double ambient = 0.2;    ///< ambient light level in [0, 1]
   std::vector<Light> lights;
   std::vector<Place> places;
   std::vector<ObjectInstance> objects;

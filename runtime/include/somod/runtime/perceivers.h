@@ -21,7 +21,9 @@ namespace somod::runtime {
 /// renders its near objects into both retinas, finds candidate regions, attends one (the
 /// one it knows least about), saccades to it, classifies its foveal view with the trained
 /// model, localises it by stereo and maps the class index to the smart object there. What
-/// it saw stays in its percepts for a short while (2.5 s), refreshed whenever it is in view.
+/// it saw stays in its percepts for a while (`memory`, 2.5 s by default), refreshed whenever
+/// it is in view; a region is classified again `refresh` seconds (1 s) after it last was. An
+/// agent with a `saccade_interval` saccades only on its turns (saccadeTurn()).
 class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
  public:
   /// The classifier must have been trained with the retina of the agents it serves
@@ -35,13 +37,14 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   StageSeconds takeStageSeconds() override;
   /// One look of an agent given what it remembers: the retinas, the regions, the region
   /// attended and, when one was, the percept it gave (classIndex -1 when not recognised).
+  /// With `saccade` false it attends no region (perceive() passes saccadeTurn()).
   struct Glance {
     Look look;
     Prediction prediction;
     std::optional<Percept> percept;
   };
   Glance glance(const Model& model, const State& state, int agent, Rng& rng,
-                const std::vector<Percept>& memory) const;
+                const std::vector<Percept>& memory, bool saccade = true) const;
   const PerceptionModel& classifier() const { return *classifier_; }
   const RetinaRenderer& renderer() const { return renderer_; }
 
@@ -64,6 +67,11 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   // from every thread that glances.
   mutable std::atomic<std::int64_t> featureNanoseconds_{0}, classifyNanoseconds_{0};
 };
+
+/// Whether this tick is one of the agent's turns to saccade: every tick when its perception's
+/// `saccade_interval` is 0, else every interval / time step ticks (rounded, at least one),
+/// agent k on the ticks where tick + k is a multiple of it, so that agents take turns.
+SOMOD_RUNTIME_EXPORT bool saccadeTurn(const Model& model, const State& state, int agent);
 
 /// Why a model cannot serve an agent: its retina differs from the agent's, or it knows none
 /// of the world's classes. Errors name the world file and the agent's perception pointer.
