@@ -60,9 +60,11 @@ struct Glances {
 /// turned at random, `placements` seeded runs with `perceiver` ("retina" or "oracle"):
 /// completions, simulated seconds, and each failure's cause (misclassified, not found,
 /// unreachable, grasp missed, timed out), plus the share of looks classified wrongly.
-nlohmann::json graspPlacements(int placements, const std::string& perceiver);
+nlohmann::json graspPlacements(int placements, const std::string& perceiver,
+                               double saccadeInterval = 0.0);
 
 /// The chair world (Figure 11): the chair and the robot placed and turned at random.
-nlohmann::json chairPlacements(int placements, const std::string& perceiver);
+nlohmann::json chairPlacements(int placements, const std::string& perceiver,
+                               double saccadeInterval = 0.0);
 
 }  // namespace somod::runtime::measures

@@ -12,7 +12,6 @@
 namespace somod::runtime::measures {
 namespace {
 
-constexpr double kMemorySeconds = 2.5;      // seconds a percept stays remembered (perception.md)
 constexpr std::int64_t kTickLimit = 30000;  // ticks: 600 simulated seconds
 
 // The world's perceivers, counting for each look the class given against what is really
@@ -26,11 +25,13 @@ class CountingPerceiver : public Perceiver {
                 std::vector<Percept>& out) override {
     if (inner_.of(agent).name() == "retina") {
       const auto& retina = static_cast<const RetinaPerceiver&>(inner_.of(agent));
+      const double remembered = model.agents[static_cast<std::size_t>(agent)].perception.memory;
       std::vector<Percept> memory;
       for (const Percept& p : state.agents[static_cast<std::size_t>(agent)].percepts)
-        if (state.time - p.seenAt < kMemorySeconds) memory.push_back(p);
+        if (state.time - p.seenAt < remembered) memory.push_back(p);
       Rng copy = rng;
-      const RetinaPerceiver::Glance g = retina.glance(model, state, agent, copy, memory);
+      const RetinaPerceiver::Glance g = retina.glance(model, state, agent, copy, memory,
+                                                      saccadeAllowed(model, state, agent, memory));
       const int seen = g.look.observation ? g.look.observation->truthInstance : -1;
       const ObjectModel* truth = seen >= 0
                                      ? &model.objects[static_cast<std::size_t>(
@@ -83,7 +84,7 @@ std::string cause(const Model& model, const State& state, const CountingPerceive
 using Placer = std::function<void(formats::WorldSpec&, Rng&)>;
 
 nlohmann::json run(const std::string& world, int placements, const std::string& perceiver,
-                   std::uint64_t key, const Placer& place) {
+                   double saccadeInterval, std::uint64_t key, const Placer& place) {
   formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/" + world);
   if (!read.ok()) throw std::runtime_error(world + " does not read");
   int completed = 0, looks = 0, unknown = 0, wrong = 0;
@@ -100,6 +101,7 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
     for (int attempt = 0; attempt < 20 && !model; ++attempt) {  // redraw what cannot compile
       formats::WorldSpec w = *read.world;
       place(w, rng);
+      for (formats::AgentSpec& a : w.agents) a.perception.saccadeInterval = saccadeInterval;
       w.seed = static_cast<std::uint64_t>(seed + 1);
       model = compileWorld(w).model;
     }
@@ -130,37 +132,43 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"rate", completed / n},    {"mean_seconds", ticks / n * read.world->timeStep},
           {"causes", causes},         {"failed", failed},
           {"looks", looks},           {"misclassified_looks", wrong},
-          {"unknown_looks", unknown}};
+          {"unknown_looks", unknown}, {"saccade_interval_s", saccadeInterval}};
 }
 
 }  // namespace
 
-nlohmann::json graspPlacements(int placements, const std::string& perceiver) {
-  return run("grasp.world.json", placements, perceiver, 2024, [](formats::WorldSpec& w, Rng& rng) {
-    std::vector<Vec3> placed;
-    for (formats::ObjectInstance& o : w.objects) {
-      if (o.name == "counter") continue;
-      Vec3 at;
-      do at = Vec3(uniform(rng, 1.2, 1.35), uniform(rng, -0.7, 0.7), 1.0);  // metres
-      while (std::any_of(placed.begin(), placed.end(),
-                         [&](const Vec3& p) { return (p - at).norm() < 0.2; }));
-      placed.push_back(at);
-      o.pose.translation = at;
-      o.pose.rpy.z() = uniform(rng, -0.5, 0.5);  // radians; the front stays off the counter
-    }
-    w.agents[0].pose.translation = Vec3(uniform(rng, -1.5, 0.0), uniform(rng, -1.2, 1.2), 0.0);
-    w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
-  });
+nlohmann::json graspPlacements(int placements, const std::string& perceiver,
+                               double saccadeInterval) {
+  return run(
+      "grasp.world.json", placements, perceiver, saccadeInterval, 2024,
+      [](formats::WorldSpec& w, Rng& rng) {
+        std::vector<Vec3> placed;
+        for (formats::ObjectInstance& o : w.objects) {
+          if (o.name == "counter") continue;
+          Vec3 at;
+          do at = Vec3(uniform(rng, 1.2, 1.35), uniform(rng, -0.7, 0.7), 1.0);  // metres
+          while (std::any_of(placed.begin(), placed.end(),
+                             [&](const Vec3& p) { return (p - at).norm() < 0.2; }));
+          placed.push_back(at);
+          o.pose.translation = at;
+          o.pose.rpy.z() = uniform(rng, -0.5, 0.5);  // radians; the front stays off the counter
+        }
+        w.agents[0].pose.translation = Vec3(uniform(rng, -1.5, 0.0), uniform(rng, -1.2, 1.2), 0.0);
+        w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
+      });
 }
 
-nlohmann::json chairPlacements(int placements, const std::string& perceiver) {
-  return run("chair.world.json", placements, perceiver, 2025, [](formats::WorldSpec& w, Rng& rng) {
-    // The chair anywhere 1.6 to 3.2 m ahead of the robot, turned any way (radians).
-    w.objects[0].pose.translation = Vec3(uniform(rng, 0.6, 2.2), uniform(rng, -1.2, 1.2), 0.0);
-    w.objects[0].pose.rpy.z() = uniform(rng, -M_PI, M_PI);
-    w.agents[0].pose.translation = Vec3(-1.0, uniform(rng, -0.5, 0.5), 0.0);
-    w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
-  });
+nlohmann::json chairPlacements(int placements, const std::string& perceiver,
+                               double saccadeInterval) {
+  return run("chair.world.json", placements, perceiver, saccadeInterval, 2025,
+             [](formats::WorldSpec& w, Rng& rng) {
+               // The chair anywhere 1.6 to 3.2 m ahead of the robot, turned any way (radians).
+               w.objects[0].pose.translation =
+                   Vec3(uniform(rng, 0.6, 2.2), uniform(rng, -1.2, 1.2), 0.0);
+               w.objects[0].pose.rpy.z() = uniform(rng, -M_PI, M_PI);
+               w.agents[0].pose.translation = Vec3(-1.0, uniform(rng, -0.5, 0.5), 0.0);
+               w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
+             });
 }
 
 }  // namespace somod::runtime::measures

@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
   using namespace somod::runtime::measures;
   int placements = 100, looks = 200, seed = -1;
   bool json = false;
+  double saccadeInterval = 0.0;  // seconds, the placements' agents (perception.md, "Pacing")
   std::string only = "parts,position,grasp,chair";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--placements") && i + 1 < argc) {
@@ -151,6 +152,13 @@ int main(int argc, char** argv) {
       if (!count(argv[++i], looks)) return 2;
     } else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
       if (!count(argv[++i], seed)) return 2;
+    } else if (!std::strcmp(argv[i], "--saccade-interval") && i + 1 < argc) {
+      char* end = nullptr;
+      saccadeInterval = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !(saccadeInterval >= 0.0 && saccadeInterval <= 60.0)) {
+        std::fprintf(stderr, "perception_measures: --saccade-interval takes 0 to 60 seconds\n");
+        return 2;
+      }
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
     } else if (!std::strcmp(argv[i], "--json")) {
@@ -158,7 +166,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
-                   "[--only parts,position,grasp,chair] [--json]\n");
+                   "[--saccade-interval S] [--only parts,position,grasp,chair] [--json]\n");
       return 2;
     }
   }
@@ -175,9 +183,11 @@ int main(int argc, char** argv) {
     if (wanted("position")) out["position"] = positionError(looks, seed < 0 ? 77 : seed + 1);
     for (const char* perceiver : {"retina", "oracle"}) {
       if (wanted("grasp"))
-        out[std::string("grasp_") + perceiver] = graspPlacements(placements, perceiver);
+        out[std::string("grasp_") + perceiver] =
+            graspPlacements(placements, perceiver, saccadeInterval);
       if (wanted("chair"))
-        out[std::string("chair_") + perceiver] = chairPlacements(placements, perceiver);
+        out[std::string("chair_") + perceiver] =
+            chairPlacements(placements, perceiver, saccadeInterval);
     }
     if (json) {
       std::printf("%s\n", out.dump().c_str());

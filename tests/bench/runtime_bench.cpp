@@ -84,24 +84,26 @@ BENCHMARK(BM_TickRetina)->Arg(100)->Iterations(300)->Unit(benchmark::kMillisecon
 BENCHMARK(BM_TickRetina)->Arg(300)->Iterations(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TickRetina)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The same crowd whose agents saccade at most every 0.08 s (4 ticks), taking turns
-// (perception.md, "Pacing"): the worst ticks against BM_TickRetina's.
+// The same crowd whose agents wait arg 1 milliseconds (80: 4 ticks) after a look that recognised
+// a region before their next saccade (perception.md, "Pacing"): against BM_TickRetina.
 void BM_TickRetinaPaced(benchmark::State& bench) {
-  ticks(bench, "retina", "", 0.08);
-  bench.SetLabel("retina, saccade_interval 0.08 s");
+  const double interval = 1e-3 * static_cast<double>(bench.range(1));  // seconds
+  ticks(bench, "retina", "", interval);
+  bench.SetLabel("retina, saccade_interval " + std::to_string(bench.range(1)) + " ms");
 }
 BENCHMARK(BM_TickRetinaPaced)
-    ->Arg(1)
+    ->Args({1, 80})
     ->Iterations(2000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_TickRetinaPaced)
-    ->Arg(100)
+    ->Args({100, 80})
     ->Iterations(300)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_TickRetinaPaced)
-    ->Arg(1000)
+    ->Args({1000, 80})
+    ->Args({1000, 320})
     ->Iterations(100)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -1,6 +1,6 @@
 // The pacing of an agent's looks (perception.md, "Pacing"): how long percepts are remembered
-// (`memory`), when a region is classified again (`refresh`), and saccades only on the agent's
-// turns (`saccade_interval`), agents taking turns.
+// (`memory`), when a region is classified again (`refresh`), and how long an agent waits after
+// a look that classified a region before its next saccade (`saccade_interval`).
 #include <gtest/gtest.h>
 
 #include <set>
@@ -22,6 +22,7 @@ Model grasp() {
 // What a run of the grasp world with these settings did, tick by tick.
 struct Paced {
   std::set<long> classifiedOn;  // ticks on which the agent extracted and classified a region
+  std::set<long> recognisedOn;  // of those, the ones whose percept it kept (a known class)
   double oldestPercept = 0.0;   // seconds: the longest a percept went unseen and was kept
   MissionState::Status status = MissionState::Status::Running;
 };
@@ -41,48 +42,55 @@ Paced run(const Model& model, std::int64_t ticks) {
     // A look that classified a region spent time extracting its features; the others did not.
     if (times.features > extracting) out.classifiedOn.insert(static_cast<long>(tick));
     const double perceivedAt = static_cast<double>(tick) * model.timeStep;
-    for (const Percept& p : state.agents[0].percepts)
+    for (const Percept& p : state.agents[0].percepts) {
       out.oldestPercept = std::max(out.oldestPercept, perceivedAt - p.seenAt);
+      if (p.classifiedAt == perceivedAt) out.recognisedOn.insert(static_cast<long>(tick));
+    }
   }
   out.status = state.agents[0].mission.status;
   return out;
 }
 
-TEST(Pacing, AnAgentSaccadesOnlyOnItsTurnsAndStillCompletesItsMission) {
+// Ticks of `paced.classifiedOn` fewer than `ticks` after one of `paced.recognisedOn`.
+int tooSoon(const Paced& paced, long ticks) {
+  int n = 0;
+  for (long t : paced.recognisedOn)
+    for (long u = t + 1; u < t + ticks; ++u) n += static_cast<int>(paced.classifiedOn.count(u));
+  return n;
+}
+
+TEST(Pacing, AnAgentWaitsAfterALookThatRecognisedAndStillCompletesItsMission) {
   Model model = grasp();
   ASSERT_FALSE(model.agents.empty());
-  const Paced every = run(model, 400);
-  std::set<long> residues;
-  for (long t : every.classifiedOn) residues.insert(t % 4);
-  EXPECT_GT(residues.size(), 1u) << "unpaced, it classifies on any tick";
+  const Paced every = run(model, 1000);
+  EXPECT_GT(tooSoon(every, 4), 0) << "unpaced, it may look again on the next tick";
 
-  model.agents[0].perception.saccadeInterval = 4 * model.timeStep;  // 0.08 s: every 4th tick
+  model.agents[0].perception.saccadeInterval = 4 * model.timeStep;  // 0.08 s: 4 ticks
   const Paced paced = run(model, 20000);
-  ASSERT_GT(paced.classifiedOn.size(), 5u);
-  residues.clear();
-  for (long t : paced.classifiedOn) residues.insert(t % 4);
-  EXPECT_EQ(residues.size(), 1u) << "every classification on a tick of its turn";
+  ASSERT_GT(paced.recognisedOn.size(), 5u);
+  EXPECT_EQ(tooSoon(paced, 4), 0) << "no look within 4 ticks of one that recognised";
   EXPECT_EQ(paced.status, MissionState::Status::Completed);
 }
 
-TEST(Pacing, AgentsTakeTheirTurnsStaggered) {
+TEST(Pacing, TheIntervalCountsFromTheLastClassificationRemembered) {
   Model model = grasp();
   ASSERT_FALSE(model.agents.empty());
-  model.agents.resize(3, model.agents[0]);
   State state = makeState(model);
-  for (AgentModel& a : model.agents) a.perception.saccadeInterval = 0.06;  // 3 ticks
-  for (int agent = 0; agent < 3; ++agent) {
-    std::vector<int> turns;
-    for (state.tick = 0; state.tick < 9; ++state.tick)
-      if (saccadeTurn(model, state, agent)) turns.push_back(static_cast<int>(state.tick));
-    ASSERT_EQ(turns.size(), 3u) << "agent " << agent;
-    EXPECT_EQ(turns[1] - turns[0], 3);
-    EXPECT_EQ((turns[0] + agent) % 3, 0) << "agent " << agent << " a tick after the one before";
-  }
-  for (AgentModel& a : model.agents) a.perception.saccadeInterval = 0.001;  // under a tick
-  for (state.tick = 0; state.tick < 3; ++state.tick) EXPECT_TRUE(saccadeTurn(model, state, 1));
-  for (AgentModel& a : model.agents) a.perception.saccadeInterval = 0.0;
-  for (state.tick = 0; state.tick < 3; ++state.tick) EXPECT_TRUE(saccadeTurn(model, state, 2));
+  state.tick = 100;
+  state.time = 2.0;  // seconds
+  Percept p;
+  p.classIndex = 0;
+  p.classifiedAt = 1.94;  // three ticks ago
+  const std::vector<Percept> memory{p};
+  model.agents[0].perception.saccadeInterval = 0.08;
+  EXPECT_FALSE(saccadeAllowed(model, state, 0, memory));
+  EXPECT_TRUE(saccadeAllowed(model, state, 0, {})) << "nothing classified: it may look";
+  p.classifiedAt = 1.92;  // four ticks ago
+  EXPECT_TRUE(saccadeAllowed(model, state, 0, {p}));
+  model.agents[0].perception.saccadeInterval = 0.0;
+  EXPECT_TRUE(saccadeAllowed(model, state, 0, memory));
+  model.agents[0].perception.saccadeInterval = 0.009;  // under half a tick
+  EXPECT_TRUE(saccadeAllowed(model, state, 0, memory));
 }
 
 TEST(Pacing, RefreshSaysWhenARegionSeenBeforeIsLookedAtAgain) {
@@ -117,7 +125,7 @@ TEST(Pacing, RefreshSaysWhenARegionSeenBeforeIsLookedAtAgain) {
   };
   EXPECT_EQ(focus(1.0, true), -1) << "all seen 0.5 s ago: fresh for a refresh of 1 s";
   EXPECT_GE(focus(0.25, true), 0) << "stale after 0.25 s";
-  EXPECT_EQ(focus(0.25, false), -1) << "not its turn: no saccade";
+  EXPECT_EQ(focus(0.25, false), -1) << "not allowed a saccade: none";
 }
 
 TEST(Pacing, APerceptUnseenForLongerThanTheMemoryIsForgotten) {

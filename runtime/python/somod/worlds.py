@@ -77,7 +77,7 @@ class Perception:
     refresh: float = 1.0
     """Seconds after which a region already classified is classified again."""
     saccade_interval: float = 0.0
-    """Seconds between two saccades of the agent (0: one every tick); agents take turns."""
+    """Seconds after a look that recognised a region with no saccade (0: one may come every tick)."""
     extra: Dict[str, Any] = field(default_factory=dict)
 
 

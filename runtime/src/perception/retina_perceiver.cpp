@@ -24,10 +24,14 @@ double matchRadius(const Percept& p) {
 
 }  // namespace
 
-bool saccadeTurn(const Model& model, const State& state, int agent) {
+bool saccadeAllowed(const Model& model, const State& state, int agent,
+                    const std::vector<Percept>& memory) {
   const double interval = model.agents[static_cast<std::size_t>(agent)].perception.saccadeInterval;
-  const long every = std::max(1L, std::lround(interval / model.timeStep));
-  return (state.tick + agent) % every == 0;
+  const double slack = 0.5 * model.timeStep;  // whole ticks: 0.08 s at 0.02 s is 4 of them
+  if (interval < slack) return true;
+  return std::none_of(memory.begin(), memory.end(), [&](const Percept& p) {
+    return state.time - p.classifiedAt < interval - slack;
+  });
 }
 
 struct RetinaPerceiver::SceneSlot {
@@ -91,7 +95,7 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
   const std::shared_ptr<const RetinaRenderer::Scene> scene = sceneFor(state, agent, instances);
   // Attend the region known least: unknown first, else the one classified longest ago.
   const AttentionPolicy policy = [&](const std::vector<Region>& regions) {
-    if (!saccade) return -1;  // not the agent's turn (perception.md, "Pacing")
+    if (!saccade) return -1;  // too soon after the last (perception.md, "Pacing")
     int best = -1;
     double bestScore = -1e18;
     for (std::size_t i = 0; i < regions.size(); ++i) {
@@ -153,7 +157,7 @@ void RetinaPerceiver::perceive(const Model& model, const State& state, int agent
   out.clear();
   for (const Percept& p : a.percepts)
     if (state.time - p.seenAt < settings.memory) out.push_back(p);
-  const Glance g = glance(model, state, agent, rng, out, saccadeTurn(model, state, agent));
+  const Glance g = glance(model, state, agent, rng, out, saccadeAllowed(model, state, agent, out));
   // Every region in view refreshes the percept it matches.
   for (const Region& r : g.look.regions)
     for (Percept& p : out)

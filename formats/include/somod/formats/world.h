@@ -60,8 +60,8 @@ struct PerceptionSettings {
   double odometryNoise = 0.0;        ///< standard deviation, metres per metre walked
   double memory = 2.5;               ///< seconds a percept not seen again is remembered
   double refresh = 1.0;              ///< seconds after which a known region is classified again
-  /// Seconds between two saccades of the agent, at least one tick: 0 lets it make one every
-  /// tick. Agents take their turns staggered (docs/perception.md, "Pacing").
+  /// Seconds after a look that recognised a region during which the agent makes no saccade
+  /// (whole ticks); 0: one may come every tick (docs/perception.md, "Pacing").
   double saccadeInterval = 0.0;
   Json extra = Json::object();
   SOMOD_FORMATS_EXPORT bool operator==(const PerceptionSettings& o) const;

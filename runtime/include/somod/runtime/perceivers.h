@@ -23,7 +23,8 @@ namespace somod::runtime {
 /// model, localises it by stereo and maps the class index to the smart object there. What
 /// it saw stays in its percepts for a while (`memory`, 2.5 s by default), refreshed whenever
 /// it is in view; a region is classified again `refresh` seconds (1 s) after it last was. An
-/// agent with a `saccade_interval` saccades only on its turns (saccadeTurn()).
+/// agent with a `saccade_interval` waits that long after a look that classified a region
+/// before its next saccade (saccadeAllowed()).
 class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
  public:
   /// The classifier must have been trained with the retina of the agents it serves
@@ -37,7 +38,7 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   StageSeconds takeStageSeconds() override;
   /// One look of an agent given what it remembers: the retinas, the regions, the region
   /// attended and, when one was, the percept it gave (classIndex -1 when not recognised).
-  /// With `saccade` false it attends no region (perceive() passes saccadeTurn()).
+  /// With `saccade` false it attends no region (perceive() passes saccadeAllowed()).
   struct Glance {
     Look look;
     Prediction prediction;
@@ -68,10 +69,12 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   mutable std::atomic<std::int64_t> featureNanoseconds_{0}, classifyNanoseconds_{0};
 };
 
-/// Whether this tick is one of the agent's turns to saccade: every tick when its perception's
-/// `saccade_interval` is 0, else every interval / time step ticks (rounded, at least one),
-/// agent k on the ticks where tick + k is a multiple of it, so that agents take turns.
-SOMOD_RUNTIME_EXPORT bool saccadeTurn(const Model& model, const State& state, int agent);
+/// Whether the agent may saccade this tick given what it remembers: always when its
+/// perception's `saccade_interval` is 0 (under half a tick), else only when no percept in
+/// `memory` was classified within the interval (rounded to whole ticks). A look whose answer
+/// was unknown leaves no percept, so the agent may look again on the next tick.
+SOMOD_RUNTIME_EXPORT bool saccadeAllowed(const Model& model, const State& state, int agent,
+                                         const std::vector<Percept>& memory);
 
 /// Why a model cannot serve an agent: its retina differs from the agent's, or it knows none
 /// of the world's classes. Errors name the world file and the agent's perception pointer.
