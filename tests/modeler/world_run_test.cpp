@@ -3,6 +3,7 @@
 // a trace of `somod run --trace` replays the poses a run has, tick by tick; the window plays,
 // steps, inspects the selected agent, edits the mission with live diagnostics, replays and
 // exports PNGs; 100 agents keep the viewport drawing.
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QListWidget>
@@ -310,6 +311,10 @@ class WorldRunTest : public QObject {
     QCOMPARE(interval->suffix(), QString(" s"));
     interval->setValue(0.25);
     QCOMPARE(doc->world().agents[0].perception.saccadeInterval, 0.25);
+    QDir().mkpath(SOMOD_TEST_OUTPUT_DIR "/screenshots");
+    window->resize(1400, 900);
+    QTest::qWait(200);
+    QVERIFY(window->grab().save(SOMOD_TEST_OUTPUT_DIR "/screenshots/world-agent-properties.png"));
     QCOMPARE(doc->undoStack()->count(), 1);
     doc->undoStack()->undo();
     QCOMPARE(doc->world().agents[0].perception.saccadeInterval, 0.0);
