@@ -442,5 +442,49 @@ TEST(RetinaRuns, AKeptSceneFollowsWhatMoves) {
   EXPECT_EQ(after.instance, first.instance);
 }
 
+// A region matches every percept within three of its position errors, and strips' errors are
+// tens of centimetres, so several percepts could be moved onto one region's place; the memory
+// holds one percept per place (the printer world once held 57, most of them the same).
+TEST(RetinaRuns, TheMemoryHoldsOnePerceptPerPlace) {
+  std::size_t most = 0;
+  const somod::test::WorldRun run = somod::test::runWorld(
+      "worlds/printer.world.json", 0, 1000,
+      [&](const somod::test::WorldRun& r) {
+        const std::vector<Percept>& percepts = r.state.agents[0].percepts;
+        most = std::max(most, percepts.size());
+        for (std::size_t i = 0; i < percepts.size(); ++i)
+          for (std::size_t j = i + 1; j < percepts.size(); ++j)
+            ASSERT_GT((percepts[i].position - percepts[j].position).norm(), 0.01)
+                << "tick " << r.state.tick << ": percepts " << i << " and " << j;
+      },
+      "retina");
+  EXPECT_GE(most, 2u) << "more than one thing perceived at once";
+  EXPECT_LE(most, 10u);
+}
+
+// With the eyes parallel (vergence 0) a region whose disparity falls back to the vergence
+// distance would be placed 1,000 m away; nothing is rendered beyond the range, so no region
+// is kept farther than twice it.
+TEST(RetinaRuns, NoRegionIsPlacedFarBeyondTheRange) {
+  std::shared_ptr<const Model> model = compiled("door.world.json");
+  ASSERT_TRUE(model);
+  formats::Diagnostics d;
+  const auto perceivers = makePerceivers(*model, "retina", d);
+  ASSERT_TRUE(perceivers);
+  const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
+  State state = makeState(*model);
+  int regions = 0;
+  for (int tick = 0; tick < 40; ++tick) {
+    EXPECT_EQ(state.agents[0].vergence, 0.0) << "the eyes parallel while it walks off";
+    Rng rng = Rng::stream(state.seed, state.tick, 0);
+    for (const Region& r : retina.glance(*model, state, 0, rng, {}).look.regions) {
+      ++regions;
+      EXPECT_LE(r.depth, 2.0 * model->agents[0].perception.range) << "tick " << tick;
+    }
+    step(*model, state, *perceivers);
+  }
+  EXPECT_GT(regions, 40) << "the door in view";
+}
+
 }  // namespace
 }  // namespace somod::runtime

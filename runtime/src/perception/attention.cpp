@@ -21,6 +21,7 @@ constexpr int kMinArea = 5;         // pixels of a region in a 2D image
 constexpr int kMinStripPixels = 3;  // pixels of a region classified from the strip itself
 constexpr int kDepthSide = 4;       // pixels on each side of a depth step
 constexpr double kUniqueGap = 3.0;  // pixels of disparity between two matches that conflict
+constexpr double kFarthest = 2.0;   // of the range: regions placed farther are not kept
 // Insets (1D): pixels whose grey level differs by more than kInsetContrast from the median of
 // the face kInsetNear to kInsetFar pixels on either side, at most kInsetWidest of them in a
 // row, with at least kInsetNear plain pixels of the region on both sides.
@@ -309,7 +310,10 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
     reg.position = g.point(xc, yc, d);
     reg.depth = (reg.position - g.left.translation()).norm();
     reg.error = 0.5 * (g.point(xc, yc, d + 0.5) - g.point(xc, yc, d - 0.5)).norm();
-    if (reg.depth > 1e3 || !reg.position.allFinite()) continue;
+    // Nothing is rendered beyond the range: a region placed farther than twice it is a
+    // disparity that fell back to the vergence distance with the eyes (nearly) parallel, and
+    // rays that never meet are put 1,000 m away (triangulate()). Such a region is not kept.
+    if (!(reg.depth <= kFarthest * g.range) || !reg.position.allFinite()) continue;
     // Beside another object at a similar depth (a handle on a door leaf): sample just outside.
     for (int x : {reg.x0 - 1, reg.x1}) {
       if (x < 0 || x >= img.width) continue;
@@ -366,7 +370,7 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
       in.position = g.point(xc, 0.5, d);
       in.depth = (in.position - g.left.translation()).norm();
       in.error = 0.5 * (g.point(xc, 0.5, d + 0.5) - g.point(xc, 0.5, d - 0.5)).norm();
-      if (in.depth > 1e3 || !in.position.allFinite()) continue;
+      if (!(in.depth <= kFarthest * g.range) || !in.position.allFinite()) continue;
       in.besideObject = true;
       in.inset = true;
       out.push_back(in);

@@ -14,6 +14,7 @@ namespace somod::runtime {
 
 namespace {
 
+constexpr double kSamePlace = 0.01;    // metres: percepts this close are one
 constexpr double kSameObject = 0.15;   // metres: a region this near a percept is that percept
 constexpr double kPartMargin = 0.05;   // metres around an instance's bounds for parts
 constexpr double kNarrowShare = 0.25;  // of an instance's widest extent: narrower is a part
@@ -176,8 +177,21 @@ void RetinaPerceiver::perceive(const Model& model, const State& state, int agent
               out.end());
     if (p.classIndex >= 0) out.push_back(p);
   }
-  std::sort(out.begin(), out.end(),
-            [](const Percept& x, const Percept& y) { return x.distance < y.distance; });
+  // Percepts a region moved to the same place are one object seen more than once (a region
+  // matches every percept within three of its position errors, and strips' errors are tens
+  // of centimetres): the one classified last is kept.
+  std::stable_sort(out.begin(), out.end(), [](const Percept& x, const Percept& y) {
+    return x.classifiedAt > y.classifiedAt;
+  });
+  std::vector<Percept> kept;
+  for (const Percept& p : out)
+    if (std::none_of(kept.begin(), kept.end(), [&](const Percept& k) {
+          return (k.position - p.position).norm() < kSamePlace;
+        }))
+      kept.push_back(p);
+  out = std::move(kept);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Percept& x, const Percept& y) { return x.distance < y.distance; });
 }
 
 void RetinaPerceiver::associate(const Model& model, const State& state, const AgentState& a,
