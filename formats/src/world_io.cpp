@@ -52,8 +52,8 @@ WorldRead readWorldText(std::string_view text, const std::string& path,
   w.source.path = path;
   w.source.text = parsed.source;
   Fields f(root, "", ctx,
-           {"format", "version", "name", "time_step", "seed", "ambient", "lights", "places",
-            "objects", "agents"});
+           {"format", "version", "name", "time_step", "seed", "ambient", "saccades_per_tick",
+            "lights", "places", "objects", "agents"});
   w.name = f.string("name");
   w.timeStep = f.number("time_step", w.timeStep);
   if (const std::optional<std::int64_t> seed = f.optionalInteger("seed")) {
@@ -64,6 +64,7 @@ WorldRead readWorldText(std::string_view text, const std::string& path,
     }
   }
   w.ambient = f.number("ambient", w.ambient);
+  w.saccadesPerTick = f.integer("saccades_per_tick", w.saccadesPerTick);
   if (const Json* lights = f.array("lights")) {
     for (std::size_t i = 0; i < lights->size(); ++i) {
       Fields l((*lights)[i], pointerJoin("/lights", i), ctx, {"position", "color", "intensity"});
@@ -154,6 +155,7 @@ std::string writeWorld(const WorldSpec& w) {
   root["time_step"] = w.timeStep;
   root["seed"] = w.seed;
   root["ambient"] = w.ambient;
+  if (w.saccadesPerTick != 0) root["saccades_per_tick"] = w.saccadesPerTick;  // when set
   OJson lights = OJson::array();
   for (const Light& l : w.lights) {
     OJson j = {
@@ -242,8 +244,8 @@ bool AgentSpec::operator==(const AgentSpec& o) const {
 }
 bool WorldSpec::operator==(const WorldSpec& o) const {
   return version == o.version && name == o.name && timeStep == o.timeStep && seed == o.seed &&
-         ambient == o.ambient && lights == o.lights && places == o.places && objects == o.objects &&
-         agents == o.agents && extra == o.extra;
+         ambient == o.ambient && saccadesPerTick == o.saccadesPerTick && lights == o.lights &&
+         places == o.places && objects == o.objects && agents == o.agents && extra == o.extra;
 }
 
 }  // namespace somod::formats

@@ -105,6 +105,41 @@ void flushNotes(State& state) {
   }
 }
 
+// The tick's perception when the world shares out its saccades (saccades_per_tick,
+// perception.md "Pacing"): every agent looks without a saccade and says whether it wants one;
+// those that last classified something longest ago (among equals, a rota that moves on each
+// tick) get one, up to the budget, and look again with it; the others keep their first look.
+// Deciding between the two phases, in one thread, keeps a seed's run the same whatever the
+// threads.
+void perceiveWithinBudget(const Model& model, const State& state, Perceiver& perceiver,
+                          bool threads, std::vector<std::vector<Percept>>& percepts) {
+  const int n = static_cast<int>(state.agents.size());
+  std::vector<Perceiver::Wish> wishes(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(dynamic, 1) if (threads)
+  for (int i = 0; i < n; ++i)
+    wishes[static_cast<std::size_t>(i)] = perceiver.prepare(
+        model, state, i, Rng::stream(state.seed, state.tick, static_cast<std::uint64_t>(i)));
+  std::vector<int> wanting;
+  for (int i = 0; i < n; ++i)
+    if (wishes[static_cast<std::size_t>(i)].saccade) wanting.push_back(i);
+  const auto turn = [&](int i) { return ((i - state.tick) % n + n) % n; };
+  std::sort(wanting.begin(), wanting.end(), [&](int x, int y) {
+    const double a = wishes[static_cast<std::size_t>(x)].lastClassified;
+    const double b = wishes[static_cast<std::size_t>(y)].lastClassified;
+    return a != b ? a < b : turn(x) < turn(y);
+  });
+  std::vector<char> granted(static_cast<std::size_t>(n), 0);
+  for (std::size_t k = 0; k < wanting.size() && k < static_cast<std::size_t>(model.saccadesPerTick);
+       ++k)
+    granted[static_cast<std::size_t>(wanting[k])] = 1;
+#pragma omp parallel for schedule(dynamic, 1) if (threads)
+  for (int i = 0; i < n; ++i) {
+    Rng rng = Rng::stream(state.seed, state.tick, static_cast<std::uint64_t>(i));
+    perceiver.finish(model, state, i, rng, granted[static_cast<std::size_t>(i)] != 0,
+                     percepts[static_cast<std::size_t>(i)]);
+  }
+}
+
 }  // namespace
 
 void step(const Model& model, State& state, Perceiver& perceiver) {
@@ -132,10 +167,14 @@ void step(const Model& model, State& state, Perceiver& perceiver, StepTimes* tim
 
   std::vector<std::vector<Percept>> percepts(static_cast<std::size_t>(n));
   const bool threads = perceiver.costly() && n >= kParallelAgents;
+  if (model.saccadesPerTick > 0 && perceiver.costly()) {
+    perceiveWithinBudget(model, state, perceiver, threads, percepts);
+  } else {
 #pragma omp parallel for schedule(dynamic, 1) if (threads)
-  for (int i = 0; i < n; ++i) {
-    Rng rng = Rng::stream(state.seed, state.tick, static_cast<std::uint64_t>(i));
-    perceiver.perceive(model, state, i, rng, percepts[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < n; ++i) {
+      Rng rng = Rng::stream(state.seed, state.tick, static_cast<std::uint64_t>(i));
+      perceiver.perceive(model, state, i, rng, percepts[static_cast<std::size_t>(i)]);
+    }
   }
   for (int i = 0; i < n; ++i)
     state.agents[static_cast<std::size_t>(i)].percepts =

@@ -82,8 +82,10 @@ inline Eigen::Isometry3d clutterEye(bool image = false) {
 /// `perceiver` ("oracle" or "retina", the shipped 1D model).
 inline std::shared_ptr<const runtime::Model> crowd(int agents, const std::string& perceiver,
                                                    const std::string& modelFile = "",
-                                                   double saccadeInterval = 0.0) {
+                                                   double saccadeInterval = 0.0,
+                                                   int saccadesPerTick = 0) {
   formats::WorldSpec w = sampleWorld("crowd");
+  w.saccadesPerTick = saccadesPerTick;  // 0: no limit (perception.md, "Pacing")
   const int side = static_cast<int>(std::ceil(std::sqrt(agents)));
   for (int i = 0; i < agents; ++i) {
     const double x = 4.0 * (i % side), y = 4.0 * (i / side);  // metres

@@ -21,9 +21,11 @@ using namespace somod;
 using Clock = std::chrono::steady_clock;
 
 void ticks(benchmark::State& bench, const std::string& perceiverName,
-           const std::string& modelFile = "", double saccadeInterval = 0.0) {
+           const std::string& modelFile = "", double saccadeInterval = 0.0,
+           int saccadesPerTick = 0) {
   const int agents = static_cast<int>(bench.range(0));
-  const auto model = somod::bench::crowd(agents, perceiverName, modelFile, saccadeInterval);
+  const auto model =
+      somod::bench::crowd(agents, perceiverName, modelFile, saccadeInterval, saccadesPerTick);
   formats::Diagnostics d;
   auto perceiver = runtime::makePerceivers(*model, perceiverName, d);
   if (!perceiver) return bench.SkipWithError("no perceiver");
@@ -104,6 +106,24 @@ BENCHMARK(BM_TickRetinaPaced)
 BENCHMARK(BM_TickRetinaPaced)
     ->Args({1000, 80})
     ->Args({1000, 320})
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The same crowd sharing arg 1 saccades a tick between all its agents (the world's
+// saccades_per_tick, perception.md "Pacing"): the worst ticks against BM_TickRetina's.
+void BM_TickRetinaBudget(benchmark::State& bench) {
+  ticks(bench, "retina", "", 0.0, static_cast<int>(bench.range(1)));
+  bench.SetLabel("retina, saccades_per_tick " + std::to_string(bench.range(1)));
+}
+BENCHMARK(BM_TickRetinaBudget)
+    ->Args({100, 10})
+    ->Iterations(300)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_TickRetinaBudget)
+    ->Args({1000, 100})
+    ->Args({1000, 50})
     ->Iterations(100)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -60,8 +60,11 @@ TEST(World, PerceptionPacingIsReadAndWrittenOnlyWhenSet) {
   paced.agents[0].perception.memory = 6.0;
   paced.agents[0].perception.refresh = 2.0;
   paced.agents[0].perception.saccadeInterval = 0.08;
+  paced.saccadesPerTick = 40;
+  EXPECT_EQ(plain.find("saccades_per_tick"), std::string::npos);
   const std::string text = writeWorld(paced);
   EXPECT_NE(text.find("\"saccade_interval\": 0.08"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"saccades_per_tick\": 40"), std::string::npos) << text;
   WorldRead again = readWorldText(text);
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(*again.world, paced);

@@ -92,6 +92,7 @@ def test_run_misuse(samples):
     (lambda w: setattr(w.lights[0], "intensity", -1.0), "/lights/0/intensity"),
     (lambda w: setattr(w, "time_step", 2.0), "/time_step"),
     (lambda w: setattr(w.agents[0].perception, "width", 5000), "/agents/0/perception/width"),
+    (lambda w: setattr(w, "saccades_per_tick", -1), "/saccades_per_tick"),
     (lambda w: setattr(w.agents[0].perception, "memory", 0.0), "/agents/0/perception/memory"),
     (lambda w: setattr(w.agents[0].perception, "refresh", -1.0), "/agents/0/perception/refresh"),
     (lambda w: setattr(w.agents[0].perception, "saccade_interval", 61.0),

@@ -20,8 +20,10 @@ def test_perception_pacing_round_trips(samples):
     p = world.agents[0].perception
     assert (p.memory, p.refresh, p.saccade_interval) == (2.5, 1.0, 0.0)
     p.saccade_interval, p.refresh = 0.08, 0.5
+    world.saccades_per_tick = 40
     text = somod.write_world(world)
     assert '"saccade_interval": 0.08' in text and '"refresh": 0.5' in text
+    assert '"saccades_per_tick": 40' in text
     assert '"memory"' not in text
     again = somod.read_world_text(text).value
     assert again == world

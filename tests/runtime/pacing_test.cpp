@@ -3,20 +3,27 @@
 // a look that classified a region before its next saccade (`saccade_interval`).
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <set>
 
+#include <sstream>
+
 #include "somod/runtime/compile.h"
+#include "somod/runtime/output.h"
 #include "somod/runtime/perceivers.h"
 #include "somod/runtime/step.h"
 
 namespace somod::runtime {
 namespace {
 
-Model grasp() {
-  const CompileResult r =
-      compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/grasp.world.json");
-  EXPECT_TRUE(r.ok());
+Model sample(const std::string& world) {
+  const CompileResult r = compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/" + world);
+  EXPECT_TRUE(r.ok()) << world;
   return r.ok() ? *r.model : Model{};
+}
+
+Model grasp() {
+  return sample("grasp.world.json");
 }
 
 // What a run of the grasp world with these settings did, tick by tick.
@@ -27,27 +34,38 @@ struct Paced {
   MissionState::Status status = MissionState::Status::Running;
 };
 
-Paced run(const Model& model, std::int64_t ticks) {
-  Paced out;
+// Runs the model's agents with their retinas until their missions end or `ticks`; `watch`
+// sees the state after each tick, the tick it was and the step's phase times so far.
+State runTicks(const Model& model, std::int64_t ticks,
+               const std::function<void(const State&, std::int64_t, const StepTimes&)>& watch) {
   formats::Diagnostics d;
   const auto perceivers = makePerceivers(model, "retina", d);
   EXPECT_TRUE(perceivers);
-  if (!perceivers) return out;
   State state = makeState(model);
   StepTimes times;
-  while (state.tick < ticks && !missionsEnded(state)) {
+  while (perceivers && state.tick < ticks && !missionsEnded(state)) {
     const std::int64_t tick = state.tick;
-    const double extracting = times.features;
     step(model, state, *perceivers, &times);
-    // A look that classified a region spent time extracting its features; the others did not.
-    if (times.features > extracting) out.classifiedOn.insert(static_cast<long>(tick));
-    const double perceivedAt = static_cast<double>(tick) * model.timeStep;
-    for (const Percept& p : state.agents[0].percepts) {
-      out.oldestPercept = std::max(out.oldestPercept, perceivedAt - p.seenAt);
-      if (p.classifiedAt == perceivedAt) out.recognisedOn.insert(static_cast<long>(tick));
-    }
+    watch(state, tick, times);
   }
-  out.status = state.agents[0].mission.status;
+  return state;
+}
+
+Paced run(const Model& model, std::int64_t ticks) {
+  Paced out;
+  double extracting = 0.0;
+  const State end =
+      runTicks(model, ticks, [&](const State& state, std::int64_t tick, const StepTimes& times) {
+        // A look that classified a region spent time extracting its features; the others did not.
+        if (times.features > extracting) out.classifiedOn.insert(static_cast<long>(tick));
+        extracting = times.features;
+        const double perceivedAt = static_cast<double>(tick) * model.timeStep;
+        for (const Percept& p : state.agents[0].percepts) {
+          out.oldestPercept = std::max(out.oldestPercept, perceivedAt - p.seenAt);
+          if (p.classifiedAt == perceivedAt) out.recognisedOn.insert(static_cast<long>(tick));
+        }
+      });
+  out.status = end.agents[0].mission.status;
   return out;
 }
 
@@ -135,6 +153,63 @@ TEST(Pacing, APerceptUnseenForLongerThanTheMemoryIsForgotten) {
   ASSERT_GT(kept, 0.5) << "with the default 2.5 s, some percept goes unseen a while";
   model.agents[0].perception.memory = 0.5;
   EXPECT_LT(run(model, 3000).oldestPercept, 0.5);
+}
+
+Model lift() {
+  return sample("lift.world.json");
+}
+
+// A run of every agent: its trace, and on each tick how many agents classified a region
+// they then remembered.
+struct Shared {
+  std::string trace;
+  int mostAtOnce = 0;
+  bool completed = false;
+};
+
+Shared runAll(const Model& model, std::int64_t ticks) {
+  Shared out;
+  std::ostringstream trace;
+  TraceWriter writer(trace);
+  const State end =
+      runTicks(model, ticks, [&](const State& state, std::int64_t tick, const StepTimes&) {
+        writer.write(model, state);
+        const double perceivedAt = static_cast<double>(tick) * model.timeStep;
+        int classified = 0;
+        for (const AgentState& a : state.agents)
+          classified += std::any_of(a.percepts.begin(), a.percepts.end(), [&](const Percept& p) {
+            return p.classifiedAt == perceivedAt;
+          });
+        out.mostAtOnce = std::max(out.mostAtOnce, classified);
+      });
+  out.trace = trace.str();
+  out.completed = !end.agents.empty();
+  for (const AgentState& a : end.agents)
+    out.completed &= a.mission.status == MissionState::Status::Completed;
+  return out;
+}
+
+TEST(Pacing, ABudgetOfSaccadesPerTickIsSharedByTheAgents) {
+  Model model = lift();
+  ASSERT_EQ(model.agents.size(), 3u);
+  const Shared free = runAll(model, 20000);
+  EXPECT_GE(free.mostAtOnce, 2) << "without a budget, agents classify on the same tick";
+  EXPECT_TRUE(free.completed);
+  model.saccadesPerTick = 1;
+  const Shared one = runAll(model, 20000);
+  EXPECT_EQ(one.mostAtOnce, 1) << "one saccade a tick for the three";
+  EXPECT_TRUE(one.completed) << "every rider still rides";
+  EXPECT_NE(one.trace, free.trace);
+}
+
+TEST(Pacing, ABudgetNoSmallerThanTheCrowdChangesNothing) {
+  Model model = lift();
+  ASSERT_EQ(model.agents.size(), 3u);
+  const Shared free = runAll(model, 600);
+  model.saccadesPerTick = 3;
+  const Shared budgeted = runAll(model, 600);
+  ASSERT_FALSE(free.trace.empty());
+  EXPECT_EQ(budgeted.trace, free.trace) << "every agent that wants a saccade gets it";
 }
 
 }  // namespace

@@ -107,6 +107,8 @@ class World:
     """Default seed of the run's random numbers."""
     ambient: float = 0.2
     """Ambient light level in [0, 1]."""
+    saccades_per_tick: int = 0
+    """Saccades all retina agents together may make in one tick; 0: no limit."""
     lights: List[Light] = field(default_factory=list)
     places: List[Place] = field(default_factory=list)
     objects: List[ObjectInstance] = field(default_factory=list)

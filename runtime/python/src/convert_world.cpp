@@ -112,10 +112,10 @@ f::AgentSpec agentFromPy(py::handle value, const std::string& where) {
 
 py::object worldToPy(const f::WorldSpec& w) {
   py::object source = w.source.text ? py::cast(SourceRef{w.source.text}) : py::none();
-  return cls("World")(w.name, w.timeStep, w.seed, w.ambient, listToPy(w.lights, lightToPy),
-                      listToPy(w.places, placeToPy), listToPy(w.objects, instanceToPy),
-                      listToPy(w.agents, agentToPy), jsonToPy(w.extra), w.version, w.source.path,
-                      source);
+  return cls("World")(w.name, w.timeStep, w.seed, w.ambient, w.saccadesPerTick,
+                      listToPy(w.lights, lightToPy), listToPy(w.places, placeToPy),
+                      listToPy(w.objects, instanceToPy), listToPy(w.agents, agentToPy),
+                      jsonToPy(w.extra), w.version, w.source.path, source);
 }
 
 f::WorldSpec worldFromPy(py::handle value) {
@@ -127,6 +127,7 @@ f::WorldSpec worldFromPy(py::handle value) {
   if (seed < 0) throw py::value_error(in.at("seed") + ": must be >= 0");
   w.seed = static_cast<std::uint64_t>(seed);
   w.ambient = in.as<double>("ambient");
+  w.saccadesPerTick = in.as<int>("saccades_per_tick");
   w.lights = listFromPy<f::Light>(in.get("lights"), in.at("lights"), lightFromPy);
   w.places = listFromPy<f::Place>(in.get("places"), in.at("places"), placeFromPy);
   w.objects = listFromPy<f::ObjectInstance>(in.get("objects"), in.at("objects"), instanceFromPy);

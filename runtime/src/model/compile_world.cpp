@@ -152,12 +152,16 @@ CompileResult compileWorld(const formats::WorldSpec& world, const CompileOptions
   model->timeStep = world.timeStep;
   model->seed = world.seed;
   model->ambient = world.ambient;
+  model->saccadesPerTick = world.saccadesPerTick;
   model->lights = world.lights;
   model->places = world.places;
   if (!(world.timeStep > 0.0 && world.timeStep <= 1.0))
     report.error("/time_step", "out-of-range", "'time_step' must be in (0, 1] seconds");
   if (!(world.ambient >= 0.0 && world.ambient <= 1.0))
     report.error("/ambient", "out-of-range", "'ambient' must be in [0, 1]");
+  if (world.saccadesPerTick < 0 || world.saccadesPerTick > 1000000)
+    report.error("/saccades_per_tick", "out-of-range",
+                 "'saccades_per_tick' must be 0 (no limit) to 1000000");
   for (std::size_t i = 0; i < world.lights.size(); ++i) {
     const std::string ptr = "/lights/" + std::to_string(i);
     const formats::Light& l = world.lights[i];

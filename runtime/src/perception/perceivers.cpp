@@ -99,6 +99,16 @@ void AgentPerceivers::perceive(const Model& model, const State& state, int agent
   perAgent_[static_cast<std::size_t>(agent)]->perceive(model, state, agent, rng, out);
 }
 
+Perceiver::Wish AgentPerceivers::prepare(const Model& model, const State& state, int agent,
+                                         Rng rng) {
+  return perAgent_[static_cast<std::size_t>(agent)]->prepare(model, state, agent, rng);
+}
+
+void AgentPerceivers::finish(const Model& model, const State& state, int agent, Rng& rng,
+                             bool granted, std::vector<Percept>& out) {
+  perAgent_[static_cast<std::size_t>(agent)]->finish(model, state, agent, rng, granted, out);
+}
+
 std::unique_ptr<AgentPerceivers> makePerceivers(const Model& model, const std::string& override,
                                                 formats::Diagnostics& out) {
   auto result = std::unique_ptr<AgentPerceivers>(new AgentPerceivers);

@@ -40,6 +40,9 @@ struct RetinaPerceiver::SceneSlot {
   std::vector<int> instances;
   std::vector<Iso3> poses;  // every part of those instances, in turn
   std::shared_ptr<const RetinaRenderer::Scene> scene;
+  // prepare()'s look without a saccade, for finish() when none is granted.
+  std::optional<Glance> prepared;
+  std::int64_t preparedTick = -1;
 };
 
 RetinaPerceiver::RetinaPerceiver(const Model& model,
@@ -95,8 +98,8 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
   const EyePoses eyes = eyePoses(model, state, agent);
   const std::shared_ptr<const RetinaRenderer::Scene> scene = sceneFor(state, agent, instances);
   // Attend the region known least: unknown first, else the one classified longest ago.
+  int wanted = -1;
   const AttentionPolicy policy = [&](const std::vector<Region>& regions) {
-    if (!saccade) return -1;  // too soon after the last (perception.md, "Pacing")
     int best = -1;
     double bestScore = -1e18;
     for (std::size_t i = 0; i < regions.size(); ++i) {
@@ -112,11 +115,16 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
       }
     }
     if (best >= 0 && bestScore < settings.refresh) return -1;  // everything in view is fresh
+    if (!saccade) {
+      wanted = best;  // too soon after the last, or not granted one (perception.md, "Pacing")
+      return -1;
+    }
     return best;
   };
   Glance g;
   g.look = runtime::look(renderer_, *scene, eyes, classifier_->pipeline(), settings.range,
                          settings.noise, rng, policy);
+  g.wanted = wanted;
   if (g.look.observation) {
     const Observation& obs = *g.look.observation;
     const auto start = std::chrono::steady_clock::now();
@@ -149,16 +157,62 @@ Perceiver::StageSeconds RetinaPerceiver::takeStageSeconds() {
   return s;
 }
 
+std::vector<Percept> RetinaPerceiver::remembered(const Model& model, const State& state,
+                                                 int agent) {
+  const double memory = model.agents[static_cast<std::size_t>(agent)].perception.memory;
+  std::vector<Percept> out;
+  for (const Percept& p : state.agents[static_cast<std::size_t>(agent)].percepts)
+    if (state.time - p.seenAt < memory) out.push_back(p);
+  return out;
+}
+
 void RetinaPerceiver::perceive(const Model& model, const State& state, int agent, Rng& rng,
                                std::vector<Percept>& out) {
-  const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
-  const formats::PerceptionSettings& settings =
-      model.agents[static_cast<std::size_t>(agent)].perception;
-  // Memory: what was seen recently.
-  out.clear();
-  for (const Percept& p : a.percepts)
-    if (state.time - p.seenAt < settings.memory) out.push_back(p);
+  out = remembered(model, state, agent);
   const Glance g = glance(model, state, agent, rng, out, saccadeAllowed(model, state, agent, out));
+  remember(state, g, out);
+}
+
+Perceiver::Wish RetinaPerceiver::prepare(const Model& model, const State& state, int agent,
+                                         Rng rng) {
+  const std::vector<Percept> memory = remembered(model, state, agent);
+  Glance g = glance(model, state, agent, rng, memory, false);
+  Wish w;
+  w.saccade = g.wanted >= 0 && saccadeAllowed(model, state, agent, memory);
+  for (const Percept& p : memory) w.lastClassified = std::max(w.lastClassified, p.classifiedAt);
+  if (agent >= 0 && agent < static_cast<int>(scenes_.size())) {
+    SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
+    const std::lock_guard<std::mutex> lock(slot.mutex);
+    slot.prepared = std::move(g);
+    slot.preparedTick = state.tick;
+  }
+  return w;
+}
+
+void RetinaPerceiver::finish(const Model& model, const State& state, int agent, Rng& rng,
+                             bool granted, std::vector<Percept>& out) {
+  std::optional<Glance> prepared;
+  if (agent >= 0 && agent < static_cast<int>(scenes_.size())) {
+    SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
+    const std::lock_guard<std::mutex> lock(slot.mutex);
+    if (slot.preparedTick == state.tick) prepared = std::move(slot.prepared);
+    slot.prepared.reset();
+    slot.preparedTick = -1;
+  }
+  // Granted, the look is made again from the same stream with its saccade: the same overview,
+  // and the same percepts as with no budget at all.
+  if (granted || !prepared) {
+    out = remembered(model, state, agent);
+    const Glance g =
+        glance(model, state, agent, rng, out, granted && saccadeAllowed(model, state, agent, out));
+    remember(state, g, out);
+    return;
+  }
+  out = remembered(model, state, agent);
+  remember(state, *prepared, out);
+}
+
+void RetinaPerceiver::remember(const State& state, const Glance& g, std::vector<Percept>& out) {
   // Every region in view refreshes the percept it matches.
   for (const Region& r : g.look.regions)
     for (Percept& p : out)

@@ -85,6 +85,9 @@ struct WorldSpec {
   double timeStep = 0.02;  ///< seconds per tick, > 0
   std::uint64_t seed = 1;  ///< default seed of the run's random generator
   double ambient = 0.2;    ///< ambient light level in [0, 1]
+  /// Saccades all retina agents together may make in one tick; 0: no limit
+  /// (docs/perception.md, "Pacing").
+  int saccadesPerTick = 0;
   std::vector<Light> lights;
   std::vector<Place> places;
   std::vector<ObjectInstance> objects;

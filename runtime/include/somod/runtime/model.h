@@ -208,6 +208,7 @@ struct SOMOD_RUNTIME_EXPORT Model {
   double timeStep = 0.02;  ///< seconds
   std::uint64_t seed = 1;
   double ambient = 0.2;
+  int saccadesPerTick = 0;  ///< of all retina agents together in one tick; 0: no limit
   std::vector<formats::Light> lights;
   std::vector<formats::Place> places;
   std::vector<std::string> classes;  ///< sorted class names of the world's objects

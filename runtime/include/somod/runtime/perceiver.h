@@ -32,6 +32,25 @@ class SOMOD_RUNTIME_EXPORT Perceiver {
     double features = 0.0, classify = 0.0;
   };
   virtual StageSeconds takeStageSeconds() { return {}; }
+  /// Perception in two phases, for a tick whose saccades are shared out (the world's
+  /// saccades_per_tick, docs/perception.md "Pacing"): prepare() looks without a saccade and
+  /// says whether the agent wants one and when it last classified something (the longest
+  /// waiting are served first); finish() then completes its perception, with the saccade
+  /// when granted one. Both get a copy of the agent's stream for the tick. By default an
+  /// agent wants none and finish() is perceive().
+  struct Wish {
+    bool saccade = false;
+    double lastClassified = -1e300;  ///< seconds; very negative when nothing is remembered
+  };
+  virtual Wish prepare(const Model& model, const State& state, int agent, Rng rng) {
+    (void)model, (void)state, (void)agent, (void)rng;
+    return {};
+  }
+  virtual void finish(const Model& model, const State& state, int agent, Rng& rng, bool granted,
+                      std::vector<Percept>& out) {
+    (void)granted;
+    perceive(model, state, agent, rng, out);
+  }
 };
 
 /// The oracle: reads the true world, as Renault et al.'s id-buffer vision does. Every

@@ -36,6 +36,9 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   void perceive(const Model& model, const State& state, int agent, Rng& rng,
                 std::vector<Percept>& out) override;
   StageSeconds takeStageSeconds() override;
+  Wish prepare(const Model& model, const State& state, int agent, Rng rng) override;
+  void finish(const Model& model, const State& state, int agent, Rng& rng, bool granted,
+              std::vector<Percept>& out) override;
   /// One look of an agent given what it remembers: the retinas, the regions, the region
   /// attended and, when one was, the percept it gave (classIndex -1 when not recognised).
   /// With `saccade` false it attends no region (perceive() passes saccadeAllowed()).
@@ -43,6 +46,8 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
     Look look;
     Prediction prediction;
     std::optional<Percept> percept;
+    /// With no saccade allowed: the region attention would have attended, -1 when none.
+    int wanted = -1;
   };
   Glance glance(const Model& model, const State& state, int agent, Rng& rng,
                 const std::vector<Percept>& memory, bool saccade = true) const;
@@ -54,6 +59,11 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   // larger shape, `width` the region's width in metres.
   void associate(const Model& model, const State& state, const AgentState& a, Percept& p,
                  bool piece, double width) const;
+  // The percepts an agent remembers now (seen within its `memory`).
+  static std::vector<Percept> remembered(const Model& model, const State& state, int agent);
+  // What the agent knows after a look: `memory` refreshed by the look's regions, with the
+  // look's percept.
+  static void remember(const State& state, const Glance& g, std::vector<Percept>& out);
   // The scene an agent's eyes see: its near instances ray-traced where their parts are. An
   // agent's last one is kept (scenes_, one per agent) and traced again while neither the list
   // nor a pose in it has changed, as most ticks' near objects stand still.
@@ -98,6 +108,9 @@ class SOMOD_RUNTIME_EXPORT AgentPerceivers : public Perceiver {
   Perceiver& of(int agent) const { return *perAgent_[static_cast<std::size_t>(agent)]; }
   bool costly() const override;
   StageSeconds takeStageSeconds() override;
+  Wish prepare(const Model& model, const State& state, int agent, Rng rng) override;
+  void finish(const Model& model, const State& state, int agent, Rng& rng, bool granted,
+              std::vector<Percept>& out) override;
 
  private:
   friend SOMOD_RUNTIME_EXPORT std::unique_ptr<AgentPerceivers> makePerceivers(
