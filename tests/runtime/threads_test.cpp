@@ -67,5 +67,22 @@ TEST(Threads, SixRetinaAgentsGiveTheSameTraceOnOneAndTwoThreads) {
                           << " bytes)";
 }
 
+// The same with one saccade a tick shared by the six (the world's saccades_per_tick): who
+// gets one is decided between two parallel loops, and must not depend on the threads.
+TEST(Threads, ABudgetOfSaccadesGivesTheSameTraceOnOneAndTwoThreads) {
+  const std::shared_ptr<const runtime::Model> crowded = crowdedGrasp();
+  ASSERT_TRUE(crowded);
+  runtime::Model model = *crowded;
+  model.saccadesPerTick = 1;
+  const std::string one = traceOn(model, 1, 600);
+  const std::string two = traceOn(model, 2, 600);
+  const std::string unbudgeted = traceOn(*crowded, 2, 600);
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_GT(one.size(), 1000u);
+  EXPECT_TRUE(one == two) << "the traces differ (" << one.size() << " and " << two.size()
+                          << " bytes)";
+  EXPECT_FALSE(one == unbudgeted) << "six agents want more than one saccade on some tick";
+}
+
 }  // namespace
 }  // namespace somod::test
