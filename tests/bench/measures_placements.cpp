@@ -25,10 +25,7 @@ class CountingPerceiver : public Perceiver {
                 std::vector<Percept>& out) override {
     if (inner_.of(agent).name() == "retina") {
       const auto& retina = static_cast<const RetinaPerceiver&>(inner_.of(agent));
-      const double remembered = model.agents[static_cast<std::size_t>(agent)].perception.memory;
-      std::vector<Percept> memory;
-      for (const Percept& p : state.agents[static_cast<std::size_t>(agent)].percepts)
-        if (state.time - p.seenAt < remembered) memory.push_back(p);
+      const std::vector<Percept> memory = RetinaPerceiver::remembered(model, state, agent);
       Rng copy = rng;
       const RetinaPerceiver::Glance g = retina.glance(model, state, agent, copy, memory,
                                                       saccadeAllowed(model, state, agent, memory));

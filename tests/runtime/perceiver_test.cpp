@@ -462,9 +462,9 @@ TEST(RetinaRuns, TheMemoryHoldsOnePerceptPerPlace) {
   EXPECT_LE(most, 10u);
 }
 
-// With the eyes parallel (vergence 0) a region whose disparity falls back to the vergence
-// distance would be placed 1,000 m away; nothing is rendered beyond the range, so no region
-// is kept farther than twice it.
+// With the eyes parallel (vergence 0) a region whose disparity falls back to the vergence's
+// was placed 1,000 m away; that fallback now has to meet within the range as any shift does,
+// so no region is kept far beyond it.
 TEST(RetinaRuns, NoRegionIsPlacedFarBeyondTheRange) {
   std::shared_ptr<const Model> model = compiled("door.world.json");
   ASSERT_TRUE(model);

@@ -21,7 +21,6 @@ constexpr int kMinArea = 5;         // pixels of a region in a 2D image
 constexpr int kMinStripPixels = 3;  // pixels of a region classified from the strip itself
 constexpr int kDepthSide = 4;       // pixels on each side of a depth step
 constexpr double kUniqueGap = 3.0;  // pixels of disparity between two matches that conflict
-constexpr double kFarthest = 2.0;   // of the range: regions placed farther are not kept
 // Insets (1D): pixels whose grey level differs by more than kInsetContrast from the median of
 // the face kInsetNear to kInsetFar pixels on either side, at most kInsetWidest of them in a
 // row, with at least kInsetNear plain pixels of the region on both sides.
@@ -154,6 +153,10 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
       rival = std::min(rival, c);
     }
   }
+  // The vergence's disparity, 0, is a match by the same rule as any shift: with the eyes
+  // (nearly) parallel its rays meet far beyond the range or never, and the region is unmatched.
+  const double vergence =
+      std::isfinite(at(maxShift)) ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   if (tied && chosen < 0.85 * rival) {
     best = pick;
   } else {
@@ -161,11 +164,11 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
     // when the wider window leans to another candidate than the narrow one, though not
     // clearly (alike legs side by side: neither window can say which is which), and when
     // the narrow window's best is not clearly best (a small, faint region).
-    if (tied && pick != best) return 0.0;
+    if (tied && pick != best) return vergence;
     double narrowRival = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= 2 * maxShift; ++k)
       if (std::abs(k - best) >= 3) narrowRival = std::min(narrowRival, at(k));
-    if (!(at(best) < 0.85 * narrowRival)) return 0.0;
+    if (!(at(best) < 0.85 * narrowRival)) return vergence;
   }
   double d = best - maxShift;
   if (best > 0 && best < 2 * maxShift)
@@ -292,7 +295,8 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
   }
   // Each place of the right retina shows one thing: when two regions' matches land on the
   // same columns there (a leg's window on another leg's, among four alike legs), the one
-  // farther from the vergence is the mismatch and gets the vergence's disparity, 0.
+  // farther from the vergence is the mismatch and gets the vergence's disparity, 0, when that
+  // is a match (else none: NaN, and the region is left out below).
   for (Region& a : matched)
     for (const Region& b : matched) {
       if (&a == &b || a.y1 <= b.y0 || b.y1 <= a.y0 ||
@@ -300,7 +304,10 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
         continue;
       const double overlap = std::min(a.x1 - a.disparity, b.x1 - b.disparity) -
                              std::max(a.x0 - a.disparity, b.x0 - b.disparity);
-      if (overlap >= 0.5 * std::min(a.x1 - a.x0, b.x1 - b.x0)) a.disparity = 0.0;
+      if (overlap >= 0.5 * std::min(a.x1 - a.x0, b.x1 - b.x0))
+        a.disparity = g.ahead(0.5 * (a.x0 + a.x1), 0.5 * (a.y0 + a.y1), 0.0)
+                          ? 0.0
+                          : std::numeric_limits<double>::quiet_NaN();
     }
   std::vector<Region> out;
   for (Region& reg : matched) {
@@ -310,10 +317,7 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
     reg.position = g.point(xc, yc, d);
     reg.depth = (reg.position - g.left.translation()).norm();
     reg.error = 0.5 * (g.point(xc, yc, d + 0.5) - g.point(xc, yc, d - 0.5)).norm();
-    // Nothing is rendered beyond the range: a region placed farther than twice it is a
-    // disparity that fell back to the vergence distance with the eyes (nearly) parallel, and
-    // rays that never meet are put 1,000 m away (triangulate()). Such a region is not kept.
-    if (!(reg.depth <= kFarthest * g.range) || !reg.position.allFinite()) continue;
+    if (reg.depth > 1e3 || !reg.position.allFinite()) continue;
     // Beside another object at a similar depth (a handle on a door leaf): sample just outside.
     for (int x : {reg.x0 - 1, reg.x1}) {
       if (x < 0 || x >= img.width) continue;
@@ -370,7 +374,7 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
       in.position = g.point(xc, 0.5, d);
       in.depth = (in.position - g.left.translation()).norm();
       in.error = 0.5 * (g.point(xc, 0.5, d + 0.5) - g.point(xc, 0.5, d - 0.5)).norm();
-      if (!(in.depth <= kFarthest * g.range) || !in.position.allFinite()) continue;
+      if (in.depth > 1e3 || !in.position.allFinite()) continue;
       in.besideObject = true;
       in.inset = true;
       out.push_back(in);

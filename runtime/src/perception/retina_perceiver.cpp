@@ -35,14 +35,20 @@ bool saccadeAllowed(const Model& model, const State& state, int agent,
   });
 }
 
+struct RetinaPerceiver::Prepared {
+  std::int64_t tick = -1;
+  std::vector<Percept> memory;
+  Glance glance;
+};
+
 struct RetinaPerceiver::SceneSlot {
   std::mutex mutex;
   std::vector<int> instances;
   std::vector<Iso3> poses;  // every part of those instances, in turn
   std::shared_ptr<const RetinaRenderer::Scene> scene;
-  // prepare()'s look without a saccade, for finish() when none is granted.
-  std::optional<Glance> prepared;
-  std::int64_t preparedTick = -1;
+  // prepare()'s look without a saccade and the memory it had, for finish() when none is
+  // granted.
+  std::optional<Prepared> prepared;
 };
 
 RetinaPerceiver::RetinaPerceiver(const Model& model,
@@ -175,7 +181,7 @@ void RetinaPerceiver::perceive(const Model& model, const State& state, int agent
 
 Perceiver::Wish RetinaPerceiver::prepare(const Model& model, const State& state, int agent,
                                          Rng rng) {
-  const std::vector<Percept> memory = remembered(model, state, agent);
+  std::vector<Percept> memory = remembered(model, state, agent);
   Glance g = glance(model, state, agent, rng, memory, false);
   Wish w;
   w.saccade = g.wanted >= 0 && saccadeAllowed(model, state, agent, memory);
@@ -183,33 +189,27 @@ Perceiver::Wish RetinaPerceiver::prepare(const Model& model, const State& state,
   if (agent >= 0 && agent < static_cast<int>(scenes_.size())) {
     SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
     const std::lock_guard<std::mutex> lock(slot.mutex);
-    slot.prepared = std::move(g);
-    slot.preparedTick = state.tick;
+    slot.prepared = Prepared{state.tick, std::move(memory), std::move(g)};
   }
   return w;
 }
 
 void RetinaPerceiver::finish(const Model& model, const State& state, int agent, Rng& rng,
                              bool granted, std::vector<Percept>& out) {
-  std::optional<Glance> prepared;
+  std::optional<Prepared> prepared;
   if (agent >= 0 && agent < static_cast<int>(scenes_.size())) {
     SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
     const std::lock_guard<std::mutex> lock(slot.mutex);
-    if (slot.preparedTick == state.tick) prepared = std::move(slot.prepared);
-    slot.prepared.reset();
-    slot.preparedTick = -1;
+    prepared.swap(slot.prepared);
   }
-  // Granted, the look is made again from the same stream with its saccade: the same overview,
-  // and the same percepts as with no budget at all.
-  if (granted || !prepared) {
-    out = remembered(model, state, agent);
-    const Glance g =
-        glance(model, state, agent, rng, out, granted && saccadeAllowed(model, state, agent, out));
-    remember(state, g, out);
+  // Granted, or never prepared, the look is made as with no budget: from the same stream, so
+  // the same overview, with the saccade that perceive() would make.
+  if (granted || !prepared || prepared->tick != state.tick) {
+    perceive(model, state, agent, rng, out);
     return;
   }
-  out = remembered(model, state, agent);
-  remember(state, *prepared, out);
+  out = std::move(prepared->memory);
+  remember(state, prepared->glance, out);
 }
 
 void RetinaPerceiver::remember(const State& state, const Glance& g, std::vector<Percept>& out) {

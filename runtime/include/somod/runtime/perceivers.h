@@ -52,6 +52,9 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   Glance glance(const Model& model, const State& state, int agent, Rng& rng,
                 const std::vector<Percept>& memory, bool saccade = true) const;
   const PerceptionModel& classifier() const { return *classifier_; }
+  /// The percepts an agent remembers now: those seen within its perception's `memory`, what
+  /// its next look starts from.
+  static std::vector<Percept> remembered(const Model& model, const State& state, int agent);
   const RetinaRenderer& renderer() const { return renderer_; }
 
  private:
@@ -59,8 +62,6 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   // larger shape, `width` the region's width in metres.
   void associate(const Model& model, const State& state, const AgentState& a, Percept& p,
                  bool piece, double width) const;
-  // The percepts an agent remembers now (seen within its `memory`).
-  static std::vector<Percept> remembered(const Model& model, const State& state, int agent);
   // What the agent knows after a look: `memory` refreshed by the look's regions, with the
   // look's percept.
   static void remember(const State& state, const Glance& g, std::vector<Percept>& out);
@@ -69,6 +70,7 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   // nor a pose in it has changed, as most ticks' near objects stand still.
   std::shared_ptr<const RetinaRenderer::Scene> sceneFor(const State& state, int agent,
                                                         const std::vector<int>& instances) const;
+  struct Prepared;
   struct SceneSlot;
   RetinaRenderer renderer_;
   std::vector<std::unique_ptr<SceneSlot>> scenes_;
