@@ -456,9 +456,9 @@ bool recognisable(const Foveal& fovea, const PipelineSettings& settings) {
   return pixels >= (fovea.saccade ? std::max(1, settings.fovealRows / 2) : kMinStripPixels);
 }
 
-Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, const EyePoses& eyes,
-          const PipelineSettings& settings, double range, double noise, Rng& rng,
-          const AttentionPolicy& policy) {
+Look overview(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
+              const EyePoses& eyes, const PipelineSettings& settings, double range, double noise,
+              Rng& rng) {
   Look out;
   const Geometry g(settings.retina, leftEyeFrame(eyes), rightEyeFrame(eyes), range);
   renderer.render(scene, g.left, settings.retina, range, noise, &rng, out.left);
@@ -475,26 +475,45 @@ Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, co
   }
   const std::vector<float> smooth = smoothRows(out.left);
   out.regions = segment(out.left, out.right, smooth, out.disparity, g, settings);
-  out.focus = policy ? policy(out.regions) : attendNearestCentre(out.regions, w, out.left.height);
-  if (out.focus < 0 || out.focus >= static_cast<int>(out.regions.size())) return out;
+  return out;
+}
+
+void attend(Look& look, int focus, const RetinaRenderer& renderer,
+            const RetinaRenderer::Scene& scene, const EyePoses& eyes,
+            const PipelineSettings& settings, double range, double noise, Rng& rng) {
+  look.focus = focus;
+  look.observation.reset();
+  if (focus < 0 || focus >= static_cast<int>(look.regions.size())) return;
+  const Geometry g(settings.retina, leftEyeFrame(eyes), rightEyeFrame(eyes), range);
+  const int w = settings.retina.width;
   Observation obs;
-  obs.region = out.regions[static_cast<std::size_t>(out.focus)];
+  obs.region = look.regions[static_cast<std::size_t>(focus)];
   const FeatureExtractor* extractor = detail::sharedExtractor(settings.extractor);
   obs.fovea = extractor != nullptr && !extractor->manifest().foveal
-                  ? overviewFovea(out, obs.region, g)
+                  ? overviewFovea(look, obs.region, g)
                   : detail::foveate(renderer, scene, g.left, g.right.translation(), obs.region,
                                     settings, range, noise, rng);
   const std::size_t centre = static_cast<std::size_t>(((obs.region.y0 + obs.region.y1) / 2) * w +
                                                       (obs.region.x0 + obs.region.x1) / 2);
-  obs.truthInstance = out.left.instance[centre];
-  obs.truthPart = out.left.part[centre];
+  obs.truthInstance = look.left.instance[centre];
+  obs.truthPart = look.left.part[centre];
   if (extractor != nullptr && recognisable(obs.fovea, settings)) {
     const auto start = std::chrono::steady_clock::now();
     extractor->extract(obs.region, obs.fovea, obs.features);
     obs.featureSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  out.observation = std::move(obs);
+  look.observation = std::move(obs);
+}
+
+Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene, const EyePoses& eyes,
+          const PipelineSettings& settings, double range, double noise, Rng& rng,
+          const AttentionPolicy& policy) {
+  Look out = overview(renderer, scene, eyes, settings, range, noise, rng);
+  const int focus = policy
+                        ? policy(out.regions)
+                        : attendNearestCentre(out.regions, settings.retina.width, out.left.height);
+  attend(out, focus, renderer, scene, eyes, settings, range, noise, rng);
   return out;
 }
 

@@ -35,10 +35,17 @@ bool saccadeAllowed(const Model& model, const State& state, int agent,
   });
 }
 
+struct RetinaPerceiver::View {
+  EyePoses eyes;
+  std::shared_ptr<const RetinaRenderer::Scene> scene;
+};
+
 struct RetinaPerceiver::Prepared {
   std::int64_t tick = -1;
   std::vector<Percept> memory;
-  Glance glance;
+  Glance glance;  // the overview, nothing attended
+  View view;
+  Rng rng{0};  // where the overview left the agent's stream: a granted saccade goes on from it
 };
 
 struct RetinaPerceiver::SceneSlot {
@@ -90,69 +97,89 @@ std::shared_ptr<const RetinaRenderer::Scene> RetinaPerceiver::sceneFor(
   return slot.scene;
 }
 
-RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State& state, int agent,
-                                                Rng& rng, const std::vector<Percept>& memory,
-                                                bool saccade) const {
-  const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
-  const formats::PerceptionSettings& settings =
-      model.agents[static_cast<std::size_t>(agent)].perception;
+RetinaPerceiver::View RetinaPerceiver::viewOf(const Model& model, const State& state,
+                                              int agent) const {
   std::vector<int> instances;
-  for (const auto& [instance, distance] : a.near) {
+  for (const auto& [instance, distance] : state.agents[static_cast<std::size_t>(agent)].near) {
     (void)distance;
     instances.push_back(instance);
   }
-  const EyePoses eyes = eyePoses(model, state, agent);
-  const std::shared_ptr<const RetinaRenderer::Scene> scene = sceneFor(state, agent, instances);
-  // Attend the region known least: unknown first, else the one classified longest ago.
-  int wanted = -1;
-  const AttentionPolicy policy = [&](const std::vector<Region>& regions) {
-    int best = -1;
-    double bestScore = -1e18;
-    for (std::size_t i = 0; i < regions.size(); ++i) {
-      double age = 1e6;  // unknown
-      for (const Percept& p : memory)
-        if ((p.position - regions[i].position).norm() < matchRadius(p))
-          age = std::min(age, state.time - p.classifiedAt);
-      const double centre = std::abs(0.5 * (regions[i].x0 + regions[i].x1) - 0.5 * settings.width);
-      const double score = std::min(age, 100.0) - 0.01 * centre;
-      if (score > bestScore) {
-        bestScore = score;
-        best = static_cast<int>(i);
-      }
+  return View{eyePoses(model, state, agent), sceneFor(state, agent, instances)};
+}
+
+int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agent,
+                                const std::vector<Percept>& memory,
+                                const std::vector<Region>& regions) const {
+  const formats::PerceptionSettings& settings =
+      model.agents[static_cast<std::size_t>(agent)].perception;
+  // Unknown first, else the one classified longest ago; the nearer the centre on a tie.
+  int best = -1;
+  double bestScore = -1e18;
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    double age = 1e6;  // unknown
+    for (const Percept& p : memory)
+      if ((p.position - regions[i].position).norm() < matchRadius(p))
+        age = std::min(age, state.time - p.classifiedAt);
+    const double centre = std::abs(0.5 * (regions[i].x0 + regions[i].x1) - 0.5 * settings.width);
+    const double score = std::min(age, 100.0) - 0.01 * centre;
+    if (score > bestScore) {
+      bestScore = score;
+      best = static_cast<int>(i);
     }
-    if (best >= 0 && bestScore < settings.refresh) return -1;  // everything in view is fresh
-    if (!saccade) {
-      wanted = best;  // too soon after the last, or not granted one (perception.md, "Pacing")
-      return -1;
-    }
-    return best;
-  };
-  Glance g;
-  g.look = runtime::look(renderer_, *scene, eyes, classifier_->pipeline(), settings.range,
-                         settings.noise, rng, policy);
-  g.wanted = wanted;
-  if (g.look.observation) {
-    const Observation& obs = *g.look.observation;
-    const auto start = std::chrono::steady_clock::now();
-    g.prediction = classifier_->predict(obs.features, settings.confidence);
-    classifyNanoseconds_ += std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                std::chrono::steady_clock::now() - start)
-                                .count();
-    featureNanoseconds_ += static_cast<std::int64_t>(1e9 * obs.featureSeconds);
-    Percept p;
-    p.classIndex =
-        g.prediction.label >= 0 ? classMap_[static_cast<std::size_t>(g.prediction.label)] : -1;
-    p.confidence = g.prediction.confidence;
-    p.position = obs.region.position;
-    p.error = obs.region.error;
-    p.distance = obs.region.depth;
-    p.whole = !(obs.region.besideObject || obs.fovea.attachedAbove || obs.fovea.pieceOfLarger);
-    p.seenAt = p.classifiedAt = state.time;
-    const double width =
-        (obs.region.x1 - obs.region.x0) * obs.region.depth / classifier_->pipeline().retina.focal();
-    associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset, width);
-    g.percept = p;
   }
+  return best >= 0 && bestScore < settings.refresh ? -1 : best;  // -1: everything is fresh
+}
+
+void RetinaPerceiver::attendRegion(const Model& model, const State& state, int agent,
+                                   const View& view, Rng& rng, int focus, Glance& g) const {
+  const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
+  const formats::PerceptionSettings& settings =
+      model.agents[static_cast<std::size_t>(agent)].perception;
+  runtime::attend(g.look, focus, renderer_, *view.scene, view.eyes, classifier_->pipeline(),
+                  settings.range, settings.noise, rng);
+  if (!g.look.observation) return;
+  const Observation& obs = *g.look.observation;
+  const auto start = std::chrono::steady_clock::now();
+  g.prediction = classifier_->predict(obs.features, settings.confidence);
+  classifyNanoseconds_ +=
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start)
+          .count();
+  featureNanoseconds_ += static_cast<std::int64_t>(1e9 * obs.featureSeconds);
+  Percept p;
+  p.classIndex =
+      g.prediction.label >= 0 ? classMap_[static_cast<std::size_t>(g.prediction.label)] : -1;
+  p.confidence = g.prediction.confidence;
+  p.position = obs.region.position;
+  p.error = obs.region.error;
+  p.distance = obs.region.depth;
+  p.whole = !(obs.region.besideObject || obs.fovea.attachedAbove || obs.fovea.pieceOfLarger);
+  p.seenAt = p.classifiedAt = state.time;
+  const double width =
+      (obs.region.x1 - obs.region.x0) * obs.region.depth / classifier_->pipeline().retina.focal();
+  associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset, width);
+  g.percept = p;
+}
+
+RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State& state, int agent,
+                                                Rng& rng, const std::vector<Percept>& memory,
+                                                bool saccade) const {
+  return glance(model, state, agent, viewOf(model, state, agent), rng, memory, saccade);
+}
+
+RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State& state, int agent,
+                                                const View& view, Rng& rng,
+                                                const std::vector<Percept>& memory,
+                                                bool saccade) const {
+  const formats::PerceptionSettings& settings =
+      model.agents[static_cast<std::size_t>(agent)].perception;
+  Glance g;
+  g.look = runtime::overview(renderer_, *view.scene, view.eyes, classifier_->pipeline(),
+                             settings.range, settings.noise, rng);
+  const int focus = leastKnown(model, state, agent, memory, g.look.regions);
+  if (saccade)
+    attendRegion(model, state, agent, view, rng, focus, g);
+  else
+    g.wanted = focus;  // too soon after the last, or not granted one (perception.md, "Pacing")
   return g;
 }
 
@@ -182,14 +209,15 @@ void RetinaPerceiver::perceive(const Model& model, const State& state, int agent
 Perceiver::Wish RetinaPerceiver::prepare(const Model& model, const State& state, int agent,
                                          Rng rng) {
   std::vector<Percept> memory = remembered(model, state, agent);
-  Glance g = glance(model, state, agent, rng, memory, false);
+  View view = viewOf(model, state, agent);
+  Glance g = glance(model, state, agent, view, rng, memory, false);
   Wish w;
   w.saccade = g.wanted >= 0 && saccadeAllowed(model, state, agent, memory);
   for (const Percept& p : memory) w.lastClassified = std::max(w.lastClassified, p.classifiedAt);
   if (agent >= 0 && agent < static_cast<int>(scenes_.size())) {
     SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
     const std::lock_guard<std::mutex> lock(slot.mutex);
-    slot.prepared = Prepared{state.tick, std::move(memory), std::move(g)};
+    slot.prepared = Prepared{state.tick, std::move(memory), std::move(g), std::move(view), rng};
   }
   return w;
 }
@@ -202,14 +230,21 @@ void RetinaPerceiver::finish(const Model& model, const State& state, int agent, 
     const std::lock_guard<std::mutex> lock(slot.mutex);
     prepared.swap(slot.prepared);
   }
-  // Granted, or never prepared, the look is made as with no budget: from the same stream, so
-  // the same overview, with the saccade that perceive() would make.
-  if (granted || !prepared || prepared->tick != state.tick) {
+  // Never prepared (or for another tick): the look is made as with no budget.
+  if (!prepared || prepared->tick != state.tick) {
     perceive(model, state, agent, rng, out);
     return;
   }
+  // Granted, the saccade perceive() would make goes on from the prepared overview with the
+  // stream where that overview left it: the same look, the overview rendered once.
+  Glance& g = prepared->glance;
+  if (granted) {
+    rng = prepared->rng;
+    attendRegion(model, state, agent, prepared->view, rng, g.wanted, g);
+    g.wanted = -1;
+  }
   out = std::move(prepared->memory);
-  remember(state, prepared->glance, out);
+  remember(state, g, out);
 }
 
 void RetinaPerceiver::remember(const State& state, const Glance& g, std::vector<Percept>& out) {

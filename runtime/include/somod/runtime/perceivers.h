@@ -70,6 +70,17 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   // nor a pose in it has changed, as most ticks' near objects stand still.
   std::shared_ptr<const RetinaRenderer::Scene> sceneFor(const State& state, int agent,
                                                         const std::vector<int>& instances) const;
+  struct View;  // an agent's eyes and the scene they see this tick
+  View viewOf(const Model& model, const State& state, int agent) const;
+  Glance glance(const Model& model, const State& state, int agent, const View& view, Rng& rng,
+                const std::vector<Percept>& memory, bool saccade) const;
+  // The region the agent knows least (unknown first, else classified longest ago), or -1
+  // when every region in view was classified within its perception's `refresh`.
+  int leastKnown(const Model& model, const State& state, int agent,
+                 const std::vector<Percept>& memory, const std::vector<Region>& regions) const;
+  // Saccades to g.look's region `focus` (none when -1), classifies it and makes its percept.
+  void attendRegion(const Model& model, const State& state, int agent, const View& view, Rng& rng,
+                    int focus, Glance& g) const;
   struct Prepared;
   struct SceneSlot;
   RetinaRenderer renderer_;

@@ -112,9 +112,25 @@ SOMOD_RUNTIME_EXPORT bool recognisable(const Foveal& fovea, const PipelineSettin
 /// Senses once: renders both overview retinas (noise from rng), matches them into disparity,
 /// splits the left one into regions, attends the one the policy picks, saccades to it and
 /// extracts its features with the pipeline's extractor (none when it is not recognisable()).
+/// It is overview() then attend() with the policy's choice.
 SOMOD_RUNTIME_EXPORT Look look(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
                                const EyePoses& eyes, const PipelineSettings& settings, double range,
                                double noise, Rng& rng, const AttentionPolicy& policy);
+
+/// The first half of look(): both overview retinas, their disparity and the regions of the
+/// left one; nothing attended (focus -1).
+SOMOD_RUNTIME_EXPORT Look overview(const RetinaRenderer& renderer,
+                                   const RetinaRenderer::Scene& scene, const EyePoses& eyes,
+                                   const PipelineSettings& settings, double range, double noise,
+                                   Rng& rng);
+
+/// The second half: attends look.regions[focus] (none when focus is -1 or out of range),
+/// saccades to it and extracts its features. With `rng` where overview() left it, the look
+/// is the one look() makes with a policy choosing `focus`.
+SOMOD_RUNTIME_EXPORT void attend(Look& look, int focus, const RetinaRenderer& renderer,
+                                 const RetinaRenderer::Scene& scene, const EyePoses& eyes,
+                                 const PipelineSettings& settings, double range, double noise,
+                                 Rng& rng);
 
 /// Disparity of each pixel of a left strip against a right strip by block matching (sum of
 /// absolute differences over `window` pixels, shifts within ±maxShift, sub-pixel by a
