@@ -85,7 +85,7 @@ def test_train_makes_a_committee_of_mlps_and_refuses_too_large_a_one(somod, samp
     text = trained_and_used(somod, samples, tmp_path, "committee.yml", "--committee", 2)
     assert "networks:" in text and text.count("layer_sizes: [ 260, 40, 3 ]") == 2
     assert "hidden layers 40, a committee of 2" in text
-    refused(somod, samples, tmp_path, "--committee: Value 9 not in range 1 to 8", "--committee", 9)
+    refused(somod, samples, tmp_path, "--committee: expected networks from 1 to 8, got '9'", "--committee", 9)
 
 
 def test_train_takes_the_foveal_views_size_and_refuses_a_malformed_one(somod, samples, tmp_path):

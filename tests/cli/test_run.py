@@ -72,6 +72,26 @@ def test_usage_errors_exit_2(somod, samples, tmp_path):
     assert somod("run", world(samples, "grasp"), "--trace", tmp_path / "no" / "dir" / "t.jsonl").returncode == 2
 
 
+def test_out_of_range_numbers_say_what_was_expected_in_what_unit(somod, samples, tmp_path):
+    grasp = world(samples, "grasp")
+    cases = [
+        (("run", grasp, "--ticks", "0"), "--ticks: expected ticks 1 or more, got '0'"),
+        (("run", grasp, "--seconds", "inf"), "--seconds: expected seconds above 0, got 'inf'"),
+        (("run", grasp, "--frame-every", "soon"), "--frame-every: expected seconds above 0, got 'soon'"),
+        (("perceive", grasp, "--agent", "ana", "--tick", "-3", "--png", tmp_path / "eyes.png"),
+         "--tick: expected ticks 0 or more, got '-3'"),
+        (("train", os.path.join(samples, "objects", "cone.smobj"), "--out", tmp_path / "m.yml", "--fov", "9"),
+         "--fov: expected radians from 0.1 to 3, got '9'"),
+        (("serve", grasp, "--max-frame", "10"), "--max-frame: expected bytes from 1024 to 1073741824, got '10'"),
+    ]
+    for args, says in cases:
+        r = somod(*args)
+        assert r.returncode == 2, args
+        assert says in r.stderr, r.stderr
+        assert "17976931348623157" not in r.stderr  # no bound printed as a 300-digit double
+    assert not (tmp_path / "eyes.png").exists() and not (tmp_path / "m.yml").exists()
+
+
 def test_failures_and_time_limits_exit_1(somod, samples):
     r = somod("run", bad("walled_in"))
     assert r.returncode == 1

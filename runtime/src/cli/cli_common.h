@@ -37,6 +37,15 @@ std::shared_ptr<const runtime::Model> compileToRun(const std::string& world);
 /// Whether any diagnostic says the file could not be read at all (exit 2 territory).
 bool unreadable(const formats::Diagnostics& diagnostics);
 
+/// Option checks whose messages say what was expected, in what unit, and what was given:
+/// "--fov: expected radians from 0.1 to 3, got 9" (CLI11's own print their bounds as doubles
+/// of 300 digits). Non-numbers and non-finite numbers are refused too.
+CLI::Validator within(double lo, double hi, const std::string& unit);
+/// A finite number above `lo` ("expected seconds above 0, got 0").
+CLI::Validator above(double lo, const std::string& unit);
+/// A finite number of at least `lo`.
+CLI::Validator atLeast(double lo, const std::string& unit);
+
 /// Each subcommand registers itself and sets *exitCode when it runs.
 void addValidate(CLI::App& app, int* exitCode);
 void addPrint(CLI::App& app, int* exitCode);

@@ -161,11 +161,11 @@ void addPerceive(CLI::App& app, int* exitCode) {
       app.add_subcommand("perceive", "Picture what an agent's retinas see (or a training view)");
   cmd->add_option("world", o->world, "World file (.world.json)");
   cmd->add_option("--agent", o->agent, "The agent whose eyes to show");
-  cmd->add_option("--tick", o->tick, "Run this many ticks first")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--tick", o->tick, "Run this many ticks first")->check(atLeast(0, "ticks"));
   cmd->add_option("--png", o->png, "Picture to write")->required();
   cmd->add_option("--training", o->training,
                   "Show a training view of these object files instead of a world");
-  cmd->add_option("--view", o->view, "Which training view")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--view", o->view, "Which training view")->check(atLeast(0, "a view number"));
   cmd->add_option("--retina", o->retina, "Training views: 1d or 2d")
       ->check(CLI::IsMember({"1d", "2d"}));
   cmd->add_option("--model", o->model,

@@ -182,15 +182,15 @@ void addRun(CLI::App& app, int* exitCode) {
   cmd->add_option("world", o->world, "World file (.world.json)")->required();
   auto* seconds =
       cmd->add_option("--seconds", o->seconds, "Simulated seconds at most (default 600)")
-          ->check(CLI::PositiveNumber);
+          ->check(above(0, "seconds"));
   cmd->add_option("--ticks", o->ticks, "Ticks at most")
-      ->check(CLI::PositiveNumber)
+      ->check(atLeast(1, "ticks"))
       ->excludes(seconds);
   cmd->add_option("--seed", o->seed, "Seed of the run's random numbers (default: the world's)");
   cmd->add_option("--trace", o->trace, "Write a JSON Lines trace (docs/trace.md)");
   cmd->add_option("--frames", o->frames, "Write top-view PNG frames into this folder");
   cmd->add_option("--frame-every", o->frameEvery, "Seconds between frames (default 0.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(above(0, "seconds"));
   cmd->add_option("--perceiver", o->perceiver, "Perceiver for every agent, overriding the world")
       ->check(CLI::IsMember({"oracle", "retina"}));
   cmd->add_option("--perception", o->perception,

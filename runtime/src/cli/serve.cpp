@@ -115,21 +115,21 @@ void addServe(CLI::App& app, int* exitCode) {
   cmd->add_option("--model", o->model, "Classifier for every retina agent (default: theirs)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--threads", o->threads, "Perception threads (default: the cores)")
-      ->check(CLI::Range(1, 256));
+      ->check(within(1, 256, "threads"));
   cmd->add_option("--max-clients", o->maxClients, "Connections at once (default 64)")
-      ->check(CLI::Range(1, 100000));
+      ->check(within(1, 100000, "connections"));
   cmd->add_option("--token-file", o->tokenFile,
                   "File holding the token clients must send (required off loopback)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--max-frame", o->maxFrame, "Largest request frame, bytes (default 1 MiB)")
-      ->check(CLI::Range(std::size_t{1024}, std::size_t{1} << 30));
+      ->check(within(1024, 1 << 30, "bytes"));
   cmd->add_option("--max-queued", o->maxQueued, "Requests waiting per connection (default 8)")
-      ->check(CLI::Range(1, 1024));
+      ->check(within(1, 1024, "requests"));
   cmd->add_option("--idle-timeout", o->idleTimeout, "Seconds without a request (default 300)")
-      ->check(CLI::Range(0.01, 1e6));
+      ->check(within(0.01, 1e6, "seconds"));
   cmd->add_option("--read-timeout", o->readTimeout,
                   "Seconds from a frame's first byte to its end (default 10)")
-      ->check(CLI::Range(0.01, 1e6));
+      ->check(within(0.01, 1e6, "seconds"));
   auto* quiet = cmd->add_flag("-q,--quiet", o->quiet, "Log only start, stop and failures");
   cmd->add_flag("-v,--verbose", o->verbose, "Log every request too")->excludes(quiet);
   cmd->footer(

@@ -251,12 +251,13 @@ void addTrain(CLI::App& app, int* exitCode) {
   cmd->add_option("--retina", o->retina, "1d strips or 2d images")
       ->check(CLI::IsMember({"1d", "2d"}));
   cmd->add_option("--width", o->width, "Retina width in pixels (128 for 1d, 64 for 2d)")
-      ->check(CLI::Range(8, 1024));
+      ->check(within(8, 1024, "pixels"));
   cmd->add_option("--fov", o->fov, "Horizontal field of view, radians")
-      ->check(CLI::Range(0.1, 3.0));
-  cmd->add_option("--views", o->views, "Views rendered per class")->check(CLI::Range(10, 100000));
+      ->check(within(0.1, 3.0, "radians"));
+  cmd->add_option("--views", o->views, "Views rendered per class")
+      ->check(within(10, 100000, "views"));
   cmd->add_option("--noise", o->noise, "Retina noise standard deviation")
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(within(0.0, 0.5, "a standard deviation (grey levels)"));
   cmd->add_option("--seed", o->seed, "Seed of the views and the training");
   cmd->add_option("--hidden", o->hidden,
                   "Hidden units of the MLP, one layer (40) or several, input side first (60,30); "
@@ -271,12 +272,12 @@ void addTrain(CLI::App& app, int* exitCode) {
                   "Training epochs of the MLP (at most; it stops earlier once 8 rounds of 10 in a "
                   "row do no better on a tenth of the views set aside) or the SOM (default "
                   "2000)")
-      ->check(CLI::Range(1, 100000));
+      ->check(within(1, 100000, "epochs"));
   cmd->add_flag("--rprop", o->rprop, "Train the MLP with resilient propagation");
   cmd->add_option("--committee", o->committee,
                   "Train this many MLPs, each from its own initial weights, and average their "
                   "scores (1)")
-      ->check(CLI::Range(1, runtime::kMaxCommittee));
+      ->check(within(1, runtime::kMaxCommittee, "networks"));
   std::vector<std::string> extractors;
   for (const runtime::ExtractorManifest& m : runtime::extractorManifests())
     extractors.push_back(m.name);
@@ -284,7 +285,7 @@ void addTrain(CLI::App& app, int* exitCode) {
       ->check(CLI::IsMember(extractors));
   cmd->add_option("--stretch", o->stretch,
                   "Primitives are trained stretched by 1/S to S per axis (1: not at all)")
-      ->check(CLI::Range(1.0, 4.0));
+      ->check(within(1.0, 4.0, "a factor"));
   cmd->add_option("--fovea", o->fovea,
                   "Columns x rows of the foveal view (32x48; fewer rays make a faster look)")
       ->check(CLI::Validator(
