@@ -1,8 +1,8 @@
 """somod train, somod perceive and somod run with retinas: what a user sees, and what bad
 input gets."""
-import re
 import json
 import os
+import re
 
 
 def objects(samples, *names):
@@ -141,6 +141,27 @@ def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_p
     assert "ana at tick 590" in r.stdout and "1d 128 px" in r.stdout
     assert any(s in r.stdout for s in ("attended:", "no region attended", "nothing in view"))
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_perceive_goes_on_to_the_first_look_that_attends_a_region(somod, samples, tmp_path):
+    png = tmp_path / "eyes.png"
+    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--until-attended", "--png", png)
+    assert r.returncode == 0, r.stderr
+    tick = int(re.search(r"ana at tick (\d+)", r.stdout).group(1))
+    assert tick >= 590
+    assert "attended: " in r.stdout and "really there: " in r.stdout
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # The grasp mission ends at tick 1624 with no look attending anything: exit 1, said,
+    # and the last look still pictured.
+    late = tmp_path / "late.png"
+    r = somod("perceive", world(samples, "grasp"), "--tick", 1630, "--until-attended", "--png", late)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "ana attended no region from tick 1630 to tick 1630 (its missions ended)" in r.stderr
+    assert late.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    r = somod("perceive", "--training", os.path.join(samples, "objects", "cone.smobj"), "--until-attended",
+              "--png", tmp_path / "t.png")
+    assert r.returncode == 2 and "a training view is one look" in r.stderr
+    assert not (tmp_path / "t.png").exists()
 
 
 def test_a_damaged_model_is_refused_naming_the_file(somod, samples, tmp_path):

@@ -1,4 +1,5 @@
 // somod perceive — pictures of what an agent's eyes see (the paper's Figures 4 and 6).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -16,11 +17,13 @@ namespace {
 
 // What a look says when its foveal view holds too little of a silhouette (perception.md).
 constexpr const char* kNoSilhouette = "too little of a silhouette in focus to classify";
+constexpr double kUntilSeconds = 600.0;  // simulated seconds --until-attended goes on for at most
 
 struct Options {
   std::string world;
   std::string agent;
   std::int64_t tick = 0;
+  bool untilAttended = false;
   std::string png;
   std::vector<std::string> training;
   int view = 0;
@@ -111,10 +114,23 @@ int worldView(const Options& o) {
   }
   runtime::State state = runtime::makeState(model);
   while (state.tick < o.tick) runtime::step(model, state, *perceivers);
-  runtime::Rng rng =
-      runtime::Rng::stream(state.seed, state.tick, 0x9e3779b9u + static_cast<std::uint64_t>(agent));
-  const runtime::RetinaPerceiver::Glance g = eyes->glance(
-      model, state, agent, rng, state.agents[static_cast<std::size_t>(agent)].percepts);
+  const auto lookNow = [&] {
+    runtime::Rng rng = runtime::Rng::stream(state.seed, state.tick,
+                                            0x9e3779b9u + static_cast<std::uint64_t>(agent));
+    return eyes->glance(model, state, agent, rng,
+                        state.agents[static_cast<std::size_t>(agent)].percepts);
+  };
+  runtime::RetinaPerceiver::Glance g = lookNow();
+  // --until-attended: on, tick by tick, to the first look that attends a region, while the
+  // missions run and for at most kUntilSeconds of simulated time.
+  const std::int64_t lastTick =
+      state.tick + static_cast<std::int64_t>(std::ceil(kUntilSeconds / model.timeStep));
+  while (o.untilAttended && g.look.focus < 0 && state.tick < lastTick &&
+         !runtime::missionsEnded(state)) {
+    runtime::step(model, state, *perceivers);
+    g = lookNow();
+  }
+  const bool notFound = o.untilAttended && g.look.focus < 0;
   const runtime::AgentModel& am = model.agents[static_cast<std::size_t>(agent)];
   std::vector<std::string> caption{am.name + " at tick " + std::to_string(state.tick) + " (" +
                                    fixed(state.time, 2) + " s), " +
@@ -150,7 +166,16 @@ int worldView(const Options& o) {
   for (const std::string& line : caption) std::cout << line << "\n";
   const formats::Diagnostics d = runtime::writeLookPicture(g.look, caption, o.png);
   printDiagnostics(d);
-  return d.hasErrors() ? kUsage : kOk;
+  if (d.hasErrors()) return kUsage;
+  if (notFound) {
+    std::cerr << o.world << ": " << am.name << " attended no region from tick " << o.tick
+              << " to tick " << state.tick << " ("
+              << (runtime::missionsEnded(state) ? "its missions ended"
+                                                : fixed(kUntilSeconds, 0) + " s simulated")
+              << "); the picture is of the last look\n";
+    return kFailed;
+  }
+  return kOk;
 }
 
 }  // namespace
@@ -162,6 +187,9 @@ void addPerceive(CLI::App& app, int* exitCode) {
   cmd->add_option("world", o->world, "World file (.world.json)");
   cmd->add_option("--agent", o->agent, "The agent whose eyes to show");
   cmd->add_option("--tick", o->tick, "Run this many ticks first")->check(atLeast(0, "ticks"));
+  cmd->add_flag("--until-attended", o->untilAttended,
+                "Then go on to the first tick whose look attends a region (a saccade; within "
+                "600 simulated seconds, while the missions run)");
   cmd->add_option("--png", o->png, "Picture to write")->required();
   cmd->add_option("--training", o->training,
                   "Show a training view of these object files instead of a world");
@@ -172,6 +200,12 @@ void addPerceive(CLI::App& app, int* exitCode) {
                   "Perception model (default: the agent's, or the shipped default for its retina)");
   cmd->callback([o, exitCode] {
     if (!o->training.empty()) {
+      if (o->untilAttended) {
+        std::cerr << "somod perceive: --until-attended goes on through a world's run; a "
+                     "training view is one look\n";
+        *exitCode = kUsage;
+        return;
+      }
       *exitCode = trainingView(*o);
       return;
     }
