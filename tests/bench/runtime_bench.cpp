@@ -124,6 +124,7 @@ BENCHMARK(BM_TickRetinaBudget)
 BENCHMARK(BM_TickRetinaBudget)
     ->Args({1000, 100})
     ->Args({1000, 50})
+    ->Args({1000, 25})
     ->Iterations(100)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
