@@ -64,6 +64,15 @@ void ticks(benchmark::State& bench, const std::string& perceiverName,
   bench.SetLabel(perceiverName + ", " + std::to_string(agents) + " agents");
 }
 
+// Compiling the crowd's world (reading its objects, placing them, the reachability check of
+// every place, position and start against the parts' footprints).
+void BM_CompileCrowd(benchmark::State& bench) {
+  const int agents = static_cast<int>(bench.range(0));
+  for (auto _ : bench) benchmark::DoNotOptimize(somod::bench::crowd(agents, "oracle"));
+  bench.counters["agents"] = agents;
+}
+BENCHMARK(BM_CompileCrowd)->Arg(100)->Arg(1000)->Arg(3000)->Unit(benchmark::kMillisecond);
+
 void BM_Tick(benchmark::State& bench) {
   ticks(bench, "oracle");
 }
