@@ -31,8 +31,11 @@ endfunction()
 set(SOMOD_SANITIZE "" CACHE STRING
   "Sanitizers for the project's code and tests: address,undefined or thread (empty: none)")
 
-# Fuzzing instruments the project's own code for coverage, with address and undefined
-# behaviour sanitizers, statically linked. The same build runs the whole test suite.
+# Fuzzing instruments the libraries the fuzzers reach (formats, runtime) for coverage, with
+# address and undefined behaviour sanitizers, statically linked; the tests, the CLI and the
+# modeler are sanitized but not instrumented for coverage, which would make each of their
+# files about 1.4 times slower to compile for nothing the fuzzers use. The same build runs
+# the whole test suite.
 if(SOMOD_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SOMOD_BUILD_FUZZERS needs clang (libFuzzer)")
@@ -42,7 +45,7 @@ if(SOMOD_BUILD_FUZZERS)
   elseif(NOT SOMOD_SANITIZE MATCHES "address")
     message(FATAL_ERROR "SOMOD_BUILD_FUZZERS needs SOMOD_SANITIZE with address")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(SOMOD_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 if(NOT SOMOD_SANITIZE STREQUAL "")
   if(NOT SOMOD_SANITIZE MATCHES "^(address|undefined|thread)(,(address|undefined|thread))*$")
@@ -65,8 +68,10 @@ set(SOMOD_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(SOMOD_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resources)
 
 add_subdirectory(formats)
+target_compile_options(somod_formats PRIVATE ${SOMOD_FUZZ_COVERAGE})
 if(SOMOD_BUILD_RUNTIME)
   add_subdirectory(runtime)
+  target_compile_options(somod_runtime PRIVATE ${SOMOD_FUZZ_COVERAGE})
 endif()
 if(SOMOD_BUILD_MODELER)
   add_subdirectory(modeler)
