@@ -77,8 +77,11 @@ class Footprints {
     std::size_t instance, part;
   };
 
-  // A cell's index along one axis, clamped so that any coordinate has one.
-  static double cell(double v) { return std::clamp(std::floor(v / kCell), -1e9, 1e9); }
+  // A cell's index along one axis, clamped so that any coordinate has one (NaN, which is
+  // inside nothing, cell 0).
+  static double cell(double v) {
+    return std::isnan(v) ? 0.0 : std::clamp(std::floor(v / kCell), -1e9, 1e9);
+  }
   static std::uint64_t key(double x, double y) {
     const auto bits = [](double v) {
       return static_cast<std::uint64_t>(static_cast<std::int64_t>(v)) & 0xFFFFFFFFu;
