@@ -56,15 +56,22 @@ struct Glances {
   }
 };
 
+/// What the placements' worlds are run under, beyond where things are placed.
+struct Conditions {
+  double saccadeInterval = 0.0;  ///< seconds, every agent's (perception.md, "Pacing")
+  double light = 1.0;            ///< factor on the world's ambient level and lights' intensities
+  double noise = -1.0;           ///< every agent's retina noise (standard deviation); < 0: as set
+};
+
 /// The grasp world (section 7) with its cone, cylinder and sphere and the agent placed and
 /// turned at random, `placements` seeded runs with `perceiver` ("retina" or "oracle"):
 /// completions, simulated seconds, and each failure's cause (misclassified, not found,
 /// unreachable, grasp missed, timed out), plus the share of looks classified wrongly.
 nlohmann::json graspPlacements(int placements, const std::string& perceiver,
-                               double saccadeInterval = 0.0);
+                               const Conditions& conditions = {});
 
 /// The chair world (Figure 11): the chair and the robot placed and turned at random.
 nlohmann::json chairPlacements(int placements, const std::string& perceiver,
-                               double saccadeInterval = 0.0);
+                               const Conditions& conditions = {});
 
 }  // namespace somod::runtime::measures

@@ -81,7 +81,7 @@ std::string cause(const Model& model, const State& state, const CountingPerceive
 using Placer = std::function<void(formats::WorldSpec&, Rng&)>;
 
 nlohmann::json run(const std::string& world, int placements, const std::string& perceiver,
-                   double saccadeInterval, std::uint64_t key, const Placer& place) {
+                   const Conditions& conditions, std::uint64_t key, const Placer& place) {
   formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/" + world);
   if (!read.ok()) throw std::runtime_error(world + " does not read");
   int completed = 0, looks = 0, unknown = 0, wrong = 0;
@@ -98,7 +98,12 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
     for (int attempt = 0; attempt < 20 && !model; ++attempt) {  // redraw what cannot compile
       formats::WorldSpec w = *read.world;
       place(w, rng);
-      for (formats::AgentSpec& a : w.agents) a.perception.saccadeInterval = saccadeInterval;
+      for (formats::AgentSpec& a : w.agents) {
+        a.perception.saccadeInterval = conditions.saccadeInterval;
+        if (conditions.noise >= 0) a.perception.noise = conditions.noise;
+      }
+      w.ambient *= conditions.light;
+      for (formats::Light& l : w.lights) l.intensity *= conditions.light;
       w.seed = static_cast<std::uint64_t>(seed + 1);
       model = compileWorld(w).model;
     }
@@ -124,20 +129,28 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
         {{"seed", seed}, {"cause", why}, {"failure", state.agents[0].mission.failure}});
   }
   const double n = std::max(placements, 1);
-  return {{"world", world},           {"perceiver", perceiver},
-          {"placements", placements}, {"completed", completed},
-          {"rate", completed / n},    {"mean_seconds", ticks / n * read.world->timeStep},
-          {"causes", causes},         {"failed", failed},
-          {"looks", looks},           {"misclassified_looks", wrong},
-          {"unknown_looks", unknown}, {"saccade_interval_s", saccadeInterval}};
+  return {{"world", world},
+          {"perceiver", perceiver},
+          {"placements", placements},
+          {"completed", completed},
+          {"rate", completed / n},
+          {"mean_seconds", ticks / n * read.world->timeStep},
+          {"causes", causes},
+          {"failed", failed},
+          {"looks", looks},
+          {"misclassified_looks", wrong},
+          {"unknown_looks", unknown},
+          {"saccade_interval_s", conditions.saccadeInterval},
+          {"light", conditions.light},
+          {"noise", conditions.noise}};
 }
 
 }  // namespace
 
 nlohmann::json graspPlacements(int placements, const std::string& perceiver,
-                               double saccadeInterval) {
+                               const Conditions& conditions) {
   return run(
-      "grasp.world.json", placements, perceiver, saccadeInterval, 2024,
+      "grasp.world.json", placements, perceiver, conditions, 2024,
       [](formats::WorldSpec& w, Rng& rng) {
         std::vector<Vec3> placed;
         for (formats::ObjectInstance& o : w.objects) {
@@ -156,8 +169,8 @@ nlohmann::json graspPlacements(int placements, const std::string& perceiver,
 }
 
 nlohmann::json chairPlacements(int placements, const std::string& perceiver,
-                               double saccadeInterval) {
-  return run("chair.world.json", placements, perceiver, saccadeInterval, 2025,
+                               const Conditions& conditions) {
+  return run("chair.world.json", placements, perceiver, conditions, 2025,
              [](formats::WorldSpec& w, Rng& rng) {
                // The chair anywhere 1.6 to 3.2 m ahead of the robot, turned any way (radians).
                w.objects[0].pose.translation =

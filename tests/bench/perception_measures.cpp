@@ -4,8 +4,11 @@
 // far stereo puts objects from where they are. Run by scripts/experiments; prints a table
 // and, with --json, one JSON object.
 //
-//   perception_measures [--placements N] [--looks N] [--seed K] [--only WHAT[,WHAT]] [--json]
+//   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
+//                       [--light F] [--noise SIGMA] [--only WHAT[,WHAT]] [--json]
 //   WHAT: parts, position, grasp, chair (all by default)
+//   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
+//   and --noise (every agent's retina noise) change the placements' worlds only.
 //   --seed K draws the looks of parts and position from other random streams (K and K + 1
 //   instead of 99 and 77): the same measure on looks no setting was tuned on.
 #include <algorithm>
@@ -138,12 +141,24 @@ bool count(const char* text, int& out) {
   return true;
 }
 
+// A number from the command line within [lo, hi]; `says` what is expected when it is not.
+bool number(const char* text, double lo, double hi, const char* says, double& out) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(v >= lo && v <= hi)) {
+    std::fprintf(stderr, "perception_measures: %s, got '%s'\n", says, text);
+    return false;
+  }
+  out = v;
+  return true;
+}
+
 int main(int argc, char** argv) {
   using namespace somod::runtime;
   using namespace somod::runtime::measures;
   int placements = 100, looks = 200, seed = -1;
   bool json = false;
-  double saccadeInterval = 0.0;  // seconds, the placements' agents (perception.md, "Pacing")
+  Conditions conditions;  // of the placements' worlds
   std::string only = "parts,position,grasp,chair";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--placements") && i + 1 < argc) {
@@ -153,12 +168,17 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
       if (!count(argv[++i], seed)) return 2;
     } else if (!std::strcmp(argv[i], "--saccade-interval") && i + 1 < argc) {
-      char* end = nullptr;
-      saccadeInterval = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(saccadeInterval >= 0.0 && saccadeInterval <= 60.0)) {
-        std::fprintf(stderr, "perception_measures: --saccade-interval takes 0 to 60 seconds\n");
+      if (!number(argv[++i], 0.0, 60.0, "--saccade-interval takes 0 to 60 seconds",
+                  conditions.saccadeInterval))
         return 2;
-      }
+    } else if (!std::strcmp(argv[i], "--light") && i + 1 < argc) {
+      if (!number(argv[++i], 0.0, 4.0, "--light takes a factor of 0 to 4 on the lights",
+                  conditions.light))
+        return 2;
+    } else if (!std::strcmp(argv[i], "--noise") && i + 1 < argc) {
+      if (!number(argv[++i], 0.0, 0.5, "--noise takes a standard deviation of 0 to 0.5",
+                  conditions.noise))
+        return 2;
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
     } else if (!std::strcmp(argv[i], "--json")) {
@@ -166,7 +186,8 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
-                   "[--saccade-interval S] [--only parts,position,grasp,chair] [--json]\n");
+                   "[--saccade-interval S] [--light F] [--noise SIGMA] "
+                   "[--only parts,position,grasp,chair] [--json]\n");
       return 2;
     }
   }
@@ -183,11 +204,9 @@ int main(int argc, char** argv) {
     if (wanted("position")) out["position"] = positionError(looks, seed < 0 ? 77 : seed + 1);
     for (const char* perceiver : {"retina", "oracle"}) {
       if (wanted("grasp"))
-        out[std::string("grasp_") + perceiver] =
-            graspPlacements(placements, perceiver, saccadeInterval);
+        out[std::string("grasp_") + perceiver] = graspPlacements(placements, perceiver, conditions);
       if (wanted("chair"))
-        out[std::string("chair_") + perceiver] =
-            chairPlacements(placements, perceiver, saccadeInterval);
+        out[std::string("chair_") + perceiver] = chairPlacements(placements, perceiver, conditions);
     }
     if (json) {
       std::printf("%s\n", out.dump().c_str());
