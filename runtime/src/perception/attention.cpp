@@ -317,7 +317,9 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
     reg.position = g.point(xc, yc, d);
     reg.depth = (reg.position - g.left.translation()).norm();
     reg.error = 0.5 * (g.point(xc, yc, d + 0.5) - g.point(xc, yc, d - 0.5)).norm();
-    if (reg.depth > 1e3 || !reg.position.allFinite()) continue;
+    // Kept only where its rays meet, ahead and within the range, at the refined disparity
+    // too (the same rule as the shifts tried; NaN, no match, meets nowhere).
+    if (!g.ahead(xc, yc, d)) continue;
     // Beside another object at a similar depth (a handle on a door leaf): sample just outside.
     for (int x : {reg.x0 - 1, reg.x1}) {
       if (x < 0 || x >= img.width) continue;
@@ -374,7 +376,7 @@ std::vector<Region> segment(const RetinaImage& img, const RetinaImage& right,
       in.position = g.point(xc, 0.5, d);
       in.depth = (in.position - g.left.translation()).norm();
       in.error = 0.5 * (g.point(xc, 0.5, d + 0.5) - g.point(xc, 0.5, d - 0.5)).norm();
-      if (in.depth > 1e3 || !in.position.allFinite()) continue;
+      if (!g.ahead(xc, 0.5, d)) continue;
       in.besideObject = true;
       in.inset = true;
       out.push_back(in);
