@@ -22,6 +22,7 @@ constexpr std::uint64_t kOdometryStream = 1ULL
 // are at least this many agents. The other per-agent phases cost a few microseconds per
 // agent: measured, threads cost them more than they give (BM_Tick, docs/running.md).
 constexpr int kParallelAgents = 4;
+constexpr int kParallelNear = 64;  // agents: fewer near lists are quicker made in one thread
 
 void advanceObjects(const Model& model, State& state, double dt) {
   for (std::size_t i = 0; i < state.instances.size(); ++i) {
@@ -162,6 +163,8 @@ void step(const Model& model, State& state, Perceiver& perceiver, StepTimes* tim
 
   detail::SpatialGrid grid;
   grid.build(state);
+  // Each agent's near list is its own (the grid and the instances are only read).
+#pragma omp parallel for schedule(static) if (n >= kParallelNear)
   for (int i = 0; i < n; ++i) detail::updateNear(model, state, grid, i);
   lap(&StepTimes::near);
 

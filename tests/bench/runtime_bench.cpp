@@ -54,6 +54,7 @@ void ticks(benchmark::State& bench, const std::string& perceiverName,
   bench.counters["agent-ticks/s"] = benchmark::Counter(n * agents, benchmark::Counter::kIsRate);
   bench.counters["p50_ms"] = 1e3 * quantile(0.50);
   bench.counters["p99_ms"] = 1e3 * quantile(0.99);
+  bench.counters["max_ms"] = 1e3 * seconds.back();
   bench.counters["near_ms"] = 1e3 * phases.near / n;
   bench.counters["sense_ms"] = 1e3 * phases.sense / n;
   bench.counters["features_ms"] = 1e3 * phases.features / n;  // summed over threads
@@ -84,7 +85,9 @@ BENCHMARK(BM_Tick)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Enough ticks at each size for a 99th percentile (fewer where a tick costs more).
+// Enough ticks at each size for a 99th percentile that is not the worst tick: at least 300
+// (the 99th percentile is then the third worst tick or better; 500 for 1,000 agents, the
+// fifth worst), more where a tick is cheap. max_ms is the worst.
 void BM_TickRetina(benchmark::State& bench) {
   ticks(bench, "retina");
 }
@@ -92,8 +95,8 @@ BENCHMARK(BM_TickRetina)->Arg(1)->Iterations(2000)->Unit(benchmark::kMillisecond
 BENCHMARK(BM_TickRetina)->Arg(10)->Iterations(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TickRetina)->Arg(30)->Iterations(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TickRetina)->Arg(100)->Iterations(300)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_TickRetina)->Arg(300)->Iterations(200)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_TickRetina)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TickRetina)->Arg(300)->Iterations(300)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TickRetina)->Arg(1000)->Iterations(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same crowd whose agents wait arg 1 milliseconds (80: 4 ticks) after a look that recognised
 // a region before their next saccade (perception.md, "Pacing"): against BM_TickRetina.
@@ -115,7 +118,7 @@ BENCHMARK(BM_TickRetinaPaced)
 BENCHMARK(BM_TickRetinaPaced)
     ->Args({1000, 80})
     ->Args({1000, 320})
-    ->Iterations(100)
+    ->Iterations(500)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -134,7 +137,7 @@ BENCHMARK(BM_TickRetinaBudget)
     ->Args({1000, 100})
     ->Args({1000, 50})
     ->Args({1000, 25})
-    ->Iterations(100)
+    ->Iterations(500)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -172,7 +175,7 @@ BENCHMARK(BM_TickRetinaStrips)
     ->UseRealTime();
 BENCHMARK(BM_TickRetinaStrips)
     ->Arg(1000)
-    ->Iterations(100)
+    ->Iterations(500)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

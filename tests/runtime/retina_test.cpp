@@ -170,18 +170,35 @@ std::vector<float> referenceDisparity(const std::vector<float>& left,
   return out;
 }
 
+// The matcher slides each shift's window sum from one pixel to the next where every grey
+// level is 0 or at least 2^-26 (then the sums are exact) and adds each window afresh
+// otherwise; both must give the reference's disparities: textured strips, strips with runs of
+// background (so gaps between the pixels matched), and background of grey levels so small
+// (1e-9) that sliding would round differently.
 TEST(Retina, DisparityIsExactlyTheOneShiftAtATimeMatchers) {
   Rng rng(17);
   int matched = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 80; ++trial) {
     // A textured strip and the same shifted by a few pixels, with noise.
     const int width = 128, shift = static_cast<int>(rng.next() % 9) - 4;
     std::vector<float> base(width + 16), left(width), right(width);
     for (float& v : base) v = static_cast<float>(0.2 + 0.6 * rng.uniform());
+    const int kind = trial % 4;  // 0 textured, 1 with background, 2 tiny background, 3 both
+    if (kind > 0)
+      for (int run = 0; run < 6; ++run) {
+        const int from = static_cast<int>(rng.next() % base.size()),
+                  length = 1 + static_cast<int>(rng.next() % 12);
+        for (int x = from; x < std::min(from + length, static_cast<int>(base.size())); ++x)
+          base[static_cast<std::size_t>(x)] =
+              kind == 1 || (kind == 3 && run % 2 == 0)
+                  ? 0.0f
+                  : static_cast<float>(1e-9 * (1.0 + rng.uniform()));
+      }
     for (int x = 0; x < width; ++x) {
       left[static_cast<std::size_t>(x)] = base[static_cast<std::size_t>(x + 8)];
+      const float b = base[static_cast<std::size_t>(x + 8 + shift)];
       right[static_cast<std::size_t>(x)] =
-          base[static_cast<std::size_t>(x + 8 + shift)] + static_cast<float>(0.02 * rng.normal());
+          b > 0.1f ? b + static_cast<float>(0.02 * rng.normal()) : b;
     }
     const std::vector<float> ours = stripDisparity(left.data(), right.data(), width, 7, 32, 0.05);
     const std::vector<float> reference = referenceDisparity(left, right, 7, 32, 0.05);
@@ -195,7 +212,7 @@ TEST(Retina, DisparityIsExactlyTheOneShiftAtATimeMatchers) {
       }
     }
   }
-  EXPECT_GT(matched, 1000) << "most pixels of textured strips match";
+  EXPECT_GT(matched, 2000) << "most pixels of textured strips match";
 }
 
 TEST(Retina, RaysInPacketsStreamsAndOneByOneAgree) {

@@ -44,16 +44,15 @@ double sideMedian(const std::vector<float>& depth, int rowStart, int from, int t
   return v[n / 2];
 }
 
-// Smoothed grey levels (a [1 2 1]/4 kernel along rows).
-std::vector<float> smoothRows(const RetinaImage& img) {
-  std::vector<float> out(img.intensity.size());
+// Smoothed grey levels (a [1 2 1]/4 kernel along rows), into `out`.
+void smoothRows(const RetinaImage& img, std::vector<float>& out) {
+  out.resize(img.intensity.size());
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       const int l = std::max(0, x - 1), r = std::min(img.width - 1, x + 1);
       out[static_cast<std::size_t>(y * img.width + x)] =
           0.25f * img.at(l, y) + 0.5f * img.at(x, y) + 0.25f * img.at(r, y);
     }
-  return out;
 }
 
 struct Geometry {
@@ -458,26 +457,49 @@ bool recognisable(const Foveal& fovea, const PipelineSettings& settings) {
   return pixels >= (fovea.saccade ? std::max(1, settings.fovealRows / 2) : kMinStripPixels);
 }
 
+namespace {
+// This thread's buffers for overview(), looked up once a look (out of line: see
+// threadScratch() in retina_render.cpp).
+struct OverviewScratch {
+  std::vector<double> cost;   // the block matcher's costs
+  std::vector<float> smooth;  // the smoothed grey levels
+};
+[[gnu::noinline]] OverviewScratch& overviewScratch() {
+  thread_local OverviewScratch scratch;
+  return scratch;
+}
+}  // namespace
+
 Look overview(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
               const EyePoses& eyes, const PipelineSettings& settings, double range, double noise,
               Rng& rng) {
   Look out;
+  overview(renderer, scene, eyes, settings, range, noise, rng, out);
+  return out;
+}
+
+void overview(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
+              const EyePoses& eyes, const PipelineSettings& settings, double range, double noise,
+              Rng& rng, Look& out) {
+  out.focus = -1;
+  out.observation.reset();
   const Geometry g(settings.retina, leftEyeFrame(eyes), rightEyeFrame(eyes), range);
+  // Every pixel of both retinas is written: the window is the whole retina.
   renderer.render(scene, g.left, settings.retina, range, noise, &rng, out.left);
   renderer.render(scene, g.right, settings.retina, range, noise, &rng, out.right);
   const int w = settings.retina.width;
   out.disparity.assign(out.left.intensity.size(), std::numeric_limits<float>::quiet_NaN());
   const int maxShift = std::max(4, w / 4);
+  OverviewScratch& scratch = overviewScratch();
+  std::vector<double>& cost = scratch.cost;
+  std::vector<float>& smooth = scratch.smooth;
   for (int y = 0; y < out.left.height; ++y) {
-    const std::vector<float> row =
-        stripDisparity(&out.left.intensity[static_cast<std::size_t>(y * w)],
-                       &out.right.intensity[static_cast<std::size_t>(y * w)], w, kWindow, maxShift,
-                       settings.threshold);
-    std::copy(row.begin(), row.end(), out.disparity.begin() + y * w);
+    const std::size_t row = static_cast<std::size_t>(y * w);
+    stripDisparity(&out.left.intensity[row], &out.right.intensity[row], w, kWindow, maxShift,
+                   settings.threshold, &out.disparity[row], cost);
   }
-  const std::vector<float> smooth = smoothRows(out.left);
+  smoothRows(out.left, smooth);
   out.regions = segment(out.left, out.right, smooth, out.disparity, g, settings);
-  return out;
 }
 
 void attend(Look& look, int focus, const RetinaRenderer& renderer,

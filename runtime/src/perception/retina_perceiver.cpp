@@ -56,6 +56,7 @@ struct RetinaPerceiver::SceneSlot {
   // prepare()'s look without a saccade and the memory it had, for finish() when none is
   // granted.
   std::optional<Prepared> prepared;
+  Look spare;  // the buffers of the agent's last look (takeLook(), keepLook())
 };
 
 RetinaPerceiver::RetinaPerceiver(const Model& model,
@@ -95,6 +96,22 @@ std::shared_ptr<const RetinaRenderer::Scene> RetinaPerceiver::sceneFor(
     slot.poses.insert(slot.poses.end(), parts.begin(), parts.end());
   }
   return slot.scene;
+}
+
+Look RetinaPerceiver::takeLook(int agent) const {
+  if (agent < 0 || agent >= static_cast<int>(scenes_.size())) return Look{};
+  SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
+  const std::lock_guard<std::mutex> lock(slot.mutex);
+  Look look = std::move(slot.spare);
+  slot.spare = Look{};  // a moved-from look keeps its images' sizes, not their pixels
+  return look;
+}
+
+void RetinaPerceiver::keepLook(int agent, Look&& look) const {
+  if (agent < 0 || agent >= static_cast<int>(scenes_.size())) return;
+  SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
+  const std::lock_guard<std::mutex> lock(slot.mutex);
+  slot.spare = std::move(look);
 }
 
 RetinaPerceiver::View RetinaPerceiver::viewOf(const Model& model, const State& state,
@@ -173,8 +190,9 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
   const formats::PerceptionSettings& settings =
       model.agents[static_cast<std::size_t>(agent)].perception;
   Glance g;
-  g.look = runtime::overview(renderer_, *view.scene, view.eyes, classifier_->pipeline(),
-                             settings.range, settings.noise, rng);
+  g.look = takeLook(agent);
+  runtime::overview(renderer_, *view.scene, view.eyes, classifier_->pipeline(), settings.range,
+                    settings.noise, rng, g.look);
   const int focus = leastKnown(model, state, agent, memory, g.look.regions);
   if (saccade)
     attendRegion(model, state, agent, view, rng, focus, g);
@@ -202,8 +220,9 @@ std::vector<Percept> RetinaPerceiver::remembered(const Model& model, const State
 void RetinaPerceiver::perceive(const Model& model, const State& state, int agent, Rng& rng,
                                std::vector<Percept>& out) {
   out = remembered(model, state, agent);
-  const Glance g = glance(model, state, agent, rng, out, saccadeAllowed(model, state, agent, out));
+  Glance g = glance(model, state, agent, rng, out, saccadeAllowed(model, state, agent, out));
   remember(state, g, out);
+  keepLook(agent, std::move(g.look));
 }
 
 Perceiver::Wish RetinaPerceiver::prepare(const Model& model, const State& state, int agent,
@@ -245,6 +264,7 @@ void RetinaPerceiver::finish(const Model& model, const State& state, int agent, 
   }
   out = std::move(prepared->memory);
   remember(state, g, out);
+  keepLook(agent, std::move(g.look));
 }
 
 void RetinaPerceiver::remember(const State& state, const Glance& g, std::vector<Percept>& out) {

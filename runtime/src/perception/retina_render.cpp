@@ -176,6 +176,15 @@ struct RenderScratch {
   std::uint64_t renders = 0;
 };
 
+// This thread's buffers. Out of line on purpose: in a shared library every use of a
+// thread_local costs a call to __tls_get_addr, and GCC repeated that call for each pixel's
+// use of a buffer inside the render loops (4.5% of a crowd's tick); the reference this returns
+// is looked up once a render.
+[[gnu::noinline]] RenderScratch& threadScratch() {
+  thread_local RenderScratch scratch;
+  return scratch;
+}
+
 // pixelDirection() for every pixel of the window, with the focal lengths worked out once and
 // each column's tangent once (the same arithmetic, so the same directions), kept for the
 // next render of the same retina.
@@ -296,7 +305,10 @@ void tracePackets(void (*intersect)(const int*, RTCScene, RTCIntersectContext*, 
 void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const RetinaSpec& spec,
                                   int x0, int x1, int y0, int y1, double range, double noise,
                                   Rng* rng, RetinaImage& out, RayMode mode) const {
-  if (out.width != spec.width || out.height != spec.height) out.resize(spec.width, spec.height);
+  const auto pixels = static_cast<std::size_t>(spec.width * spec.height);
+  if (out.width != spec.width || out.height != spec.height || out.intensity.size() != pixels ||
+      out.depth.size() != pixels || out.instance.size() != pixels || out.part.size() != pixels)
+    out.resize(spec.width, spec.height);
   const Vec3 origin = eye.translation();
   const Eigen::Matrix3d R = eye.linear();
   RTCIntersectContext context;
@@ -306,7 +318,7 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
   const int count = (x1 - x0) * (y1 - y0);
   // Buffers of this thread, kept from one render to the next: a 64 x 64 image's rays are
   // about 330 KB, which malloc would map and unmap on every render (5x slower in all).
-  thread_local RenderScratch scratch;
+  RenderScratch& scratch = threadScratch();
   std::vector<Vec3>& dirs = scratch.dirs;
   std::vector<std::size_t>& index = scratch.index;
   dirs.resize(static_cast<std::size_t>(count));

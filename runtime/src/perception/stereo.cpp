@@ -1,4 +1,5 @@
 // Stereo: block matching of strips, triangulation of matched rays, the eyes' frames.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -7,54 +8,82 @@
 
 namespace somod::runtime {
 
+// Whether a grey level is 0 or a multiple of 2^-49 (every float from 2^-26 up is): then every
+// difference of two of them is one too, and any sum of up to 8 such differences below 1 is
+// exact in a double, whatever the order it is added in.
+bool onExactGrid(float v) {
+  return v == 0.0f || v >= 0x1p-26f;
+}
+
 // Built twice by GCC, for AVX2 and for the baseline, the one the CPU can run picked when the
 // library loads: the sums over all shifts at once then take four doubles an instruction
 // instead of two. They have no multiplication to fuse, so both give the same costs.
 #if SOMOD_OMP_SIMD
 __attribute__((target_clones("avx2", "default")))
 #endif
-std::vector<float>
-stripDisparity(const float* left, const float* right, int width, int window, int maxShift,
-               double threshold) {
+void stripDisparity(const float* left, const float* right, int width, int window, int maxShift,
+                    double threshold, float* out, std::vector<double>& cost) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::vector<float> out(static_cast<std::size_t>(width), nan);
+  std::fill(out, out + width, nan);
   const int half = window / 2;
-  std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
   const int shifts = 2 * maxShift + 1;
+  cost.resize(static_cast<std::size_t>(2 * shifts));
+  // Window sums of the pixel `summedAt`, for every shift; slid along the strip to the next
+  // pixel (one difference in, one out) when every grey level is on the exact grid, so that
+  // sliding gives the very sums that adding the window afresh gives.
+  double* const sum = cost.data() + shifts;
+  int summedAt = -1;
+  bool exact = true;
+  for (int x = 0; x < width && exact; ++x) exact = onExactGrid(left[x]) && onExactGrid(right[x]);
   for (int x = 0; x < width; ++x) {
     if (left[x] <= threshold) continue;
     int best = -1;
     if (x - half - maxShift >= 0 && x + half + maxShift < width) {
       // Every pixel of every shift's window is inside both strips: the sums are formed for
       // all shifts at once, each still adding its window's differences in the same order as
-      // below (so the same costs), without the bounds checks.
-      for (int s = 0; s < shifts; ++s) cost[static_cast<std::size_t>(s)] = 0.0;
-      double* const c = cost.data();
-      for (int k = -half; k <= half; ++k) {
-        const float l = left[x + k];
-        const float* const r = right + (x + k + maxShift);  // r[-s'] is right[x + k - s]
+      // below (so the same costs), without the bounds checks. r[-s] is right[x' + maxShift -
+      // s] for the left pixel x'.
+      if (exact && summedAt >= 0 && x - summedAt <= half) {
+        for (int from = summedAt; from < x; ++from) {
+          const float in = left[from + 1 + half], gone = left[from - half];
+          const float* const rin = right + (from + 1 + half + maxShift);
+          const float* const rgone = right + (from - half + maxShift);
 #if SOMOD_OMP_SIMD
 #pragma omp simd
 #endif
-        for (int s = 0; s < shifts; ++s) c[s] += std::abs(l - r[-s]);
+          for (int s = 0; s < shifts; ++s)
+            sum[s] += static_cast<double>(std::abs(in - rin[-s])) -
+                      static_cast<double>(std::abs(gone - rgone[-s]));
+        }
+      } else {
+        for (int s = 0; s < shifts; ++s) sum[s] = 0.0;
+        for (int k = -half; k <= half; ++k) {
+          const float l = left[x + k];
+          const float* const r = right + (x + k + maxShift);
+#if SOMOD_OMP_SIMD
+#pragma omp simd
+#endif
+          for (int s = 0; s < shifts; ++s) sum[s] += std::abs(l - r[-s]);
+        }
       }
+      summedAt = x;
+      double* const c = cost.data();
       const int n = 2 * half + 1;
 #if SOMOD_OMP_SIMD
 #pragma omp simd
 #endif
-      for (int s = 0; s < shifts; ++s) c[s] = c[s] / n;
+      for (int s = 0; s < shifts; ++s) c[s] = sum[s] / n;
       for (int s = 0; s < shifts; ++s)
         if (best < 0 || c[s] < c[best]) best = s;
     } else {
+      // Near an end of the strip: the window's pixels inside both strips, x + k and x + k - s
+      // in [0, width), are one run of k; added in the same order.
       for (int s = -maxShift; s <= maxShift; ++s) {
+        const int from = std::max({-half, -x, s - x});
+        const int to = std::min({half, width - 1 - x, width - 1 - x + s});
         double sad = 0;
-        int n = 0;
-        for (int k = -half; k <= half; ++k) {
-          const int xl = x + k, xr = x + k - s;
-          if (xl < 0 || xl >= width || xr < 0 || xr >= width) continue;
-          sad += std::abs(left[xl] - right[xr]);
-          ++n;
-        }
+        for (int k = from; k <= to; ++k) sad += std::abs(left[x + k] - right[x + k - s]);
+        const int n = std::max(0, to - from + 1);
         const double c = n > half ? sad / n : std::numeric_limits<double>::infinity();
         cost[static_cast<std::size_t>(s + maxShift)] = c;
         if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s + maxShift;
@@ -73,9 +102,15 @@ stripDisparity(const float* left, const float* right, int width, int window, int
     for (int k = 0; k <= 2 * maxShift; ++k)
       if (std::abs(k - best) >= 2) rival = std::min(rival, cost[static_cast<std::size_t>(k)]);
     if (!(b < 0.8 * rival)) continue;
-    out[static_cast<std::size_t>(x)] =
-        static_cast<float>(best - maxShift + 0.5 * (a - c) / curvature);
+    out[x] = static_cast<float>(best - maxShift + 0.5 * (a - c) / curvature);
   }
+}
+
+std::vector<float> stripDisparity(const float* left, const float* right, int width, int window,
+                                  int maxShift, double threshold) {
+  std::vector<float> out(static_cast<std::size_t>(width));
+  std::vector<double> cost;
+  stripDisparity(left, right, width, window, maxShift, threshold, out.data(), cost);
   return out;
 }
 

@@ -123,6 +123,12 @@ SOMOD_RUNTIME_EXPORT Look overview(const RetinaRenderer& renderer,
                                    const RetinaRenderer::Scene& scene, const EyePoses& eyes,
                                    const PipelineSettings& settings, double range, double noise,
                                    Rng& rng);
+/// The same into `out`, whose buffers are reused (a retina of the same size allocates
+/// nothing): what an agent that looks every tick calls. Whatever `out` held is replaced.
+SOMOD_RUNTIME_EXPORT void overview(const RetinaRenderer& renderer,
+                                   const RetinaRenderer::Scene& scene, const EyePoses& eyes,
+                                   const PipelineSettings& settings, double range, double noise,
+                                   Rng& rng, Look& out);
 
 /// The second half: attends look.regions[focus] (none when focus is -1 or out of range),
 /// saccades to it and extracts its features. With `rng` where overview() left it, the look
@@ -138,6 +144,10 @@ SOMOD_RUNTIME_EXPORT void attend(Look& look, int focus, const RetinaRenderer& re
 SOMOD_RUNTIME_EXPORT std::vector<float> stripDisparity(const float* left, const float* right,
                                                        int width, int window, int maxShift,
                                                        double threshold);
+/// The same into out[0, width), with `cost` as scratch (resized to 2 maxShift + 1).
+SOMOD_RUNTIME_EXPORT void stripDisparity(const float* left, const float* right, int width,
+                                         int window, int maxShift, double threshold, float* out,
+                                         std::vector<double>& cost);
 
 /// Where two rays pass nearest each other: the parameters along each (in units of its
 /// direction; negative behind its origin). False when they are parallel.
