@@ -36,17 +36,32 @@ std::vector<unsigned char> objectPixels(const RetinaImage& p, double threshold) 
       if (p.at(x, y) <= threshold) continue;
       double sum = 0;
       int n = 0;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-          if (x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h) {
-            sum += p.at(x + dx, y + dy);
-            ++n;
-          }
+      if (x > 0 && y > 0 && x + 1 < w && y + 1 < h) {
+        // All nine inside: the same sum, in the same order, without the bounds.
+        for (int dy = -1; dy <= 1; ++dy) {
+          const float* const row = &p.intensity[static_cast<std::size_t>((y + dy) * w + x)];
+          sum += row[-1];
+          sum += row[0];
+          sum += row[1];
+        }
+        n = 9;
+      } else {
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h) {
+              sum += p.at(x + dx, y + dy);
+              ++n;
+            }
+      }
+      if (sum > threshold * n) {
+        out[static_cast<std::size_t>(y * w + x)] = 1;
+        continue;
+      }
       const bool across =
           x > 0 && x + 1 < w && p.at(x - 1, y) + p.at(x, y) + p.at(x + 1, y) > 3 * threshold;
       const bool down =
           y > 0 && y + 1 < h && p.at(x, y - 1) + p.at(x, y) + p.at(x, y + 1) > 3 * threshold;
-      out[static_cast<std::size_t>(y * w + x)] = sum > threshold * n || across || down ? 1 : 0;
+      out[static_cast<std::size_t>(y * w + x)] = across || down ? 1 : 0;
     }
   return out;
 }
