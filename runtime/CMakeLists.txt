@@ -57,6 +57,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/service/session.cpp
   src/service/session_query.cpp
   src/service/worlds.cpp
+  src/random.cpp
   src/state/near.cpp
   src/state/state.cpp
   src/step.cpp

@@ -3,6 +3,7 @@ add_executable(runtime_tests
   kinematics_test.cpp
   classifier_test.cpp
   pacing_test.cpp
+  random_test.cpp
   reachability_test.cpp
   perceiver_test.cpp
   retina_test.cpp

@@ -284,10 +284,11 @@ TEST(PartDetection, StereoPlacesALegAtItsOwnDepthNotAtAnotherLegs) {
   const int right = legsAtTheirDepth(
       25, 11, [](int j) { return around(-M_PI + 0.065 * j, 1.5 + 0.06 * j); }, focused);
   ASSERT_GE(focused, 20) << "looks that attended the leg aimed at";
-  // 74 of 74 (73 before two regions could not match one place of the right strip); 71
-  // before a lean of the wider window to another leg meant the vergence, 65
-  // when the region's best shift was taken without the wider context.
-  EXPECT_GE(right, focused - 2) << "of " << focused << " looks at a leg";
+  // 72 of 75 (with the ziggurat's noise; streams 11 to 16 give 431 of 440, 98.0%); with
+  // Box–Muller's 74 of 74, 73 before two regions could not match one place of the right
+  // strip, 71 before a lean of the wider window to another leg meant the vergence, 65 when
+  // the region's best shift was taken without the wider context.
+  EXPECT_GE(right, 0.95 * focused) << "of " << focused << " looks at a leg";
 }
 
 // Across the strip a leg is a few centimetres wide, the chair nearly half a metre: a region

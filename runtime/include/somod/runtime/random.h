@@ -2,13 +2,14 @@
 // seed gives the same run whatever the number of threads.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
+
+#include "somod/runtime/export.h"
 
 namespace somod::runtime {
 
 /// A small counter-based generator (splitmix64) with uniform and Gaussian draws.
-class Rng {
+class SOMOD_RUNTIME_EXPORT Rng {
  public:
   explicit Rng(std::uint64_t seed) : state_(seed) {}
   /// The stream of one agent (or object, with a distinct stream id) at one tick.
@@ -27,26 +28,14 @@ class Rng {
   }
   /// Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
-  /// Standard normal (Box–Muller; the second value is kept for the next call).
-  double normal() {
-    if (hasSpare_) {
-      hasSpare_ = false;
-      return spare_;
-    }
-    double u = 0.0;
-    do u = uniform();
-    while (u <= 0.0);
-    const double v = uniform();
-    const double r = std::sqrt(-2.0 * std::log(u));
-    spare_ = r * std::sin(2.0 * M_PI * v);
-    hasSpare_ = true;
-    return r * std::cos(2.0 * M_PI * v);
-  }
+  /// Standard normal, by the ziggurat method (Marsaglia and Tsang 2000, 128 layers): one
+  /// 64-bit draw per value nearly always (98.8%), the layer from its low 7 bits and the value
+  /// from its top 56, disjoint bits (Doornik 2005); further draws only in a layer's wedge or
+  /// the tail beyond 3.44.
+  double normal();
 
  private:
   std::uint64_t state_;
-  double spare_ = 0.0;
-  bool hasSpare_ = false;
 };
 
 }  // namespace somod::runtime

@@ -1,0 +1,77 @@
+// The Gaussian draw of Rng: the ziggurat method of Marsaglia and Tsang ("The Ziggurat Method
+// for Generating Random Variables", J. Stat. Software 5(8), 2000) with 128 layers of equal
+// area under the half normal density exp(-x^2 / 2). A draw picks a layer and a point across
+// it; inside the layer's rectangle under the next layer up (98.8% of draws) the point is the
+// value, else it is accepted under the curve (a wedge) or taken from the tail beyond r.
+// Unlike the paper's 32-bit version, the layer and the value come from disjoint bits of one
+// 64-bit draw, which removes the correlation Doornik ("An Improved Ziggurat Method to
+// Generate Normal Random Samples", 2005) found between them.
+#include <array>
+#include <cmath>
+
+#include "somod/runtime/random.h"
+
+namespace somod::runtime {
+
+namespace {
+
+constexpr int kLayers = 128;
+constexpr double kTail = 3.442619855899;        // r: where the base layer's tail begins
+constexpr double kArea = 9.91256303526217e-3;   // v: each layer's area
+constexpr double kScale = 36028797018963968.0;  // 2^55: the draw's value bits, signed
+
+struct Tables {
+  std::array<double, kLayers> k{};  // |value bits| below k[i]: inside layer i's rectangle
+  std::array<double, kLayers> w{};  // value bits to x in layer i
+  std::array<double, kLayers> f{};  // the density at layer i's edge
+  Tables() {
+    double x = kTail, previous = kTail;
+    const double q = kArea / std::exp(-0.5 * x * x);
+    k[0] = (x / q) * kScale;
+    k[1] = 0.0;
+    w[0] = q / kScale;
+    w[kLayers - 1] = x / kScale;
+    f[0] = 1.0;
+    f[kLayers - 1] = std::exp(-0.5 * x * x);
+    for (int i = kLayers - 2; i >= 1; --i) {
+      x = std::sqrt(-2.0 * std::log(kArea / x + std::exp(-0.5 * x * x)));
+      k[static_cast<std::size_t>(i + 1)] = (x / previous) * kScale;
+      previous = x;
+      f[static_cast<std::size_t>(i)] = std::exp(-0.5 * x * x);
+      w[static_cast<std::size_t>(i)] = x / kScale;
+    }
+  }
+};
+
+const Tables kTables;
+
+// Uniform in (0, 1]: for logarithms.
+double positive(Rng& rng) {
+  return 1.0 - rng.uniform();
+}
+
+}  // namespace
+
+double Rng::normal() {
+  const Tables& t = kTables;
+  for (;;) {
+    const std::uint64_t bits = next();
+    const auto layer = static_cast<std::size_t>(bits & (kLayers - 1));
+    const std::int64_t value = static_cast<std::int64_t>(bits) >> 8;  // bits 8 to 63, signed
+    const double x = static_cast<double>(value) * t.w[layer];
+    if (std::abs(static_cast<double>(value)) < t.k[layer]) return x;
+    if (layer == 0) {
+      // The tail beyond r (Marsaglia 1964): exponentials accepted under the normal's tail.
+      double dx = 0.0, dy = 0.0;
+      do {
+        dx = -std::log(positive(*this)) / kTail;
+        dy = -std::log(positive(*this));
+      } while (dy + dy < dx * dx);
+      return value > 0 ? kTail + dx : -kTail - dx;
+    }
+    // The wedge between the layer's rectangle and the curve.
+    if (t.f[layer] + uniform() * (t.f[layer - 1] - t.f[layer]) < std::exp(-0.5 * x * x)) return x;
+  }
+}
+
+}  // namespace somod::runtime
