@@ -115,6 +115,14 @@ def comparisons(table):
                     "(retina perceivers; counts %s)" % ", ".join(
                         str(int(r["raw"]["agents"])) for r in retina),
                     "ours": max(fits) if fits else 0, "peer": None, "ratio": None})
+    # The design budget: 1,000 perceiving agents within a 30 Hz frame, with a world's
+    # saccades_per_tick bounding the worst ticks (BM_TickRetinaBudget/AGENTS/SACCADES).
+    for r in find(table, r"^BM_TickRetinaBudget/1000/"):
+        if "p99_ms" not in r["counters"]:
+            continue
+        out.append({"what": "runtime: p99 tick of 1,000 retina agents with %s saccades a tick "
+                    "(ms; a 30 Hz frame is 33.3)" % r["name"].split("/")[2],
+                    "ours": r["counters"]["p99_ms"], "peer": None, "ratio": None})
     return out
 
 

@@ -2,6 +2,7 @@
 // placement experiments (measures_placements.cpp).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -61,6 +62,9 @@ struct Conditions {
   double saccadeInterval = 0.0;  ///< seconds, every agent's (perception.md, "Pacing")
   double light = 1.0;            ///< factor on the world's ambient level and lights' intensities
   double noise = -1.0;           ///< every agent's retina noise (standard deviation); < 0: as set
+  /// Placement i's world runs with seed i + 1 + runSeed: the same placements with other
+  /// retina noise and odometry draws.
+  std::uint64_t runSeed = 0;
 };
 
 /// The grasp world (section 7) with its cone, cylinder and sphere and the agent placed and

@@ -104,7 +104,7 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
       }
       w.ambient *= conditions.light;
       for (formats::Light& l : w.lights) l.intensity *= conditions.light;
-      w.seed = static_cast<std::uint64_t>(seed + 1);
+      w.seed = static_cast<std::uint64_t>(seed + 1) + conditions.runSeed;
       model = compileWorld(w).model;
     }
     if (!model)
@@ -142,7 +142,8 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"unknown_looks", unknown},
           {"saccade_interval_s", conditions.saccadeInterval},
           {"light", conditions.light},
-          {"noise", conditions.noise}};
+          {"noise", conditions.noise},
+          {"run_seed", conditions.runSeed}};
 }
 
 }  // namespace

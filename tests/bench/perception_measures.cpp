@@ -5,12 +5,15 @@
 // and, with --json, one JSON object.
 //
 //   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
-//                       [--light F] [--noise SIGMA] [--only WHAT[,WHAT]] [--json]
+//                       [--light F] [--noise SIGMA] [--run-seed K] [--only WHAT[,WHAT]]
+//                       [--json]
 //   WHAT: parts, position, grasp, chair (all by default)
 //   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
 //   and --noise (every agent's retina noise) change the placements' worlds only.
 //   --seed K draws the looks of parts and position from other random streams (K and K + 1
 //   instead of 99 and 77): the same measure on looks no setting was tuned on.
+//   --run-seed K runs placement i's world with seed i + 1 + K instead of i + 1: the same
+//   placements with other retina noise and odometry (the spread of the placement measures).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -179,6 +182,10 @@ int main(int argc, char** argv) {
       if (!number(argv[++i], 0.0, 0.5, "--noise takes a standard deviation of 0 to 0.5",
                   conditions.noise))
         return 2;
+    } else if (!std::strcmp(argv[i], "--run-seed") && i + 1 < argc) {
+      int runSeed = 0;
+      if (!count(argv[++i], runSeed)) return 2;
+      conditions.runSeed = static_cast<std::uint64_t>(runSeed);
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
     } else if (!std::strcmp(argv[i], "--json")) {
@@ -186,7 +193,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
-                   "[--saccade-interval S] [--light F] [--noise SIGMA] "
+                   "[--saccade-interval S] [--light F] [--noise SIGMA] [--run-seed K] "
                    "[--only parts,position,grasp,chair] [--json]\n");
       return 2;
     }
