@@ -27,14 +27,22 @@ void stripDisparity(const float* left, const float* right, int width, int window
   std::fill(out, out + width, nan);
   const int half = window / 2;
   const int shifts = 2 * maxShift + 1;
-  cost.resize(static_cast<std::size_t>(2 * shifts));
+  cost.resize(static_cast<std::size_t>(3 * shifts));
   // Window sums of the pixel `summedAt`, for every shift; slid along the strip to the next
   // pixel (one difference in, one out) when every grey level is on the exact grid, so that
   // sliding gives the very sums that adding the window afresh gives.
   double* const sum = cost.data() + shifts;
+  double* const counts = cost.data() + 2 * shifts;  // pixels in a shift's window (whole numbers)
   int summedAt = -1;
-  bool exact = true;
-  for (int x = 0; x < width && exact; ++x) exact = onExactGrid(left[x]) && onExactGrid(right[x]);
+  int exact = -1;  // whether both strips are on the exact grid; -1 until first asked
+  const auto onGrid = [&] {
+    if (exact < 0) {
+      exact = 1;
+      for (int x = 0; x < width && exact == 1; ++x)
+        exact = onExactGrid(left[x]) && onExactGrid(right[x]) ? 1 : 0;
+    }
+    return exact == 1;
+  };
   for (int x = 0; x < width; ++x) {
     if (left[x] <= threshold) continue;
     int best = -1;
@@ -43,7 +51,7 @@ void stripDisparity(const float* left, const float* right, int width, int window
       // all shifts at once, each still adding its window's differences in the same order as
       // below (so the same costs), without the bounds checks. r[-s] is right[x' + maxShift -
       // s] for the left pixel x'.
-      if (exact && summedAt >= 0 && x - summedAt <= half) {
+      if (summedAt >= 0 && x - summedAt <= half && onGrid()) {
         for (int from = summedAt; from < x; ++from) {
           const float in = left[from + 1 + half], gone = left[from - half];
           const float* const rin = right + (from + 1 + half + maxShift);
@@ -76,17 +84,33 @@ void stripDisparity(const float* left, const float* right, int width, int window
       for (int s = 0; s < shifts; ++s)
         if (best < 0 || c[s] < c[best]) best = s;
     } else {
-      // Near an end of the strip: the window's pixels inside both strips, x + k and x + k - s
-      // in [0, width), are one run of k; added in the same order.
-      for (int s = -maxShift; s <= maxShift; ++s) {
-        const int from = std::max({-half, -x, s - x});
-        const int to = std::min({half, width - 1 - x, width - 1 - x + s});
-        double sad = 0;
-        for (int k = from; k <= to; ++k) sad += std::abs(left[x + k] - right[x + k - s]);
-        const int n = std::max(0, to - from + 1);
-        const double c = n > half ? sad / n : std::numeric_limits<double>::infinity();
-        cost[static_cast<std::size_t>(s + maxShift)] = c;
-        if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s + maxShift;
+      // Near an end of the strip: each shift adds the differences of its window's pixels
+      // inside both strips, x + k and x + k - s in [0, width), in the order of k. Taken k by
+      // k, the shifts a pixel x + k pairs with are one run of s, all summed at once.
+      double* const sad = sum;  // this pixel's own sums: nothing slides into or out of them
+      double* const n = counts;
+      for (int s = 0; s < shifts; ++s) {
+        sad[s] = 0.0;
+        n[s] = 0.0;
+      }
+      for (int k = std::max(-half, -x); k <= std::min(half, width - 1 - x); ++k) {
+        const int xl = x + k;
+        // right[xl - s] for s in [-maxShift, maxShift] with 0 <= xl - s < width.
+        const int from = std::max(-maxShift, xl - (width - 1)), to = std::min(maxShift, xl);
+        const float l = left[xl];
+#if SOMOD_OMP_SIMD
+#pragma omp simd
+#endif
+        for (int s = from; s <= to; ++s) {
+          sad[s + maxShift] += std::abs(l - right[xl - s]);
+          n[s + maxShift] += 1.0;
+        }
+      }
+      summedAt = -1;  // these are not a window to slide
+      for (int s = 0; s < shifts; ++s) {
+        const double c = n[s] > half ? sad[s] / n[s] : std::numeric_limits<double>::infinity();
+        cost[static_cast<std::size_t>(s)] = c;
+        if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s;
       }
     }
     if (best <= 0 || best >= 2 * maxShift || !std::isfinite(cost[static_cast<std::size_t>(best)]))
