@@ -6,7 +6,6 @@
 // Unlike the paper's 32-bit version, the layer and the value come from disjoint bits of one
 // 64-bit draw, which removes the correlation Doornik ("An Improved Ziggurat Method to
 // Generate Normal Random Samples", 2005) found between them.
-#include <array>
 #include <cmath>
 
 #include "somod/runtime/random.h"
@@ -20,30 +19,25 @@ constexpr double kTail = 3.442619855899;        // r: where the base layer's tai
 constexpr double kArea = 9.91256303526217e-3;   // v: each layer's area
 constexpr double kScale = 36028797018963968.0;  // 2^55: the draw's value bits, signed
 
-struct Tables {
-  std::array<double, kLayers> k{};  // |value bits| below k[i]: inside layer i's rectangle
-  std::array<double, kLayers> w{};  // value bits to x in layer i
-  std::array<double, kLayers> f{};  // the density at layer i's edge
-  Tables() {
-    double x = kTail, previous = kTail;
-    const double q = kArea / std::exp(-0.5 * x * x);
-    k[0] = (x / q) * kScale;
-    k[1] = 0.0;
-    w[0] = q / kScale;
-    w[kLayers - 1] = x / kScale;
-    f[0] = 1.0;
-    f[kLayers - 1] = std::exp(-0.5 * x * x);
-    for (int i = kLayers - 2; i >= 1; --i) {
-      x = std::sqrt(-2.0 * std::log(kArea / x + std::exp(-0.5 * x * x)));
-      k[static_cast<std::size_t>(i + 1)] = (x / previous) * kScale;
-      previous = x;
-      f[static_cast<std::size_t>(i)] = std::exp(-0.5 * x * x);
-      w[static_cast<std::size_t>(i)] = x / kScale;
-    }
+detail::ZigguratLayers layers() {
+  detail::ZigguratLayers t{};
+  double x = kTail, previous = kTail;
+  const double q = kArea / std::exp(-0.5 * x * x);
+  t.k[0] = (x / q) * kScale;
+  t.k[1] = 0.0;
+  t.w[0] = q / kScale;
+  t.w[kLayers - 1] = x / kScale;
+  t.f[0] = 1.0;
+  t.f[kLayers - 1] = std::exp(-0.5 * x * x);
+  for (int i = kLayers - 2; i >= 1; --i) {
+    x = std::sqrt(-2.0 * std::log(kArea / x + std::exp(-0.5 * x * x)));
+    t.k[i + 1] = (x / previous) * kScale;
+    previous = x;
+    t.f[i] = std::exp(-0.5 * x * x);
+    t.w[i] = x / kScale;
   }
-};
-
-const Tables kTables;
+  return t;
+}
 
 // Uniform in (0, 1]: for logarithms.
 double positive(Rng& rng) {
@@ -52,10 +46,13 @@ double positive(Rng& rng) {
 
 }  // namespace
 
-double Rng::normal() {
-  const Tables& t = kTables;
+namespace detail {
+const ZigguratLayers kZiggurat = layers();
+}  // namespace detail
+
+double Rng::normalBeyond(std::uint64_t bits) {
+  const detail::ZigguratLayers& t = detail::kZiggurat;
   for (;;) {
-    const std::uint64_t bits = next();
     const auto layer = static_cast<std::size_t>(bits & (kLayers - 1));
     const std::int64_t value = static_cast<std::int64_t>(bits) >> 8;  // bits 8 to 63, signed
     const double x = static_cast<double>(value) * t.w[layer];
@@ -71,6 +68,7 @@ double Rng::normal() {
     }
     // The wedge between the layer's rectangle and the curve.
     if (t.f[layer] + uniform() * (t.f[layer - 1] - t.f[layer]) < std::exp(-0.5 * x * x)) return x;
+    bits = next();
   }
 }
 

@@ -8,6 +8,17 @@
 
 namespace somod::runtime {
 
+namespace detail {
+/// The ziggurat's layers (runtime/src/random.cpp): a draw whose value bits are below k[layer]
+/// in magnitude is inside the layer's rectangle, and w[layer] scales them to x.
+struct ZigguratLayers {
+  double k[128];
+  double w[128];
+  double f[128];  ///< the density exp(-x^2 / 2) at each layer's edge
+};
+SOMOD_RUNTIME_EXPORT extern const ZigguratLayers kZiggurat;
+}  // namespace detail
+
 /// A small counter-based generator (splitmix64) with uniform and Gaussian draws.
 class SOMOD_RUNTIME_EXPORT Rng {
  public:
@@ -31,10 +42,19 @@ class SOMOD_RUNTIME_EXPORT Rng {
   /// Standard normal, by the ziggurat method (Marsaglia and Tsang 2000, 128 layers): one
   /// 64-bit draw per value nearly always (98.8%), the layer from its low 7 bits and the value
   /// from its top 56, disjoint bits (Doornik 2005); further draws only in a layer's wedge or
-  /// the tail beyond 3.44.
-  double normal();
+  /// the tail beyond 3.44. The rectangle's case is inline; the others are normalBeyond().
+  double normal() {
+    const std::uint64_t bits = next();
+    const std::uint64_t layer = bits & 127U;
+    const std::int64_t value = static_cast<std::int64_t>(bits) >> 8;  // bits 8 to 63, signed
+    const double v = static_cast<double>(value);
+    if ((v < 0 ? -v : v) < detail::kZiggurat.k[layer]) return v * detail::kZiggurat.w[layer];
+    return normalBeyond(bits);
+  }
 
  private:
+  // normal() for a draw outside its layer's rectangle: the wedge or the tail, else new draws.
+  double normalBeyond(std::uint64_t bits);
   std::uint64_t state_;
 };
 
