@@ -22,7 +22,7 @@ constexpr std::uint64_t kOdometryStream = 1ULL
 // are at least this many agents. The other per-agent phases cost a few microseconds per
 // agent: measured, threads cost them more than they give (BM_Tick, docs/running.md).
 constexpr int kParallelAgents = 4;
-constexpr int kParallelNear = 64;  // agents: fewer near lists are quicker made in one thread
+constexpr int kParallelNear = 64;  // agents with retinas: fewer near lists are not worth it
 
 void advanceObjects(const Model& model, State& state, double dt) {
   for (std::size_t i = 0; i < state.instances.size(); ++i) {
@@ -163,13 +163,15 @@ void step(const Model& model, State& state, Perceiver& perceiver, StepTimes* tim
 
   detail::SpatialGrid grid;
   grid.build(state);
-  // Each agent's near list is its own (the grid and the instances are only read).
-#pragma omp parallel for schedule(static) if (n >= kParallelNear)
+  // Each agent's near list is its own (the grid and the instances are only read). On both
+  // threads only when perception keeps them busy anyway: with the oracle, waking the second
+  // thread for the near lists alone made them slower (BM_Tick/1000: 0.75 to 0.88 ms).
+  const bool threads = perceiver.costly() && n >= kParallelAgents;
+#pragma omp parallel for schedule(static) if (threads && n >= kParallelNear)
   for (int i = 0; i < n; ++i) detail::updateNear(model, state, grid, i);
   lap(&StepTimes::near);
 
   std::vector<std::vector<Percept>> percepts(static_cast<std::size_t>(n));
-  const bool threads = perceiver.costly() && n >= kParallelAgents;
   if (model.saccadesPerTick > 0 && perceiver.costly()) {
     perceiveWithinBudget(model, state, perceiver, threads, percepts);
   } else {

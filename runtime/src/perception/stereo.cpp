@@ -8,12 +8,14 @@
 
 namespace somod::runtime {
 
-// Whether a grey level is 0 or a multiple of 2^-49 (every float from 2^-26 up is): then every
-// difference of two of them is one too, and any sum of up to 8 such differences below 1 is
-// exact in a double, whatever the order it is added in.
+namespace {
+// Whether a grey level is 0 or a multiple of 2^-49 (every float from 2^-26 up is): then the
+// float difference of two of them is one too (exact when below 2^-26), and any sum of up to
+// 8 such differences (each below 1) is exact in a double, whatever the order it is added in.
 bool onExactGrid(float v) {
   return v == 0.0f || v >= 0x1p-26f;
 }
+}  // namespace
 
 // Built twice by GCC, for AVX2 and for the baseline, the one the CPU can run picked when the
 // library loads: the sums over all shifts at once then take four doubles an instruction

@@ -144,7 +144,7 @@ SOMOD_RUNTIME_EXPORT void attend(Look& look, int focus, const RetinaRenderer& re
 SOMOD_RUNTIME_EXPORT std::vector<float> stripDisparity(const float* left, const float* right,
                                                        int width, int window, int maxShift,
                                                        double threshold);
-/// The same into out[0, width), with `cost` as scratch (resized to 2 maxShift + 1).
+/// The same into out[0, width), with `cost` as scratch (resized to 3 (2 maxShift + 1)).
 SOMOD_RUNTIME_EXPORT void stripDisparity(const float* left, const float* right, int width,
                                          int window, int maxShift, double threshold, float* out,
                                          std::vector<double>& cost);
