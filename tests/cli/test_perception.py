@@ -151,8 +151,8 @@ def test_perceive_goes_on_to_the_first_look_that_attends_a_region(somod, samples
     assert tick >= 590
     assert "attended: " in r.stdout and "really there: " in r.stdout
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    # The grasp mission ends at tick 1624 with no look attending anything: exit 1, said,
-    # and the last look still pictured.
+    # The grasp mission has ended by tick 1630, with no look attending anything: exit 1,
+    # said, and the last look still pictured.
     late = tmp_path / "late.png"
     r = somod("perceive", world(samples, "grasp"), "--tick", 1630, "--until-attended", "--png", late)
     assert r.returncode == 1, r.stdout + r.stderr
@@ -162,6 +162,30 @@ def test_perceive_goes_on_to_the_first_look_that_attends_a_region(somod, samples
               "--png", tmp_path / "t.png")
     assert r.returncode == 2 and "a training view is one look" in r.stderr
     assert not (tmp_path / "t.png").exists()
+
+
+def test_perceive_goes_on_to_the_first_look_that_recognises_what_it_attends(somod, samples, tmp_path):
+    png = tmp_path / "eyes.png"
+    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--until-recognised", "--png", png)
+    assert r.returncode == 0, r.stderr
+    tick = int(re.search(r"ana at tick (\d+)", r.stdout).group(1))
+    attended = re.search(r"attended: (\w+) \((\d+)%\)", r.stdout)
+    assert tick >= 590 and attended, r.stdout
+    assert attended.group(1) in ("cone", "cylinder", "sphere"), r.stdout
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # --until-attended stops at the first look attending anything, recognised or not: never
+    # later than --until-recognised.
+    r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--until-attended", "--png", png)
+    assert r.returncode == 0, r.stderr
+    assert int(re.search(r"ana at tick (\d+)", r.stdout).group(1)) <= tick
+    late = tmp_path / "late.png"
+    r = somod("perceive", world(samples, "grasp"), "--tick", 1630, "--until-recognised", "--png", late)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "ana recognised nothing from tick 1630 to tick 1630 (its missions ended)" in r.stderr
+    assert late.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    r = somod("perceive", "--training", os.path.join(samples, "objects", "cone.smobj"), "--until-recognised",
+              "--png", tmp_path / "t.png")
+    assert r.returncode == 2 and "--until-recognised goes on through a world's run" in r.stderr
 
 
 def test_a_damaged_model_is_refused_naming_the_file(somod, samples, tmp_path):

@@ -17,13 +17,14 @@ namespace {
 
 // What a look says when its foveal view holds too little of a silhouette (perception.md).
 constexpr const char* kNoSilhouette = "too little of a silhouette in focus to classify";
-constexpr double kUntilSeconds = 600.0;  // simulated seconds --until-attended goes on for at most
+constexpr double kUntilSeconds = 600.0;  // simulated seconds --until-* goes on for at most
 
 struct Options {
   std::string world;
   std::string agent;
   std::int64_t tick = 0;
   bool untilAttended = false;
+  bool untilRecognised = false;
   std::string png;
   std::vector<std::string> training;
   int view = 0;
@@ -121,16 +122,20 @@ int worldView(const Options& o) {
                         state.agents[static_cast<std::size_t>(agent)].percepts);
   };
   runtime::RetinaPerceiver::Glance g = lookNow();
-  // --until-attended: on, tick by tick, to the first look that attends a region, while the
+  // --until-attended: on, tick by tick, to the first look that attends a region (and with
+  // --until-recognised, whose region is classified as a class, not unknown), while the
   // missions run and for at most kUntilSeconds of simulated time.
+  const bool goOn = o.untilAttended || o.untilRecognised;
+  const auto wanted = [&] {
+    return o.untilRecognised ? g.percept && g.percept->classIndex >= 0 : g.look.focus >= 0;
+  };
   const std::int64_t lastTick =
       state.tick + static_cast<std::int64_t>(std::ceil(kUntilSeconds / model.timeStep));
-  while (o.untilAttended && g.look.focus < 0 && state.tick < lastTick &&
-         !runtime::missionsEnded(state)) {
+  while (goOn && !wanted() && state.tick < lastTick && !runtime::missionsEnded(state)) {
     runtime::step(model, state, *perceivers);
     g = lookNow();
   }
-  const bool notFound = o.untilAttended && g.look.focus < 0;
+  const bool notFound = goOn && !wanted();
   const runtime::AgentModel& am = model.agents[static_cast<std::size_t>(agent)];
   std::vector<std::string> caption{am.name + " at tick " + std::to_string(state.tick) + " (" +
                                    fixed(state.time, 2) + " s), " +
@@ -168,8 +173,9 @@ int worldView(const Options& o) {
   printDiagnostics(d);
   if (d.hasErrors()) return kUsage;
   if (notFound) {
-    std::cerr << o.world << ": " << am.name << " attended no region from tick " << o.tick
-              << " to tick " << state.tick << " ("
+    std::cerr << o.world << ": " << am.name
+              << (o.untilRecognised ? " recognised nothing" : " attended no region")
+              << " from tick " << o.tick << " to tick " << state.tick << " ("
               << (runtime::missionsEnded(state) ? "its missions ended"
                                                 : fixed(kUntilSeconds, 0) + " s simulated")
               << "); the picture is of the last look\n";
@@ -190,6 +196,9 @@ void addPerceive(CLI::App& app, int* exitCode) {
   cmd->add_flag("--until-attended", o->untilAttended,
                 "Then go on to the first tick whose look attends a region (a saccade; within "
                 "600 simulated seconds, while the missions run)");
+  cmd->add_flag("--until-recognised", o->untilRecognised,
+                "Then go on to the first tick whose look classifies the region it attends as "
+                "a class, not unknown (as --until-attended)");
   cmd->add_option("--png", o->png, "Picture to write")->required();
   cmd->add_option("--training", o->training,
                   "Show a training view of these object files instead of a world");
@@ -200,9 +209,9 @@ void addPerceive(CLI::App& app, int* exitCode) {
                   "Perception model (default: the agent's, or the shipped default for its retina)");
   cmd->callback([o, exitCode] {
     if (!o->training.empty()) {
-      if (o->untilAttended) {
-        std::cerr << "somod perceive: --until-attended goes on through a world's run; a "
-                     "training view is one look\n";
+      if (o->untilAttended || o->untilRecognised) {
+        std::cerr << "somod perceive: --until-" << (o->untilRecognised ? "recognised" : "attended")
+                  << " goes on through a world's run; a training view is one look\n";
         *exitCode = kUsage;
         return;
       }
