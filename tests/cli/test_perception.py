@@ -143,6 +143,20 @@ def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_p
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def refused_past_the_missions_and_for_a_training_view(somod, samples, tmp_path, flag, says):
+    """The grasp mission has ended by tick 1630 with nothing found: exit 1, said, and the
+    last look still pictured; a training view is one look, so the flag is refused there."""
+    late = tmp_path / "late.png"
+    r = somod("perceive", world(samples, "grasp"), "--tick", 1630, flag, "--png", late)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "ana %s from tick 1630 to tick 1630 (its missions ended)" % says in r.stderr
+    assert late.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    r = somod("perceive", "--training", os.path.join(samples, "objects", "cone.smobj"), flag,
+              "--png", tmp_path / "t.png")
+    assert r.returncode == 2 and flag + " goes on through a world's run; a training view is one look" in r.stderr
+    assert not (tmp_path / "t.png").exists()
+
+
 def test_perceive_goes_on_to_the_first_look_that_attends_a_region(somod, samples, tmp_path):
     png = tmp_path / "eyes.png"
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--until-attended", "--png", png)
@@ -151,17 +165,8 @@ def test_perceive_goes_on_to_the_first_look_that_attends_a_region(somod, samples
     assert tick >= 590
     assert "attended: " in r.stdout and "really there: " in r.stdout
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    # The grasp mission has ended by tick 1630, with no look attending anything: exit 1,
-    # said, and the last look still pictured.
-    late = tmp_path / "late.png"
-    r = somod("perceive", world(samples, "grasp"), "--tick", 1630, "--until-attended", "--png", late)
-    assert r.returncode == 1, r.stdout + r.stderr
-    assert "ana attended no region from tick 1630 to tick 1630 (its missions ended)" in r.stderr
-    assert late.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    r = somod("perceive", "--training", os.path.join(samples, "objects", "cone.smobj"), "--until-attended",
-              "--png", tmp_path / "t.png")
-    assert r.returncode == 2 and "a training view is one look" in r.stderr
-    assert not (tmp_path / "t.png").exists()
+    refused_past_the_missions_and_for_a_training_view(somod, samples, tmp_path, "--until-attended",
+                                                      "attended no region")
 
 
 def test_perceive_goes_on_to_the_first_look_that_recognises_what_it_attends(somod, samples, tmp_path):
@@ -178,14 +183,8 @@ def test_perceive_goes_on_to_the_first_look_that_recognises_what_it_attends(somo
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--until-attended", "--png", png)
     assert r.returncode == 0, r.stderr
     assert int(re.search(r"ana at tick (\d+)", r.stdout).group(1)) <= tick
-    late = tmp_path / "late.png"
-    r = somod("perceive", world(samples, "grasp"), "--tick", 1630, "--until-recognised", "--png", late)
-    assert r.returncode == 1, r.stdout + r.stderr
-    assert "ana recognised nothing from tick 1630 to tick 1630 (its missions ended)" in r.stderr
-    assert late.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    r = somod("perceive", "--training", os.path.join(samples, "objects", "cone.smobj"), "--until-recognised",
-              "--png", tmp_path / "t.png")
-    assert r.returncode == 2 and "--until-recognised goes on through a world's run" in r.stderr
+    refused_past_the_missions_and_for_a_training_view(somod, samples, tmp_path, "--until-recognised",
+                                                      "recognised nothing")
 
 
 def test_a_damaged_model_is_refused_naming_the_file(somod, samples, tmp_path):

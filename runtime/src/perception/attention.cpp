@@ -488,7 +488,7 @@ void overview(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene
   renderer.render(scene, g.left, settings.retina, range, noise, &rng, out.left);
   renderer.render(scene, g.right, settings.retina, range, noise, &rng, out.right);
   const int w = settings.retina.width;
-  out.disparity.assign(out.left.intensity.size(), std::numeric_limits<float>::quiet_NaN());
+  out.disparity.resize(out.left.intensity.size());  // every row written by stripDisparity()
   const int maxShift = std::max(4, w / 4);
   OverviewScratch& scratch = overviewScratch();
   std::vector<double>& cost = scratch.cost;

@@ -47,53 +47,29 @@ void stripDisparity(const float* left, const float* right, int width, int window
   };
   for (int x = 0; x < width; ++x) {
     if (left[x] <= threshold) continue;
-    int best = -1;
-    if (x - half - maxShift >= 0 && x + half + maxShift < width) {
-      // Every pixel of every shift's window is inside both strips: the sums are formed for
-      // all shifts at once, each still adding its window's differences in the same order as
-      // below (so the same costs), without the bounds checks. r[-s] is right[x' + maxShift -
-      // s] for the left pixel x'.
-      if (summedAt >= 0 && x - summedAt <= half && onGrid()) {
-        for (int from = summedAt; from < x; ++from) {
-          const float in = left[from + 1 + half], gone = left[from - half];
-          const float* const rin = right + (from + 1 + half + maxShift);
-          const float* const rgone = right + (from - half + maxShift);
+    // Inner: every pixel of every shift's window is inside both strips.
+    const bool inner = x - half - maxShift >= 0 && x + half + maxShift < width;
+    if (inner && summedAt >= 0 && x - summedAt <= half && onGrid()) {
+      // The window sums of the inner pixel summedAt, one pixel in and one out per step.
+      // r[-s] is right[x' + maxShift - s] for the left pixel x'.
+      for (int from = summedAt; from < x; ++from) {
+        const float in = left[from + 1 + half], gone = left[from - half];
+        const float* const rin = right + (from + 1 + half + maxShift);
+        const float* const rgone = right + (from - half + maxShift);
 #if SOMOD_OMP_SIMD
 #pragma omp simd
 #endif
-          for (int s = 0; s < shifts; ++s)
-            sum[s] += static_cast<double>(std::abs(in - rin[-s])) -
-                      static_cast<double>(std::abs(gone - rgone[-s]));
-        }
-      } else {
-        for (int s = 0; s < shifts; ++s) sum[s] = 0.0;
-        for (int k = -half; k <= half; ++k) {
-          const float l = left[x + k];
-          const float* const r = right + (x + k + maxShift);
-#if SOMOD_OMP_SIMD
-#pragma omp simd
-#endif
-          for (int s = 0; s < shifts; ++s) sum[s] += std::abs(l - r[-s]);
-        }
+        for (int s = 0; s < shifts; ++s)
+          sum[s] += static_cast<double>(std::abs(in - rin[-s])) -
+                    static_cast<double>(std::abs(gone - rgone[-s]));
       }
-      summedAt = x;
-      double* const c = cost.data();
-      const int n = 2 * half + 1;
-#if SOMOD_OMP_SIMD
-#pragma omp simd
-#endif
-      for (int s = 0; s < shifts; ++s) c[s] = sum[s] / n;
-      for (int s = 0; s < shifts; ++s)
-        if (best < 0 || c[s] < c[best]) best = s;
     } else {
-      // Near an end of the strip: each shift adds the differences of its window's pixels
-      // inside both strips, x + k and x + k - s in [0, width), in the order of k. Taken k by
-      // k, the shifts a pixel x + k pairs with are one run of s, all summed at once.
-      double* const sad = sum;  // this pixel's own sums: nothing slides into or out of them
-      double* const n = counts;
+      // Each shift adds the differences of its window's pixels inside both strips, x + k
+      // and x + k - s in [0, width), in the order of k. Taken k by k, the shifts the pixel
+      // x + k pairs with are one run of s, all summed at once (all of them for an inner x).
       for (int s = 0; s < shifts; ++s) {
-        sad[s] = 0.0;
-        n[s] = 0.0;
+        sum[s] = 0.0;
+        counts[s] = 0.0;
       }
       for (int k = std::max(-half, -x); k <= std::min(half, width - 1 - x); ++k) {
         const int xl = x + k;
@@ -104,16 +80,18 @@ void stripDisparity(const float* left, const float* right, int width, int window
 #pragma omp simd
 #endif
         for (int s = from; s <= to; ++s) {
-          sad[s + maxShift] += std::abs(l - right[xl - s]);
-          n[s + maxShift] += 1.0;
+          sum[s + maxShift] += std::abs(l - right[xl - s]);
+          counts[s + maxShift] += 1.0;
         }
       }
-      summedAt = -1;  // these are not a window to slide
-      for (int s = 0; s < shifts; ++s) {
-        const double c = n[s] > half ? sad[s] / n[s] : std::numeric_limits<double>::infinity();
-        cost[static_cast<std::size_t>(s)] = c;
-        if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s;
-      }
+    }
+    summedAt = inner ? x : -1;  // only an inner pixel's full windows slide on
+    int best = -1;
+    for (int s = 0; s < shifts; ++s) {
+      const double c =
+          counts[s] > half ? sum[s] / counts[s] : std::numeric_limits<double>::infinity();
+      cost[static_cast<std::size_t>(s)] = c;
+      if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s;
     }
     if (best <= 0 || best >= 2 * maxShift || !std::isfinite(cost[static_cast<std::size_t>(best)]))
       continue;
