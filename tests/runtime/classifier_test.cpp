@@ -91,6 +91,7 @@ TEST(Classifier, MlpTrainingStopsOnceRoundsDoNoBetterOnViewsSetAside) {
   options.views = 150;
   options.seed = 5;
   options.classifierOptions.seed = 5;
+  options.classifierOptions.hidden = {40};  // one network's rounds
   std::vector<std::string> rounds;
   options.classifierOptions.progress = [&](const std::string& how) { rounds.push_back(how); };
   TrainingReport report;
@@ -500,6 +501,30 @@ TEST(Classifier, AnMlpCommitteeAveragesItsNetworksScores) {
                                    tooMany, error),
             nullptr);
   EXPECT_EQ(error, "a committee of MLPs has 1 to 8 networks, not 9");
+}
+
+// With no layers given the MLP is the default committee: a network of 40 hidden units and
+// one of 60 and 30 (network 2 from seed + 1), saved as two; with a committee size and no
+// layers, networks of 40.
+TEST(Classifier, TheDefaultMlpIsANetworkOf40AndOneOf60And30) {
+  const Trained mixed("mlp", 5, {}), two("mlp", 5, {}, 2);
+  ASSERT_TRUE(mixed.model && two.model);
+  EXPECT_GE(mixed.report.test.accuracy, 0.9);
+  const auto text = [](const PerceptionModel& m, const std::string& name) {
+    const fs::path file = scratch(name);
+    EXPECT_FALSE(m.save(file.string()).hasErrors());
+    std::ifstream in(file);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string a = text(*mixed.model, "default-mlp.yml"), b = text(*two.model, "two.yml");
+  const std::size_t forty = a.find("[ 260, 40, 3 ]"), sixty = a.find("[ 260, 60, 30, 3 ]");
+  EXPECT_NE(forty, std::string::npos);
+  EXPECT_NE(sixty, std::string::npos);
+  EXPECT_LT(forty, sixty) << "the network of 40 first";
+  const std::size_t first = b.find("[ 260, 40, 3 ]");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_NE(b.find("[ 260, 40, 3 ]", first + 1), std::string::npos);
+  EXPECT_EQ(b.find("[ 260, 60, 30, 3 ]"), std::string::npos);
 }
 
 TEST(Classifier, FeaturesOfTheWrongLengthAreUnknown) {

@@ -30,7 +30,9 @@ struct Options {
   int views = 300;
   double noise = 0.02;
   std::uint64_t seed = 1;
-  std::string hidden = "40";  // the hidden layers: "60,30", or several networks' "40/60,30"
+  // The hidden layers: "60,30", or several networks' "40/60,30"; empty: the library's default
+  // (runtime::kDefaultMlpLayouts, or networks of 40 with --committee).
+  std::string hidden;
   int committee = 1;
   int epochs = 0;  // 0: the classifier's default
   bool rprop = false;
@@ -111,7 +113,9 @@ std::string parseFovea(const std::string& text, int& columns, int& rows) {
 
 int run(const Options& o) {
   std::vector<std::vector<int>> layouts;
-  parseLayouts(o.hidden, layouts);  // checked by the option's validator
+  // The layouts trained, as written in the model's notes.
+  const std::string hidden = !o.hidden.empty() ? o.hidden : o.committee > 1 ? "40" : "40/60,30";
+  parseLayouts(hidden, layouts);  // checked by the option's validator
   if (layouts.size() > 1 && o.committee > 1) {
     std::cerr << "somod train: --committee " << o.committee << " with " << layouts.size()
               << " networks in --hidden " << o.hidden << ": give one or the other\n";
@@ -189,7 +193,7 @@ int run(const Options& o) {
   model->notes = notes;
   if (o.classifier == "mlp") {
     model->notes +=
-        "; hidden layers " + o.hidden +
+        "; hidden layers " + hidden +
         (o.committee > 1 ? ", a committee of " + std::to_string(o.committee) : std::string());
   }
   if (!foveal)
@@ -261,7 +265,8 @@ void addTrain(CLI::App& app, int* exitCode) {
   cmd->add_option("--seed", o->seed, "Seed of the views and the training");
   cmd->add_option("--hidden", o->hidden,
                   "Hidden units of the MLP, one layer (40) or several, input side first (60,30); "
-                  "a committee of networks of other layers with / between them (40/60,30)")
+                  "a committee of networks of other layers with / between them; 40/60,30 when "
+                  "not given (40 with --committee)")
       ->check(CLI::Validator(
           [](const std::string& text) {
             std::vector<std::vector<int>> layouts;

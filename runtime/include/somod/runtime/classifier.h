@@ -34,11 +34,20 @@ SOMOD_RUNTIME_EXPORT std::vector<ClassifierManifest> classifierManifests();
 /// The most networks an MLP committee may have.
 inline constexpr int kMaxCommittee = 8;
 
+/// The MLP's default: two networks, one of 40 hidden units and one of 60 and 30, their scores
+/// averaged. On 4,000 views per class of the five primitives (sigma 0.02) it is right on 99.06
+/// to 99.44% of the held-out views over nine seeds, where one network of 40 is on 98.67 to
+/// 99.38%, at about twice the training and prediction time.
+inline const std::vector<std::vector<int>> kDefaultMlpLayouts = {{40}, {60, 30}};
+
 /// Training choices; each kind reads the ones it knows.
 struct ClassifierOptions {
-  std::vector<int> hidden = {40};  ///< mlp: units of each hidden layer, input side first
-  int iterations = 2000;           ///< mlp: epochs at most; som: epochs
-  bool rprop = false;              ///< mlp: resilient propagation instead of plain back-propagation
+  /// mlp: units of each hidden layer, input side first. Empty (the default): a committee of
+  /// one network of 40 units and one of 60 and 30 (kDefaultMlpLayouts), or, with a committee
+  /// of several, networks of 40 units.
+  std::vector<int> hidden;
+  int iterations = 2000;  ///< mlp: epochs at most; som: epochs
+  bool rprop = false;     ///< mlp: resilient propagation instead of plain back-propagation
   /// mlp: networks trained, each from its own initial weights (seed, seed + 1, ...) and its
   /// own tenth of the views set aside, whose scores are averaged (1 to kMaxCommittee).
   int committee = 1;

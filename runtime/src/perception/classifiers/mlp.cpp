@@ -255,16 +255,23 @@ class Mlp : public Classifier {
 
   std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
                     const ClassifierOptions& options) override {
-    const int count =
-        options.members.empty() ? options.committee : static_cast<int>(options.members.size());
+    // The layers of each network: the members given, else `committee` networks of `hidden`,
+    // else the default committee (networks of 40 units when a committee size is given).
+    std::vector<std::vector<int>> layouts = options.members;
+    if (layouts.empty() && options.hidden.empty() && options.committee == 1)
+      layouts = kDefaultMlpLayouts;
+    const int count = layouts.empty() ? options.committee : static_cast<int>(layouts.size());
     if (count < 1 || count > kMaxCommittee)
       return "a committee of MLPs has 1 to " + std::to_string(kMaxCommittee) + " networks, not " +
              std::to_string(count);
+    if (layouts.empty())
+      layouts.assign(static_cast<std::size_t>(count),
+                     options.hidden.empty() ? std::vector<int>{40} : options.hidden);
     nets_.assign(static_cast<std::size_t>(count), Network());
     for (int i = 0; i < count; ++i) {
       ClassifierOptions one = options;
       one.seed = options.seed + static_cast<std::uint64_t>(i);
-      if (!options.members.empty()) one.hidden = options.members[static_cast<std::size_t>(i)];
+      one.hidden = layouts[static_cast<std::size_t>(i)];
       if (count > 1 && options.progress)
         one.progress = [&, i, count](const std::string& how) {
           options.progress("network " + std::to_string(i + 1) + " of " + std::to_string(count) +

@@ -41,7 +41,7 @@ std::vector<ClassifierManifest> classifierManifests() {
   return {
       {"mlp",
        "multi-layer perceptron trained by back-propagation (the paper's BPNN); RPROP as an option",
-       {{"hidden", "40"}, {"iterations", "2000"}, {"rprop", "false"}, {"committee", "1"}}},
+       {{"hidden", "40/60,30"}, {"iterations", "2000"}, {"rprop", "false"}, {"committee", "1"}}},
       {"som",
        "self-organising (Kohonen) map with units labelled by the samples they win",
        {{"side", "14"}, {"epochs", "60"}}},
