@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -23,15 +24,20 @@ namespace {
 
 constexpr int kBatch = 256;
 
+// The MLP kinds are one network of 40 hidden units, but for mlp-default: the committee
+// somod train makes by default (a network of 40 and one of 60 and 30).
 struct Kind {
   const char* name;
   const char* classifier;
   bool rprop;
+  bool committee = false;
 };
 const Kind kKinds[] = {{"mlp-backprop", "mlp", false},
                        {"mlp-rprop", "mlp", true},
                        {"som", "som", false},
-                       {"knn", "knn", false}};
+                       {"knn", "knn", false},
+                       {"mlp-default", "mlp", false, true}};
+constexpr int kKindCount = static_cast<int>(std::size(kKinds));
 
 // The five primitives, their training views (200 per class) and held-out views (50 per
 // class, another seed: viewpoints training never saw).
@@ -66,6 +72,7 @@ struct Views {
   std::unique_ptr<PerceptionModel> fit(const Kind& kind, int iterations) const {
     ClassifierOptions o;
     o.rprop = kind.rprop;
+    if (!kind.committee) o.hidden = {40};
     if (iterations > 0) o.iterations = iterations;
     std::string error;
     auto m = PerceptionModel::train(kind.classifier, classes, options.pipeline, samples, features,
@@ -94,6 +101,7 @@ BENCHMARK(BM_Train)
     ->ArgsProduct({{0, 1}, {100, 300, 1000, 2000}})
     ->ArgsProduct({{2}, {0}})
     ->ArgsProduct({{3}, {0}})
+    ->ArgsProduct({{4}, {0}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
@@ -137,8 +145,8 @@ BENCHMARK(BM_TimeToTarget)
     ->UseRealTime();
 
 const PerceptionModel& trained(int kind) {
-  static std::unique_ptr<PerceptionModel> models[4];
-  static std::once_flag once[4];
+  static std::unique_ptr<PerceptionModel> models[kKindCount];
+  static std::once_flag once[kKindCount];
   std::call_once(once[kind], [&] { models[kind] = views().fit(kKinds[kind], 0); });
   return *models[kind];
 }
@@ -153,7 +161,7 @@ void BM_Predict(benchmark::State& bench) {
   bench.SetItemsProcessed(static_cast<std::int64_t>(bench.iterations()));
   bench.SetLabel(kKinds[bench.range(0)].name);
 }
-BENCHMARK(BM_Predict)->DenseRange(0, 3)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_Predict)->DenseRange(0, kKindCount - 1)->Threads(1)->Threads(2)->UseRealTime();
 
 // Batches of 256 in one call; arg: kind.
 void BM_PredictBatch(benchmark::State& bench) {
@@ -168,7 +176,7 @@ void BM_PredictBatch(benchmark::State& bench) {
   bench.SetItemsProcessed(static_cast<std::int64_t>(bench.iterations()) * kBatch);
   bench.SetLabel(std::string(kKinds[bench.range(0)].name) + ", batches of 256");
 }
-BENCHMARK(BM_PredictBatch)->DenseRange(0, 3)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_PredictBatch)->DenseRange(0, kKindCount - 1)->Threads(1)->Threads(2)->UseRealTime();
 
 }  // namespace
 }  // namespace somod::runtime

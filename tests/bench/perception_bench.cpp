@@ -241,6 +241,29 @@ void BM_Predict(benchmark::State& bench) {
 }
 BENCHMARK(BM_Predict)->Unit(benchmark::kMicrosecond);
 
+// One prediction of the MLP somod train makes by default, a committee of a network of 40
+// hidden units and one of 60 and 30, trained at setup on a few views of the grasp world's
+// classes (its accuracy does not matter here, only its two forward passes).
+void BM_PredictDefaultMlp(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  TrainingOptions options;
+  options.views = 12;
+  options.classifierOptions.iterations = 20;
+  std::string error;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      bench::trainedOn(*g.model, options, error);
+  if (!classifier) return bench.SkipWithError(error.c_str());
+  const RetinaPerceiver perceiver(*g.model, classifier);
+  Rng rng(7);
+  const RetinaPerceiver::Glance glance = perceiver.glance(*g.model, g.state, 0, rng, {});
+  if (!glance.look.observation) return bench.SkipWithError("nothing in focus");
+  const std::vector<float>& features = glance.look.observation->features;
+  for (auto _ : bench) benchmark::DoNotOptimize(classifier->predict(features).label);
+  bench.SetLabel(classifier->kind() + " 40/60,30, " + std::to_string(features.size()) +
+                 " features");
+}
+BENCHMARK(BM_PredictDefaultMlp)->Unit(benchmark::kMicrosecond);
+
 // The features of the attended object's foveal view (the shipped model's extractor): the
 // "features" stage of a look, apart from sensing (rendering, stereo, regions, saccade) and
 // classifying (BM_Predict). Arg: 1 or 2 (dimensions of the retina).
