@@ -275,7 +275,8 @@ TEST(Look, ClassifiesOnlyAFovealViewThatHoldsASilhouette) {
 // The depth the features' sizes in metres come from: both eyes' foveal views of a sphere
 // straight ahead measure how far its outline is (about its centre's distance, the limb) to a
 // fraction of a percent, several times closer than the overview strips' disparity does;
-// those of 64x64 images to about a percent, half the error of the images' own stereo.
+// those of 64x64 images to about a percent, half the error of the images' own stereo. The
+// point they triangulate (the percept's place) is as close, and its error estimate finer.
 TEST(Look, FovealStereoMeasuresTheDepthOfTheRegionInFocus) {
   PipelineSettings settings, images;
   images.retina.width = images.retina.height = 64;
@@ -284,8 +285,9 @@ TEST(Look, FovealStereoMeasuresTheDepthOfTheRegionInFocus) {
     const auto model = world("sphere", Vec3(distance, 0, -0.06), Vec3(0, 0, 3));
     RetinaRenderer renderer(*model);
     const auto scene = renderer.scene(makeState(*model), {0});
-    double foveal = 0, overview = 0;
-    int looks = 0;
+    const Vec3 centre = makeState(*model).instances[0].bounds.center();
+    double foveal = 0, overview = 0, place = 0, overviewPlace = 0, high = 0;
+    int looks = 0, tighter = 0;
     for (int seed = 0; seed < 20; ++seed) {
       Rng rng(static_cast<std::uint64_t>(seed));
       const Look l = look(renderer, *scene, eyesOn(Vec3(distance, 0, 0)), retina, 10.0, 0.02, rng,
@@ -298,6 +300,15 @@ TEST(Look, FovealStereoMeasuresTheDepthOfTheRegionInFocus) {
       const double truth = (Vec3(distance, 0, 0) - f.eye.translation()).norm();
       foveal += std::abs(f.depth - truth) / truth;
       overview += std::abs(l.observation->region.depth - truth) / truth;
+      // The silhouette's centre triangulated, and the error of half a foveal pixel. Across
+      // and along the line of sight; the light straight above leaves the sphere's underside
+      // in shade below the threshold, so the silhouette's centre is a little high.
+      const Vec3 off = f.stereoPosition - centre;
+      place += off.head<2>().norm() / truth;
+      overviewPlace += (l.observation->region.position - centre).head<2>().norm() / truth;
+      high = std::max(high, std::abs(off.z()));
+      EXPECT_GT(f.stereoError, 0.0);
+      tighter += f.stereoError < l.observation->region.error ? 1 : 0;
       ++looks;
     }
     EXPECT_GE(looks, 18) << distance << " m, " << retina.describe() << ": looks matched";
@@ -310,6 +321,14 @@ TEST(Look, FovealStereoMeasuresTheDepthOfTheRegionInFocus) {
         << distance << " m, " << retina.describe() << ": mean error of the foveal depth, of range";
     EXPECT_LT(foveal, (strips ? 0.25 : 0.6) * overview)
         << distance << " m, " << retina.describe() << ": against the overview's " << overview;
+    place /= looks;
+    overviewPlace /= looks;
+    EXPECT_LT(place, strips ? 0.01 : 0.015)
+        << distance << " m, " << retina.describe() << ": mean error of the foveal position";
+    EXPECT_LT(place, (strips ? 0.3 : 0.7) * overviewPlace)
+        << distance << " m, " << retina.describe() << ": against the overview's " << overviewPlace;
+    EXPECT_EQ(tighter, looks) << "half a foveal pixel is a finer error than half a strip's";
+    EXPECT_LT(high, 0.035) << distance << " m: metres above or below the centre";
   }
   // Without foveal stereo the depth is the overview's.
   settings.fovealStereo = false;

@@ -392,8 +392,8 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
   }
   // Last, so that the views above have the same noise with or without it.
   if (settings.fovealStereo) {
-    const double refined =
-        fovealDepth(renderer, scene, f, coarse, rightEye, depth, range, noise, rng);
+    const double refined = fovealDepth(renderer, scene, f, coarse, rightEye, depth, range, noise,
+                                       rng, f.stereoPosition, f.stereoError);
     f.stereoDepth = !std::isnan(refined);
     if (f.stereoDepth) depth = refined;
   }

@@ -53,10 +53,11 @@ double parabolaOffset(double a, double b, double c);
 /// of `spec` across the middle of the silhouette's box. Those rows of the box, widened by a
 /// few columns, are matched against the right view by the mean absolute difference at each shift
 /// (those of depths from `depth` / 2 to `depth` * 2), the best refined by a parabola, and
-/// triangulated. NaN when there is no silhouette, the best shift is at the end of the search, or
-/// the depth found is outside that range.
+/// triangulated: `position` gets that point and `error` half the distance between the points
+/// at that disparity ±0.5 px. NaN (and neither set) when there is no silhouette, the best shift
+/// is at the end of the search, or the depth found is outside that range.
 double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
                    const Foveal& f, const RetinaSpec& spec, const Vec3& rightEye, double depth,
-                   double range, double noise, Rng& rng);
+                   double range, double noise, Rng& rng, Vec3& position, double& error);
 
 }  // namespace somod::runtime::detail

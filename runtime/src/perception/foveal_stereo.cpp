@@ -42,7 +42,7 @@ double parabolaOffset(double a, double b, double c) {
 
 double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
                    const Foveal& f, const RetinaSpec& spec, const Vec3& rightEye, double depth,
-                   double range, double noise, Rng& rng) {
+                   double range, double noise, Rng& rng, Vec3& position, double& error) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const RetinaImage& left = f.patch;
   int x0 = left.width, x1 = -1, y0 = left.height, y1 = -1;
@@ -90,11 +90,17 @@ double fovealDepth(const RetinaRenderer& renderer, const RetinaRenderer::Scene& 
                      cost[static_cast<std::size_t>(best + 1)]);
   const double xc = 0.5 * (x0 + x1), yc = 0.5 * (y0 + y1);
   const Vec3 origin = f.eye.translation();
-  const Vec3 point = triangulate(origin, f.eye.linear() * pixelDirection(spec, xc, yc), rightEye,
-                                 rightFrame.linear() * pixelDirection(spec, xc - d, yc));
+  const Vec3 ray = f.eye.linear() * pixelDirection(spec, xc, yc);
+  const auto at = [&](double shift) {
+    return triangulate(origin, ray, rightEye,
+                       rightFrame.linear() * pixelDirection(spec, xc - shift, yc));
+  };
+  const Vec3 point = at(d);
   const double refined = (point - origin).norm();
   if (!std::isfinite(refined) || refined < depth / kDepthSearch || refined > depth * kDepthSearch)
     return nan;
+  position = point;
+  error = 0.5 * (at(d + 0.5) - at(d - 0.5)).norm();
   return refined;
 }
 

@@ -60,6 +60,11 @@ struct Foveal {
   /// fovealDepth() found a match (stereoDepth), else the overview's.
   double depth = 0.0;
   bool stereoDepth = false;
+  /// With stereoDepth: the world point of the silhouette's centre triangulated from both
+  /// eyes' foveal views, and its error (metres: half the distance between the points at the
+  /// disparity found ±0.5 px of the foveal view).
+  Vec3 stereoPosition = Vec3::Zero();
+  double stereoError = 0.0;
   bool clippedTop = false, clippedBottom = false;  ///< the region runs past the view
   bool attachedAbove = false;  ///< object pixels continue right above the region
   /// The strip crossed a narrow piece of a shape much wider above it (a chair's leg under
