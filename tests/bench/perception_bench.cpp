@@ -80,6 +80,28 @@ BENCHMARK(BM_Rays)
     ->ArgsProduct({{64}, {64}, {0, 3, 1, 4, 2}})
     ->ArgsProduct({{256}, {256}, {0, 3, 1, 4, 2}});
 
+// A model trained at setup on 12 views per class for 20 epochs: the benchmarks that use one
+// time its pipeline (rays, extractor) or its layout (forward passes), not its accuracy.
+std::shared_ptr<const PerceptionModel> quickModel(const GraspScene& g, TrainingOptions options,
+                                                  std::string& error) {
+  options.views = 12;
+  options.classifierOptions.iterations = 20;
+  return bench::trainedOn(*g.model, options, error);
+}
+
+// One prediction per iteration, of the features of what the grasp world's agent attends.
+void predictions(benchmark::State& bench, const GraspScene& g,
+                 const std::shared_ptr<const PerceptionModel>& classifier,
+                 const std::string& label) {
+  const RetinaPerceiver perceiver(*g.model, classifier);
+  Rng rng(7);
+  const RetinaPerceiver::Glance glance = perceiver.glance(*g.model, g.state, 0, rng, {});
+  if (!glance.look.observation) return bench.SkipWithError("nothing in focus");
+  const std::vector<float>& features = glance.look.observation->features;
+  for (auto _ : bench) benchmark::DoNotOptimize(classifier->predict(features).label);
+  bench.SetLabel(label + ", " + std::to_string(features.size()) + " features");
+}
+
 // The whole perception step of one agent with an object in view and nothing remembered
 // (so the saccade, foveal scan, features and classifier always run).
 void perceptionStep(benchmark::State& bench, const Model& model,
@@ -144,11 +166,9 @@ void BM_PerceptionStep1DFovea(benchmark::State& bench) {
   options.pipeline.fovealColumns = static_cast<int>(bench.range(0));
   options.pipeline.fovealRows = static_cast<int>(bench.range(1));
   options.pipeline.fovealStereo = bench.range(2) != 0;
-  options.views = 12;
-  options.classifierOptions.iterations = 20;
+  options.classifierOptions.hidden = {40};  // one network, as performance.md's figures
   std::string error;
-  const std::shared_ptr<const PerceptionModel> classifier =
-      bench::trainedOn(*g.model, options, error);
+  const std::shared_ptr<const PerceptionModel> classifier = quickModel(g, options, error);
   if (!classifier) return bench.SkipWithError(error.c_str());
   perceptionStep(bench, *g.model, classifier);
   bench.SetLabel("two 128 px strips, fovea " + std::to_string(bench.range(0)) + "x" +
@@ -165,20 +185,23 @@ BENCHMARK(BM_PerceptionStep1DFovea)
 
 // The paper's own case: the region in focus classified from the overview strips themselves
 // (`somod train --extractor strip_profile`: no saccade, no ray beyond the two strips). The
-// model is trained at setup.
+// model is trained at setup: arg 0, one network of 40 hidden units; 1, the default committee
+// (a network of 40 and one of 60 and 30).
 void BM_PerceptionStep1DStrips(benchmark::State& bench) {
   const GraspScene& g = grasp();
   TrainingOptions options;
   options.pipeline.extractor = "strip_profile";
   options.views = 300;  // a few seconds: the strips render fast (enough to be confident here)
+  if (bench.range(0) == 0) options.classifierOptions.hidden = {40};
   std::string error;
   const std::shared_ptr<const PerceptionModel> classifier =
       bench::trainedOn(*g.model, options, error);
   if (!classifier) return bench.SkipWithError(error.c_str());
   perceptionStep(bench, *g.model, classifier);
-  bench.SetLabel("two 128 px strips, strip_profile, no saccade");
+  bench.SetLabel(std::string("two 128 px strips, strip_profile, no saccade, ") +
+                 (bench.range(0) == 0 ? "mlp 40" : "mlp 40/60,30"));
 }
-BENCHMARK(BM_PerceptionStep1DStrips)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PerceptionStep1DStrips)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The look of a tick where nothing needs attending (every region in view was classified
 // recently): both strips, disparity and regions, no saccade.
@@ -231,13 +254,7 @@ void BM_Predict(benchmark::State& bench) {
   const std::shared_ptr<const PerceptionModel> classifier =
       PerceptionModel::load(perceptionModelFile(*g.model, 0), d);
   if (!classifier) return bench.SkipWithError("no 1d model");
-  const RetinaPerceiver perceiver(*g.model, classifier);
-  Rng rng(7);
-  const RetinaPerceiver::Glance glance = perceiver.glance(*g.model, g.state, 0, rng, {});
-  if (!glance.look.observation) return bench.SkipWithError("nothing in focus");
-  const std::vector<float>& features = glance.look.observation->features;
-  for (auto _ : bench) benchmark::DoNotOptimize(classifier->predict(features).label);
-  bench.SetLabel(classifier->kind() + ", " + std::to_string(features.size()) + " features");
+  predictions(bench, g, classifier, classifier->kind());
 }
 BENCHMARK(BM_Predict)->Unit(benchmark::kMicrosecond);
 
@@ -246,21 +263,10 @@ BENCHMARK(BM_Predict)->Unit(benchmark::kMicrosecond);
 // classes (its accuracy does not matter here, only its two forward passes).
 void BM_PredictDefaultMlp(benchmark::State& bench) {
   const GraspScene& g = grasp();
-  TrainingOptions options;
-  options.views = 12;
-  options.classifierOptions.iterations = 20;
   std::string error;
-  const std::shared_ptr<const PerceptionModel> classifier =
-      bench::trainedOn(*g.model, options, error);
+  const std::shared_ptr<const PerceptionModel> classifier = quickModel(g, {}, error);
   if (!classifier) return bench.SkipWithError(error.c_str());
-  const RetinaPerceiver perceiver(*g.model, classifier);
-  Rng rng(7);
-  const RetinaPerceiver::Glance glance = perceiver.glance(*g.model, g.state, 0, rng, {});
-  if (!glance.look.observation) return bench.SkipWithError("nothing in focus");
-  const std::vector<float>& features = glance.look.observation->features;
-  for (auto _ : bench) benchmark::DoNotOptimize(classifier->predict(features).label);
-  bench.SetLabel(classifier->kind() + " 40/60,30, " + std::to_string(features.size()) +
-                 " features");
+  predictions(bench, g, classifier, classifier->kind() + " 40/60,30");
 }
 BENCHMARK(BM_PredictDefaultMlp)->Unit(benchmark::kMicrosecond);
 

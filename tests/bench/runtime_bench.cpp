@@ -142,12 +142,14 @@ BENCHMARK(BM_TickRetinaBudget)
     ->UseRealTime();
 
 // The same crowd with the paper's 1D case: a model of strip_profile (no saccade; trained
-// once, on 300 views of each of the crowd's primitives, into a temporary file).
+// once, on 300 views of each of the crowd's primitives, into a temporary file; one network
+// of 40 hidden units, as the figures of performance.md).
 const std::string& stripModel() {
   static const std::string path = [] {
     runtime::TrainingOptions options;
     options.pipeline.extractor = "strip_profile";
     options.views = 300;
+    options.classifierOptions.hidden = {40};
     std::string error;
     const auto trained = somod::bench::trainedOn(*somod::bench::crowd(1, "oracle"), options, error);
     if (!trained) return std::string();
