@@ -50,13 +50,11 @@ namespace detail {
 const ZigguratLayers kZiggurat = layers();
 }  // namespace detail
 
-double Rng::normalBeyond(std::uint64_t bits) {
+double Rng::normalBeyond(std::uint64_t bits, double x) {
   const detail::ZigguratLayers& t = detail::kZiggurat;
   for (;;) {
+    // bits, of value x, are outside their layer's rectangle.
     const auto layer = static_cast<std::size_t>(bits & (kLayers - 1));
-    const std::int64_t value = static_cast<std::int64_t>(bits) >> 8;  // bits 8 to 63, signed
-    const double x = static_cast<double>(value) * t.w[layer];
-    if (std::abs(static_cast<double>(value)) < t.k[layer]) return x;
     if (layer == 0) {
       // The tail beyond r (Marsaglia 1964): exponentials accepted under the normal's tail.
       double dx = 0.0, dy = 0.0;
@@ -64,11 +62,12 @@ double Rng::normalBeyond(std::uint64_t bits) {
         dx = -std::log(positive(*this)) / kTail;
         dy = -std::log(positive(*this));
       } while (dy + dy < dx * dx);
-      return value > 0 ? kTail + dx : -kTail - dx;
+      return x > 0 ? kTail + dx : -kTail - dx;
     }
     // The wedge between the layer's rectangle and the curve.
     if (t.f[layer] + uniform() * (t.f[layer - 1] - t.f[layer]) < std::exp(-0.5 * x * x)) return x;
     bits = next();
+    if (inRectangle(bits, x)) return x;
   }
 }
 

@@ -111,11 +111,26 @@ std::string parseFovea(const std::string& text, int& columns, int& rows) {
   return "";
 }
 
+// The networks' hidden layers as --hidden writes them ("40/60,30"); networks all alike as
+// "40, a committee of 3".
+std::string layoutText(const std::vector<std::vector<int>>& layouts) {
+  const auto one = [](const std::vector<int>& layers) {
+    std::string text;
+    for (const int units : layers) text += (text.empty() ? "" : ",") + std::to_string(units);
+    return text;
+  };
+  const bool alike = std::all_of(layouts.begin(), layouts.end(),
+                                 [&](const std::vector<int>& l) { return l == layouts.front(); });
+  if (alike && layouts.size() > 1)
+    return one(layouts.front()) + ", a committee of " + std::to_string(layouts.size());
+  std::string text;
+  for (const std::vector<int>& l : layouts) text += (text.empty() ? "" : "/") + one(l);
+  return text;
+}
+
 int run(const Options& o) {
-  std::vector<std::vector<int>> layouts;
-  // The layouts trained, as written in the model's notes.
-  const std::string hidden = !o.hidden.empty() ? o.hidden : o.committee > 1 ? "40" : "40/60,30";
-  parseLayouts(hidden, layouts);  // checked by the option's validator
+  std::vector<std::vector<int>> layouts;                   // none given: the library's default
+  if (!o.hidden.empty()) parseLayouts(o.hidden, layouts);  // checked by the option's validator
   if (layouts.size() > 1 && o.committee > 1) {
     std::cerr << "somod train: --committee " << o.committee << " with " << layouts.size()
               << " networks in --hidden " << o.hidden << ": give one or the other\n";
@@ -150,7 +165,7 @@ int run(const Options& o) {
   t.views = o.views;
   t.noise = o.noise;
   t.seed = o.seed;
-  t.classifierOptions.hidden = layouts.front();
+  if (layouts.size() == 1) t.classifierOptions.hidden = layouts.front();
   t.classifierOptions.committee = o.committee;
   if (layouts.size() > 1) t.classifierOptions.members = layouts;
   if (o.epochs > 0) t.classifierOptions.iterations = o.epochs;
@@ -192,9 +207,7 @@ int run(const Options& o) {
                 o.noise, static_cast<unsigned long long>(o.seed), report.test.accuracy);
   model->notes = notes;
   if (o.classifier == "mlp") {
-    model->notes +=
-        "; hidden layers " + hidden +
-        (o.committee > 1 ? ", a committee of " + std::to_string(o.committee) : std::string());
+    model->notes += "; hidden layers " + layoutText(runtime::mlpLayouts(t.classifierOptions));
   }
   if (!foveal)
     model->notes += "; no saccade";

@@ -173,11 +173,10 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
   // A whole object's place from both eyes' foveal views, where they matched: stereo on the
   // silhouette's hundreds of pixels, not on the strips' few. A part (or an inset, whatever
   // its mask) keeps the strips' place, its own: the foveal views frame the shape around it.
-  // Its error stays the strips' (larger): the regions of later ticks, placed by the strips,
-  // refresh the percept they fall within three errors of (remember()).
+  // Its error stays the strips' (larger than the foveal views'): the regions of later ticks,
+  // placed by the strips, refresh the percept they fall within three errors of (remember()).
   if (obs.fovea.stereoDepth && p.whole && !obs.region.inset && !obs.fovea.inset) {
     p.position = obs.fovea.stereoPosition;
-    p.error = std::max(obs.region.error, obs.fovea.stereoError);
     p.distance = obs.fovea.depth;
   }
   p.seenAt = p.classifiedAt = state.time;

@@ -61,6 +61,12 @@ struct ClassifierOptions {
   std::function<void(const std::string&)> progress;
 };
 
+/// The hidden layers of each network of an MLP trained with these options (input side first):
+/// the members given, else `committee` networks of `hidden`, else kDefaultMlpLayouts (networks
+/// of 40 units when a committee of several is asked for). Empty when the committee's size is
+/// not 1 to kMaxCommittee.
+SOMOD_RUNTIME_EXPORT std::vector<std::vector<int>> mlpLayouts(const ClassifierOptions& options);
+
 class Classifier;
 
 /// A trained model: the classifier, the classes it tells apart, the perception settings and

@@ -45,16 +45,22 @@ class SOMOD_RUNTIME_EXPORT Rng {
   /// the tail beyond 3.44. The rectangle's case is inline; the others are normalBeyond().
   double normal() {
     const std::uint64_t bits = next();
-    const std::uint64_t layer = bits & 127U;
-    const std::int64_t value = static_cast<std::int64_t>(bits) >> 8;  // bits 8 to 63, signed
-    const double v = static_cast<double>(value);
-    if ((v < 0 ? -v : v) < detail::kZiggurat.k[layer]) return v * detail::kZiggurat.w[layer];
-    return normalBeyond(bits);
+    double x = 0.0;
+    return inRectangle(bits, x) ? x : normalBeyond(bits, x);
   }
 
  private:
-  // normal() for a draw outside its layer's rectangle: the wedge or the tail, else new draws.
-  double normalBeyond(std::uint64_t bits);
+  // Whether a draw falls inside its layer's rectangle; x is its value either way (the layer
+  // from its low 7 bits, the value from bits 8 to 63, signed).
+  static bool inRectangle(std::uint64_t bits, double& x) {
+    const std::uint64_t layer = bits & 127U;
+    const double v = static_cast<double>(static_cast<std::int64_t>(bits) >> 8);
+    x = v * detail::kZiggurat.w[layer];
+    return (v < 0 ? -v : v) < detail::kZiggurat.k[layer];
+  }
+  // normal() for a draw outside its layer's rectangle, of value x: the wedge or the tail, else
+  // new draws.
+  double normalBeyond(std::uint64_t bits, double x);
   std::uint64_t state_;
 };
 

@@ -255,18 +255,12 @@ class Mlp : public Classifier {
 
   std::string train(const cv::Mat& samples, const std::vector<int>& labels, int classes,
                     const ClassifierOptions& options) override {
-    // The layers of each network: the members given, else `committee` networks of `hidden`,
-    // else the default committee (networks of 40 units when a committee size is given).
-    std::vector<std::vector<int>> layouts = options.members;
-    if (layouts.empty() && options.hidden.empty() && options.committee == 1)
-      layouts = kDefaultMlpLayouts;
-    const int count = layouts.empty() ? options.committee : static_cast<int>(layouts.size());
-    if (count < 1 || count > kMaxCommittee)
-      return "a committee of MLPs has 1 to " + std::to_string(kMaxCommittee) + " networks, not " +
-             std::to_string(count);
+    const std::vector<std::vector<int>> layouts = mlpLayouts(options);
+    const int count = static_cast<int>(layouts.size());
     if (layouts.empty())
-      layouts.assign(static_cast<std::size_t>(count),
-                     options.hidden.empty() ? std::vector<int>{40} : options.hidden);
+      return "a committee of MLPs has 1 to " + std::to_string(kMaxCommittee) + " networks, not " +
+             std::to_string(options.members.empty() ? options.committee
+                                                    : static_cast<int>(options.members.size()));
     nets_.assign(static_cast<std::size_t>(count), Network());
     for (int i = 0; i < count; ++i) {
       ClassifierOptions one = options;
@@ -417,6 +411,18 @@ void MlpForward::scores(const float* x, std::vector<float>& out) const {
   out.resize(last);
   for (std::size_t k = 0; k < last; ++k)
     out[k] = static_cast<float>(a[k] * outputScale_[2 * k] + outputScale_[2 * k + 1]);
+}
+
+std::vector<std::vector<int>> mlpLayouts(const ClassifierOptions& options) {
+  if (!options.members.empty())
+    return static_cast<int>(options.members.size()) <= kMaxCommittee
+               ? options.members
+               : std::vector<std::vector<int>>{};
+  if (options.committee < 1 || options.committee > kMaxCommittee) return {};
+  if (options.hidden.empty() && options.committee == 1) return kDefaultMlpLayouts;
+  return std::vector<std::vector<int>>(
+      static_cast<std::size_t>(options.committee),
+      options.hidden.empty() ? std::vector<int>{40} : options.hidden);
 }
 
 std::unique_ptr<Classifier> makeMlp() {
