@@ -38,6 +38,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/perception/strip_features.cpp
   src/perception/foveal.cpp
   src/perception/foveal_stereo.cpp
+  src/perception/percept_memory.cpp
   src/perception/oracle.cpp
   src/perception/perceivers.cpp
   src/perception/retina_perceiver.cpp

@@ -7,7 +7,8 @@
 //   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
 //                       [--light F] [--noise SIGMA] [--run-seed K] [--only WHAT[,WHAT]]
 //                       [--json]
-//   WHAT: parts, position, grasp, chair (all by default)
+//   WHAT: parts, position, grasp, chair (all by default), tracked (a percept watched for 25
+//   ticks)
 //   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
 //   and --noise (every agent's retina noise) change the placements' worlds only.
 //   --seed K draws the looks of parts and position from other random streams (K and K + 1
@@ -129,6 +130,66 @@ nlohmann::json positionError(int looks, std::uint64_t seed) {
       {"within_5_percent", relative.empty() ? 0.0 : static_cast<double>(within) / relative.size()}};
 }
 
+// The same looks, but the agent then watches for `ticks` more ticks, stepping 1 cm a tick
+// toward the target with its gaze nodding by up to 0.05 rad: the error of the percept its
+// memory then holds of the target (perception.md, "The visual memory"), beside that of its
+// first look's.
+nlohmann::json trackedPosition(int looks, int ticks, std::uint64_t seed) {
+  Glances g("grasp.world.json");
+  Perceiver& perceiver = g.perceivers->of(0);
+  std::vector<double> first, last, firstFloor, lastFloor, reported;
+  for (int k = 0; k < looks; ++k) {
+    Rng rng = Rng::stream(seed, k, 1);
+    const int instance = 1 + static_cast<int>(rng.next() % 3);  // cone, cylinder, sphere
+    const Vec3 target = g.state.instances[static_cast<std::size_t>(instance)].bounds.center();
+    const double range = uniform(rng, 0.6, 3.0), angle = M_PI + uniform(rng, -0.9, 0.9);
+    std::vector<Percept> memory;
+    const auto ofTarget = [&]() -> const Percept* {
+      for (const Percept& p : memory)
+        if (p.instance == instance && p.whole) return &p;
+      return nullptr;
+    };
+    double relative = -1.0, floor = -1.0;
+    for (int t = 0; t <= ticks; ++t) {
+      const Vec3 from = target + (range - 0.01 * t) * Vec3(std::cos(angle), std::sin(angle), 0);
+      test::aim(*g.model, g.state, from, target + Vec3(0, 0, uniform(rng, -0.05, 0.05) * range));
+      g.state.tick = t;
+      g.state.time = t * g.model->timeStep;
+      g.state.agents[0].percepts = memory;
+      Rng look = Rng::stream(seed, k * (ticks + 1) + t, 2);
+      perceiver.perceive(*g.model, g.state, 0, look, memory);
+      const Percept* p = ofTarget();
+      const double eyeRange = (target - eyePoses(*g.model, g.state, 0).center).norm();
+      relative = p ? (p->position - target).norm() / eyeRange : -1.0;
+      floor = p ? (p->position - target).head<2>().norm() / eyeRange : -1.0;
+      if (t == 0 && p) {
+        first.push_back(relative);
+        firstFloor.push_back(floor);
+      }
+      if (t == ticks && p) reported.push_back(p->error / eyeRange);
+    }
+    if (relative >= 0.0) {
+      last.push_back(relative);
+      lastFloor.push_back(floor);
+    }
+  }
+  const auto summary = [](const std::vector<double>& r, const std::vector<double>& onFloor) {
+    const auto within = std::count_if(r.begin(), r.end(), [](double x) { return x <= 0.05; });
+    return nlohmann::json{
+        {"located", r.size()},
+        {"median", quantile(r, 0.5)},
+        {"p95", quantile(r, 0.95)},
+        {"within_5_percent", r.empty() ? 0.0 : static_cast<double>(within) / r.size()},
+        {"floor_median", quantile(onFloor, 0.5)},
+        {"floor_p95", quantile(onFloor, 0.95)}};
+  };
+  return {{"looks", looks},
+          {"ticks", ticks},
+          {"first_look", summary(first, firstFloor)},
+          {"tracked", summary(last, lastFloor)},
+          {"reported_error_median", quantile(reported, 0.5)}};
+}
+
 }  // namespace
 }  // namespace somod::runtime::measures
 
@@ -209,6 +270,7 @@ int main(int argc, char** argv) {
                         Vec3(-1, -0.5, 0), looks, 0.8, 3.0, seed < 0 ? 99 : seed);
     }
     if (wanted("position")) out["position"] = positionError(looks, seed < 0 ? 77 : seed + 1);
+    if (wanted("tracked")) out["tracked"] = trackedPosition(looks, 25, seed < 0 ? 78 : seed + 2);
     for (const char* perceiver : {"retina", "oracle"}) {
       if (wanted("grasp"))
         out[std::string("grasp_") + perceiver] = graspPlacements(placements, perceiver, conditions);
@@ -239,6 +301,17 @@ int main(int argc, char** argv) {
           "%.2f%%, %.1f%% within 5%%\n",
           p["located"].get<int>(), looks, 100 * p["median"].get<double>(),
           100 * p["p95"].get<double>(), 100 * p["within_5_percent"].get<double>());
+    }
+    if (out.contains("tracked")) {
+      const auto& p = out["tracked"];
+      for (const char* when : {"first_look", "tracked"})
+        std::printf(
+            "position %s, 0.6-3 m: %d of %d located; error/range median %.2f%%, p95 %.2f%%, "
+            "%.1f%% within 5%%; on the floor median %.2f%%, p95 %.2f%%\n",
+            std::strcmp(when, "tracked") ? "at the first look" : "after 25 ticks of watching",
+            p[when]["located"].get<int>(), looks, 100 * p[when]["median"].get<double>(),
+            100 * p[when]["p95"].get<double>(), 100 * p[when]["within_5_percent"].get<double>(),
+            100 * p[when]["floor_median"].get<double>(), 100 * p[when]["floor_p95"].get<double>());
     }
     for (const char* key : {"grasp_retina", "grasp_oracle", "chair_retina", "chair_oracle"}) {
       if (!out.contains(key)) continue;

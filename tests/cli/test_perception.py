@@ -102,10 +102,10 @@ def test_train_takes_sizes_from_foveal_stereo_unless_told_the_overview(somod, sa
     assert "foveal_stereo: 1" in trained_and_used(somod, samples, tmp_path, "stereo.yml")
     text = trained_and_used(somod, samples, tmp_path, "overview.yml", "--fovea-depth", "overview")
     assert "foveal_stereo: 0" in text and "; depth from the overview" in text
-    # From tick 680 on, the first look that attends a region: the sphere, 0.64 m away.
+    # From tick 400 on, the first look that attends a region: the sphere, 0.97 m away.
     said = {}
     for name in ("stereo.yml", "overview.yml"):
-        r = somod("perceive", world(samples, "grasp"), "--tick", 680, "--until-attended", "--model", tmp_path / name, "--png", tmp_path / "eyes.png")
+        r = somod("perceive", world(samples, "grasp"), "--tick", 400, "--until-attended", "--model", tmp_path / name, "--png", tmp_path / "eyes.png")
         assert r.returncode == 0, r.stderr
         assert "attended: " in r.stdout, r.stdout
         said[name] = r.stdout

@@ -1,6 +1,7 @@
 add_executable(runtime_tests
   geometry_test.cpp
   kinematics_test.cpp
+  memory_test.cpp
   classifier_test.cpp
   pacing_test.cpp
   random_test.cpp

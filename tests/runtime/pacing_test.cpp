@@ -80,6 +80,10 @@ int tooSoon(const Paced& paced, long ticks) {
 TEST(Pacing, AnAgentWaitsAfterALookThatRecognisedAndStillCompletesItsMission) {
   Model model = grasp();
   ASSERT_FALSE(model.agents.empty());
+  // A refresh shorter than a tick: what was classified a tick ago is stale, so an unpaced
+  // agent looks again at once (with the default 1 s its memory, fused over ticks, keeps what
+  // it saw fresh, and it seldom would).
+  model.agents[0].perception.refresh = 0.5 * model.timeStep;
   const Paced every = run(model, 1000);
   EXPECT_GT(tooSoon(every, 4), 0) << "unpaced, it may look again on the next tick";
 

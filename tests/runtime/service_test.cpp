@@ -25,7 +25,7 @@ bool same(const rt::Percept& a, const rt::Percept& b) {
   return a.classIndex == b.classIndex && a.instance == b.instance && a.part == b.part &&
          a.whole == b.whole && a.position == b.position && eq(a.error, b.error) &&
          eq(a.distance, b.distance) && a.confidence == b.confidence && a.seenAt == b.seenAt &&
-         a.classifiedAt == b.classifiedAt;
+         a.classifiedAt == b.classifiedAt && a.covariance == b.covariance;
 }
 
 /// A server on a free loopback port, run on its own thread until the end of the test.
@@ -62,6 +62,7 @@ TEST(ServiceProtocol, PerceptsAndQueriesRoundTripExactly) {
   p.distance = std::nan("");
   p.confidence = 0.7;
   p.seenAt = p.classifiedAt = 12.34;
+  p.covariance << 0.04, 1.0 / 7.0 * 1e-3, -2e-4, 1.0 / 7.0 * 1e-3, 0.01, 3e-5, -2e-4, 3e-5, 1e-6;
   const rt::Percept back =
       svc::perceptFromJson(svc::Json::parse(svc::perceptJson(p, {"a", "b", "c", "d"}).dump()));
   EXPECT_TRUE(same(p, back));
@@ -93,6 +94,29 @@ TEST(ServiceProtocol, BadQueriesSayWhichField) {
   } catch (const svc::ServiceError& e) {
     EXPECT_EQ(e.code(), "bad-message");
     EXPECT_NE(std::string(e.what()).find("'time'"), std::string::npos) << e.what();
+  }
+}
+
+// A percept of a peer that sends no covariance (one older than the fused memory) is taken as error²
+// on the diagonal; a covariance that cannot be one is refused by name.
+TEST(ServiceProtocol, APerceptsCovarianceIsOptionalButMustBeOne) {
+  rt::Percept p;
+  p.error = 0.2;
+  svc::Json j = svc::perceptJson(p, {});
+  j.erase("covariance");
+  EXPECT_TRUE(svc::perceptFromJson(j).covariance.isApprox(0.04 * Eigen::Matrix3d::Identity()));
+  for (const char* bad : {R"([0.1, 0, 0, 0.1, 0])", R"([-0.1, 0, 0, 0.1, 0, 0.1])",
+                          R"([0.1, 0, 0, 0.1, 0, "nan"])", R"("big")"}) {
+    j["covariance"] = svc::Json::parse(bad);
+    try {
+      svc::perceptFromJson(j);
+      ADD_FAILURE() << bad;
+    } catch (const svc::ServiceError& e) {
+      EXPECT_EQ(e.code(), "bad-message");
+      EXPECT_NE(std::string(e.what()).find("'percept/covariance' must be an array of 6 finite"),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 

@@ -8,20 +8,15 @@
 #include <cmath>
 #include <mutex>
 
+#include "percept_memory.h"
 #include "somod/runtime/perceivers.h"
 
 namespace somod::runtime {
 
 namespace {
 
-constexpr double kSamePlace = 0.01;    // metres: percepts this close are one
-constexpr double kSameObject = 0.15;   // metres: a region this near a percept is that percept
 constexpr double kPartMargin = 0.05;   // metres around an instance's bounds for parts
 constexpr double kNarrowShare = 0.25;  // of an instance's widest extent: narrower is a part
-
-double matchRadius(const Percept& p) {
-  return std::max(kSameObject, 3.0 * p.error);
-}
 
 }  // namespace
 
@@ -130,12 +125,15 @@ int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agen
   const formats::PerceptionSettings& settings =
       model.agents[static_cast<std::size_t>(agent)].perception;
   // Unknown first, else the one classified longest ago; the nearer the centre on a tie.
+  const Vec3 eye = eyePoses(model, state, agent).left;
+  const double focal = classifier_->pipeline().retina.focal();
+  const bool strip = classifier_->pipeline().retina.height == 1;
   int best = -1;
   double bestScore = -1e18;
   for (std::size_t i = 0; i < regions.size(); ++i) {
     double age = 1e6;  // unknown
     for (const Percept& p : memory)
-      if ((p.position - regions[i].position).norm() < matchRadius(p))
+      if (memory::near(p, memory::ofRegion(regions[i], eye, focal, strip)))
         age = std::min(age, state.time - p.classifiedAt);
     const double centre = std::abs(0.5 * (regions[i].x0 + regions[i].x1) - 0.5 * settings.width);
     const double score = std::min(age, 100.0) - 0.01 * centre;
@@ -170,19 +168,27 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
   p.error = obs.region.error;
   p.distance = obs.region.depth;
   p.whole = !(obs.region.besideObject || obs.fovea.attachedAbove || obs.fovea.pieceOfLarger);
+  p.seenAt = p.classifiedAt = state.time;
   // A whole object's place from both eyes' foveal views, where they matched: stereo on the
-  // silhouette's hundreds of pixels, not on the strips' few. A part (or an inset, whatever
-  // its mask) keeps the strips' place, its own: the foveal views frame the shape around it.
-  // Its error stays the strips' (larger than the foveal views'): the regions of later ticks,
-  // placed by the strips, refresh the percept they fall within three errors of (remember()).
-  if (obs.fovea.stereoDepth && p.whole && !obs.region.inset && !obs.fovea.inset) {
+  // silhouette's hundreds of pixels, not on the strips' few, with the foveal views' error. A
+  // part (or an inset, whatever its mask) keeps the strips' place, its own: the foveal views
+  // frame the shape around it.
+  const bool foveal = obs.fovea.stereoDepth && p.whole && !obs.region.inset && !obs.fovea.inset;
+  if (foveal) {
     p.position = obs.fovea.stereoPosition;
     p.distance = obs.fovea.depth;
   }
-  p.seenAt = p.classifiedAt = state.time;
-  const double width =
-      (obs.region.x1 - obs.region.x0) * obs.region.depth / classifier_->pipeline().retina.focal();
+  const double focal = classifier_->pipeline().retina.focal();
+  const double width = (obs.region.x1 - obs.region.x0) * obs.region.depth / focal;
+  // The instance is looked for within three of the strips' errors of the place.
   associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset, width);
+  const bool strip = classifier_->pipeline().retina.height == 1;
+  const memory::Measurement place =
+      foveal ? memory::measured(view.eyes.left, p.position, obs.fovea.stereoError,
+                                0.5 * obs.fovea.metresPerColumn, 0.5 * obs.fovea.metresPerRow)
+             : memory::ofRegion(obs.region, view.eyes.left, focal, strip);
+  p.covariance = place.covariance;
+  p.error = place.error;
   g.percept = p;
 }
 
@@ -229,8 +235,9 @@ std::vector<Percept> RetinaPerceiver::remembered(const Model& model, const State
 void RetinaPerceiver::perceive(const Model& model, const State& state, int agent, Rng& rng,
                                std::vector<Percept>& out) {
   out = remembered(model, state, agent);
-  Glance g = glance(model, state, agent, rng, out, saccadeAllowed(model, state, agent, out));
-  remember(state, g, out);
+  const View view = viewOf(model, state, agent);
+  Glance g = glance(model, state, agent, view, rng, out, saccadeAllowed(model, state, agent, out));
+  remember(state, view.eyes.left, g, out);
   keepLook(agent, std::move(g.look));
 }
 
@@ -272,44 +279,14 @@ void RetinaPerceiver::finish(const Model& model, const State& state, int agent, 
     g.wanted = -1;
   }
   out = std::move(prepared->memory);
-  remember(state, g, out);
+  remember(state, prepared->view.eyes.left, g, out);
   keepLook(agent, std::move(g.look));
 }
 
-void RetinaPerceiver::remember(const State& state, const Glance& g, std::vector<Percept>& out) {
-  // Every region in view refreshes the percept it matches.
-  for (const Region& r : g.look.regions)
-    for (Percept& p : out)
-      if ((p.position - r.position).norm() < matchRadius(p)) {
-        p.position = r.position;
-        p.error = r.error;
-        p.distance = r.depth;
-        p.seenAt = state.time;
-      }
-  if (g.percept) {
-    const Percept& p = *g.percept;
-    out.erase(std::remove_if(out.begin(), out.end(),
-                             [&](const Percept& q) {
-                               return (q.position - p.position).norm() < matchRadius(q);
-                             }),
-              out.end());
-    if (p.classIndex >= 0) out.push_back(p);
-  }
-  // Percepts a region moved to the same place are one object seen more than once (a region
-  // matches every percept within three of its position errors, and strips' errors are tens
-  // of centimetres): the one classified last is kept.
-  std::stable_sort(out.begin(), out.end(), [](const Percept& x, const Percept& y) {
-    return x.classifiedAt > y.classifiedAt;
-  });
-  std::vector<Percept> kept;
-  for (const Percept& p : out)
-    if (std::none_of(kept.begin(), kept.end(), [&](const Percept& k) {
-          return (k.position - p.position).norm() < kSamePlace;
-        }))
-      kept.push_back(p);
-  out = std::move(kept);
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Percept& x, const Percept& y) { return x.distance < y.distance; });
+void RetinaPerceiver::remember(const State& state, const Vec3& eye, const Glance& g,
+                               std::vector<Percept>& out) const {
+  const RetinaSpec& retina = classifier_->pipeline().retina;
+  memory::remember(g.look, g.percept, eye, retina.focal(), retina.height == 1, state.time, out);
 }
 
 void RetinaPerceiver::associate(const Model& model, const State& state, const AgentState& a,

@@ -97,6 +97,28 @@ double number(const Json& j, const std::string& field) {
   bad(field, "must be a number");
 }
 
+// A position's covariance as its six distinct entries: xx, xy, xz, yy, yz, zz (m²).
+Json covarianceJson(const Eigen::Matrix3d& c) {
+  return Json::array({number(c(0, 0)), number(c(0, 1)), number(c(0, 2)), number(c(1, 1)),
+                      number(c(1, 2)), number(c(2, 2))});
+}
+
+Eigen::Matrix3d covariance(const Json& j, const std::string& field) {
+  const char* expected =
+      "must be an array of 6 finite numbers, xx xy xz yy yz zz, with xx, yy "
+      "and zz not negative";
+  if (!j.is_array() || j.size() != 6) bad(field, expected);
+  double v[6];
+  for (std::size_t i = 0; i < 6; ++i) {
+    v[i] = number(j[i], field);
+    if (!std::isfinite(v[i])) bad(field, expected);
+  }
+  if (v[0] < 0.0 || v[3] < 0.0 || v[5] < 0.0) bad(field, expected);
+  Eigen::Matrix3d c;
+  c << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+  return c;
+}
+
 Json perceptJson(const Percept& p, const std::vector<std::string>& classes) {
   const bool known = p.classIndex >= 0 && p.classIndex < static_cast<int>(classes.size());
   return {{"object", p.instance},
@@ -106,6 +128,7 @@ Json perceptJson(const Percept& p, const std::vector<std::string>& classes) {
           {"whole", p.whole},
           {"position", vec3(p.position)},
           {"error", number(p.error)},
+          {"covariance", covarianceJson(p.covariance)},
           {"distance", number(p.distance)},
           {"confidence", number(p.confidence)},
           {"seen_at", number(p.seenAt)},
@@ -125,6 +148,10 @@ Percept perceptFromJson(const Json& j) {
   p.whole = whole.get<bool>();
   p.position = vec3(member(j, "position", w), w + "position");
   p.error = number(member(j, "error", w), w + "error");
+  // Optional (peers older than the fused memory send none): error² on the diagonal.
+  p.covariance = j.contains("covariance")
+                     ? covariance(j["covariance"], w + "covariance")
+                     : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * p.error * p.error);
   p.distance = number(member(j, "distance", w), w + "distance");
   p.confidence = number(member(j, "confidence", w), w + "confidence");
   p.seenAt = number(member(j, "seen_at", w), w + "seen_at");

@@ -64,7 +64,8 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
                  bool piece, double width) const;
   // What the agent knows after a look: `memory` refreshed by the look's regions, with the
   // look's percept.
-  static void remember(const State& state, const Glance& g, std::vector<Percept>& out);
+  void remember(const State& state, const Vec3& eye, const Glance& g,
+                std::vector<Percept>& out) const;
   // The scene an agent's eyes see: its near instances ray-traced where their parts are. An
   // agent's last one is kept (scenes_, one per agent) and traced again while neither the list
   // nor a pose in it has changed, as most ticks' near objects stand still.

@@ -19,11 +19,15 @@ struct Percept {
   int part = -1;                 ///< the part of the instance seen, -1 for the whole object
   bool whole = true;             ///< whole object, or a primitive seen as part of a larger shape
   Vec3 position = Vec3::Zero();  ///< world, metres
-  double error = 0.0;            ///< estimated position error, metres
-  double distance = 0.0;         ///< from the eyes, metres
-  double confidence = 1.0;       ///< in [0, 1]
-  double seenAt = 0.0;           ///< when the eyes last saw it, seconds
-  double classifiedAt = 0.0;     ///< when it was last classified, seconds
+  /// Estimated position error, metres: one standard deviation along the worst direction
+  /// (the square root of the covariance's largest eigenvalue).
+  double error = 0.0;
+  /// The position's covariance, world, square metres (perception.md, "The visual memory").
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double distance = 0.0;      ///< from the eyes, metres
+  double confidence = 1.0;    ///< in [0, 1]
+  double seenAt = 0.0;        ///< when the eyes last saw it, seconds
+  double classifiedAt = 0.0;  ///< when it was last classified, seconds
 };
 
 /// One arm's joints, fingers, and what it is doing.

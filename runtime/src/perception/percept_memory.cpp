@@ -1,0 +1,189 @@
+// An agent's visual memory fused over ticks (perception.md, "The visual memory").
+#include "percept_memory.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace somod::runtime::memory {
+
+namespace {
+
+constexpr double kSamePlace = 0.01;   // metres: percepts this close are one
+constexpr double kSameObject = 0.15;  // metres: a measurement this near a percept is of it
+constexpr double kDrift = 0.05;       // m/√s: how fast a percept's place is believed to wander
+constexpr double kDisparityShare = 0.25;  // of a region's error (half a pixel): an eighth
+constexpr double kGate = 16.27;           // χ² of 3 degrees of freedom at 0.999
+constexpr double kFloorGate = 13.82;      // χ² of 2 degrees of freedom at 0.999
+constexpr double kLeastAlongRay = 0.03;   // metres: the sub-pixel disparity's floor, measured
+
+// d² of a difference under a covariance; infinite when the covariance is singular (two
+// exact places: the oracle's, or percepts from before covariances).
+template <typename Vector, typename Matrix>
+double mahalanobis2(const Vector& difference, const Matrix& covariance) {
+  const Eigen::LDLT<Matrix> ldlt(covariance);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0.0)
+    return difference.squaredNorm() == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  return difference.dot(ldlt.solve(difference));
+}
+
+// d² of a difference under a covariance, on the floor alone (x and y) when `floorOnly`.
+double distance2(const Vec3& difference, const Mat3& covariance, bool floorOnly) {
+  if (!floorOnly) return mahalanobis2(difference, covariance);
+  return mahalanobis2(Eigen::Vector2d(difference.head<2>()),
+                      Eigen::Matrix2d(covariance.topLeftCorner<2, 2>()));
+}
+
+bool within(const Vec3& difference, const Mat3& covariance, bool floorOnly) {
+  return distance2(difference, covariance, floorOnly) <= (floorOnly ? kFloorGate : kGate);
+}
+
+void age(Percept& p, double now) {
+  const double dt = std::max(0.0, now - p.seenAt);
+  p.covariance.diagonal().array() += kDrift * kDrift * dt;
+  p.error = largestDeviation(p.covariance);
+  p.seenAt = now;
+}
+
+// Percepts of one object seen twice (or moved onto one place): the one classified last is
+// kept (they are sorted so), with the more precise place of the two.
+void merge(std::vector<Percept>& out, bool floorOnly) {
+  std::stable_sort(out.begin(), out.end(), [](const Percept& x, const Percept& y) {
+    return x.classifiedAt > y.classifiedAt;
+  });
+  std::vector<Percept> kept;
+  for (const Percept& p : out) {
+    const auto same = std::find_if(kept.begin(), kept.end(), [&](const Percept& k) {
+      const Vec3 d = k.position - p.position;
+      return d.norm() < kSamePlace || within(d, k.covariance + p.covariance, floorOnly);
+    });
+    if (same == kept.end()) {
+      kept.push_back(p);
+    } else if (p.covariance.trace() < same->covariance.trace()) {
+      same->position = p.position;
+      same->covariance = p.covariance;
+      same->error = p.error;
+      same->distance = p.distance;
+    }
+  }
+  out = std::move(kept);
+}
+
+// The percept of `out` a measurement matches with the smallest d², or null.
+Percept* nearest(std::vector<Percept>& out, const Measurement& m) {
+  Percept* best = nullptr;
+  double bestD2 = std::numeric_limits<double>::infinity();
+  for (Percept& p : out) {
+    if (!matches(p, m)) continue;
+    const double d2 = distance2(m.position - p.position, p.covariance + m.covariance, m.floorOnly);
+    if (best == nullptr || d2 < bestD2) {
+      best = &p;
+      bestD2 = d2;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double largestDeviation(const Mat3& covariance) {
+  const Eigen::SelfAdjointEigenSolver<Mat3> solver(covariance, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, solver.eigenvalues().maxCoeff()));
+}
+
+Measurement measured(const Vec3& eye, const Vec3& at, double alongRay, double across,
+                     double height) {
+  Vec3 u = at - eye;
+  u = u.norm() > 1e-9 ? Vec3(u.normalized()) : Vec3(Vec3::UnitX());
+  Vec3 h = u.cross(Vec3::UnitZ());
+  if (h.norm() < 1e-6) h = u.cross(Vec3::UnitX());  // looking straight down or up
+  h.normalize();
+  const Vec3 v = h.cross(u);
+  Measurement m;
+  m.position = at;
+  const Mat3 c = alongRay * alongRay * u * u.transpose() + across * across * h * h.transpose() +
+                 height * height * v * v.transpose();
+  m.covariance = 0.5 * (c + c.transpose());  // exactly symmetric: six numbers say it all
+  m.error = std::max({alongRay, across, height});
+  m.loose = m.covariance;
+  return m;
+}
+
+Measurement ofRegion(const Region& region, const Vec3& eye, double focal, bool strip) {
+  const double pixel = region.depth / focal;  // metres per pixel at its depth
+  Measurement m = measured(eye, region.position,
+                           std::max(kLeastAlongRay, kDisparityShare * region.error), pixel, pixel);
+  m.floorOnly = strip;
+  m.loose = measured(eye, region.position, std::max(kLeastAlongRay, region.error), pixel, pixel)
+                .covariance;
+  return m;
+}
+
+bool matches(const Percept& p, const Measurement& m) {
+  return within(m.position - p.position, p.covariance + m.covariance, m.floorOnly);
+}
+
+bool near(const Percept& p, const Measurement& m) {
+  const Vec3 d = m.position - p.position;
+  return d.norm() < kSameObject || within(d, p.covariance + m.loose, m.floorOnly);
+}
+
+void takeIn(Percept& p, const Measurement& m, double now) {
+  age(p, now);
+  // The Kalman update of a measurement H x with noise R: H the identity, or for a floorOnly
+  // one the floor's two rows (its height then moves only as the floor's correlate with it).
+  const int rows = m.floorOnly ? 2 : 3;
+  const Eigen::MatrixXd h = Eigen::MatrixXd::Identity(rows, 3);
+  const Eigen::MatrixXd s = h * p.covariance * h.transpose() + h * m.covariance * h.transpose();
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0.0) {
+    p.position = m.position;  // two exact places (the oracle's): the newer
+    p.covariance = m.covariance;
+  } else {
+    const Eigen::MatrixXd gain =
+        p.covariance * h.transpose() * ldlt.solve(Eigen::MatrixXd::Identity(rows, rows));
+    p.position += gain * (h * (m.position - p.position));
+    const Mat3 updated = (Mat3::Identity() - gain * h) * p.covariance;
+    p.covariance = 0.5 * (updated + updated.transpose());  // symmetric against rounding
+  }
+  p.error = largestDeviation(p.covariance);
+}
+
+void remember(const Look& look, const std::optional<Percept>& seen, const Vec3& eye, double focal,
+              bool strip, double now, std::vector<Percept>& out) {
+  // Each region of the overview is taken in by the percept it matches best; the others it
+  // matches are still seen. The attended region is left to the look's percept, made of it.
+  for (std::size_t i = 0; i < look.regions.size(); ++i) {
+    if (seen && static_cast<int>(i) == look.focus) continue;
+    const Measurement m = ofRegion(look.regions[i], eye, focal, strip);
+    Percept* best = nearest(out, m);
+    for (Percept& p : out)
+      if (&p != best && near(p, m)) age(p, now);
+    if (best == nullptr) continue;
+    takeIn(*best, m, now);
+    best->distance = (best->position - eye).norm();
+  }
+  if (seen) {
+    // The look's percept replaces those of its place; the place is both its own and that of
+    // the one it matches best.
+    Percept p = *seen;
+    const Measurement m{p.position, p.covariance, p.error};
+    if (const Percept* prior = nearest(out, m)) {
+      Percept fused = *prior;
+      takeIn(fused, m, now);
+      p.position = fused.position;
+      p.covariance = fused.covariance;
+      p.error = fused.error;
+    }
+    p.distance = (p.position - eye).norm();
+    out.erase(std::remove_if(out.begin(), out.end(), [&](const Percept& q) { return near(q, m); }),
+              out.end());
+    if (p.classIndex >= 0) out.push_back(p);
+  }
+  merge(out, strip);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Percept& x, const Percept& y) { return x.distance < y.distance; });
+}
+
+}  // namespace somod::runtime::memory

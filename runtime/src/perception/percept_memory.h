@@ -1,0 +1,68 @@
+// An agent's visual memory as a tracker (perception.md, "The visual memory"): each percept's
+// place has a covariance, and the regions of later ticks and the looks that see it again are
+// fused into it by a Kalman update with a static model, or replace it when they are too far
+// off for the same place (the object moved).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "somod/runtime/perception.h"
+#include "somod/runtime/state.h"
+
+namespace somod::runtime::memory {
+
+using Mat3 = Eigen::Matrix3d;
+
+/// A measured place: where a region or a look put an object, and how sure that is.
+struct Measurement {
+  Vec3 position = Vec3::Zero();    ///< world, metres
+  Mat3 covariance = Mat3::Zero();  ///< world, square metres
+  double error = 0.0;  ///< metres: the square root of the covariance's largest eigenvalue
+  /// A strip's region: its row crosses the object at the height the eyes point at, not at
+  /// its centre, so it tells where the object stands on the floor and nothing of its height.
+  bool floorOnly = false;
+  /// The covariance near() tests with (square metres): a region's with its stereo error for
+  /// half a pixel of disparity along the ray (what the strips' stereo may be off by when it
+  /// mismatches), the covariance itself else.
+  Mat3 loose = Mat3::Zero();
+};
+
+/// A measurement at `at` seen from `eye`: standard deviations `alongRay` on the line of
+/// sight, `across` horizontally across it and `height` across it in height (metres).
+Measurement measured(const Vec3& eye, const Vec3& at, double alongRay, double across,
+                     double height);
+
+/// A region of an overview: a quarter of its stereo error (an eighth of a pixel of
+/// disparity, at least 3 cm) along the ray, a pixel across and a pixel in height; a strip's
+/// (`strip`) is floorOnly.
+Measurement ofRegion(const Region& region, const Vec3& eye, double focal, bool strip);
+
+/// The square root of a covariance's largest eigenvalue, metres.
+double largestDeviation(const Mat3& covariance);
+
+/// Whether a measurement is of the percept's object: its Mahalanobis distance under both
+/// covariances, d² = νᵀ (P + R)⁻¹ ν, is at most 16.27 (χ² of 3 degrees of freedom at 0.999);
+/// on the floor alone for a floorOnly one (x and y: 13.82, χ² of 2 at 0.999).
+bool matches(const Percept& p, const Measurement& m);
+
+/// Whether a measurement may be of the percept's object, if not precisely enough to take in:
+/// within 0.15 m of it, or matching it under its loose covariance (a region off along the
+/// ray by a mismatch of stereo, but not another object beside it). A region near a percept
+/// keeps it (and counts as known to attention); a look's percept replaces those it is near.
+bool near(const Percept& p, const Measurement& m);
+
+/// Takes a measurement of its object into the percept at time `now` (seconds): its
+/// covariance first grows for the time since it was last seen, then the two are fused (a
+/// Kalman update). Sets seenAt to `now`; not the distance.
+void takeIn(Percept& p, const Measurement& m, double now);
+
+/// Everything a tick's look tells the memory `out`: each region of the overview is taken in
+/// by the percept it matches best (the others it is near are kept alive); `seen`, the look's
+/// new percept, takes in the one of its place it replaces (that place's region, `look.focus`,
+/// is then left to it); percepts of one place are merged; distances are from `eye`, and the
+/// memory is sorted by them.
+void remember(const Look& look, const std::optional<Percept>& seen, const Vec3& eye, double focal,
+              bool strip, double now, std::vector<Percept>& out);
+
+}  // namespace somod::runtime::memory
