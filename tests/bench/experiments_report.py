@@ -182,6 +182,15 @@ def report(d, images, plot_tool):
               "%.2f%%, p95 %.2f%%, %.1f%% within 5%%." % (
                   streams, r["located"], r["looks"], 100 * r["median"], 100 * r["p95"],
                   100 * r["within_5_percent"]))
+        if "tracked" in ms:
+            r = ms["tracked"]
+            for when, says in (("first_look", "at the first look"),
+                               ("tracked", "after %d ticks of watching" % r["ticks"])):
+                w = r[when]
+                p("\nThe memory's place of an object %s (%s streams): %d of %d located, "
+                  "error/range median %.2f%%, p95 %.2f%%; on the floor median %.2f%%, p95 %.2f%%." % (
+                      says, streams, w["located"], r["looks"], 100 * w["median"], 100 * w["p95"],
+                      100 * w["floor_median"], 100 * w["floor_p95"]))
     for axis, x_label, log_x in (("noise", "retina noise sigma (128 px)", False),
                                  ("width", "retina width, px (noise 0.02)", True),
                                  ("views", "views per class (not stretched, noise 0.02)", True)):

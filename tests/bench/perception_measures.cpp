@@ -7,8 +7,8 @@
 //   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
 //                       [--light F] [--noise SIGMA] [--run-seed K] [--only WHAT[,WHAT]]
 //                       [--json]
-//   WHAT: parts, position, grasp, chair (all by default), tracked (a percept watched for 25
-//   ticks)
+//   WHAT: parts, position, tracked (the percept of a look watched for 25 ticks more), grasp,
+//   chair (all by default)
 //   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
 //   and --noise (every agent's retina noise) change the placements' worlds only.
 //   --seed K draws the looks of parts and position from other random streams (K and K + 1
@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
   int placements = 100, looks = 200, seed = -1;
   bool json = false;
   Conditions conditions;  // of the placements' worlds
-  std::string only = "parts,position,grasp,chair";
+  std::string only = "parts,position,tracked,grasp,chair";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--placements") && i + 1 < argc) {
       if (!count(argv[++i], placements)) return 2;
@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
                    "[--saccade-interval S] [--light F] [--noise SIGMA] [--run-seed K] "
-                   "[--only parts,position,grasp,chair] [--json]\n");
+                   "[--only parts,position,tracked,grasp,chair] [--json]\n");
       return 2;
     }
   }

@@ -44,6 +44,19 @@ struct Watch {
     Rng rng = Rng::stream(5, static_cast<std::uint64_t>(t), 0);
     perceivers->of(0).perceive(*model, state, 0, rng, memory);
   }
+  // The first look's percept of the target moved by `offset` and made certain to a
+  // centimetre, as the only thing remembered; the next tick is then watched.
+  Percept misplaced(const Vec3& offset) {
+    tick(0);
+    EXPECT_EQ(ofTarget().size(), 1u) << "the first look recognises the cylinder";
+    Percept p = ofTarget().empty() ? Percept{} : *ofTarget()[0];
+    p.position += offset;
+    p.covariance = 1e-4 * Eigen::Matrix3d::Identity();
+    p.error = 0.01;
+    memory = {p};
+    tick(1);
+    return p;
+  }
   std::vector<const Percept*> ofTarget() const {
     std::vector<const Percept*> out;
     for (const Percept& p : memory)
@@ -89,14 +102,8 @@ TEST(Memory, AnObjectWatchedIsOnePerceptWhosePlaceGetsMoreCertain) {
 TEST(Memory, ARegionOffAlongTheRayKeepsAPerceptButDoesNotMoveIt) {
   Watch w;
   ASSERT_TRUE(w.perceivers);
-  w.tick(0);
-  ASSERT_EQ(w.ofTarget().size(), 1u);
-  Percept behind = *w.ofTarget()[0];
-  behind.position += 0.2 * (w.centre - w.from).normalized();
-  behind.covariance = 1e-4 * Eigen::Matrix3d::Identity();
-  behind.error = 0.01;
-  w.memory = {behind};
-  w.tick(1);  // classified a tick ago: fresh (a look, if any, is at another object)
+  // Classified a tick ago: fresh (a look, if any, is at another object).
+  const Percept behind = w.misplaced(0.2 * (w.centre - w.from).normalized());
   const auto kept = std::find_if(w.memory.begin(), w.memory.end(), [&](const Percept& p) {
     return p.classifiedAt == behind.classifiedAt;
   });
@@ -112,14 +119,7 @@ TEST(Memory, ARegionOffAlongTheRayKeepsAPerceptButDoesNotMoveIt) {
 TEST(Memory, ARegionBesideAPerceptIsAnotherObject) {
   Watch w;
   ASSERT_TRUE(w.perceivers);
-  w.tick(0);
-  ASSERT_EQ(w.ofTarget().size(), 1u);
-  Percept beside = *w.ofTarget()[0];
-  beside.position += 0.3 * (w.centre - w.from).cross(Vec3::UnitZ()).normalized();
-  beside.covariance = 1e-4 * Eigen::Matrix3d::Identity();
-  beside.error = 0.01;
-  w.memory = {beside};
-  w.tick(1);
+  const Percept beside = w.misplaced(0.3 * (w.centre - w.from).cross(Vec3::UnitZ()).normalized());
   int besides = 0, looked = 0;
   for (const Percept& p : w.memory) {
     besides += p.position == beside.position && p.seenAt == beside.seenAt;

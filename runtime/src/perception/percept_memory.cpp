@@ -74,10 +74,10 @@ void merge(std::vector<Percept>& out, bool floorOnly) {
 Percept* nearest(std::vector<Percept>& out, const Measurement& m) {
   Percept* best = nullptr;
   double bestD2 = std::numeric_limits<double>::infinity();
+  const double gate = m.floorOnly ? kFloorGate : kGate;
   for (Percept& p : out) {
-    if (!matches(p, m)) continue;
     const double d2 = distance2(m.position - p.position, p.covariance + m.covariance, m.floorOnly);
-    if (best == nullptr || d2 < bestD2) {
+    if (d2 <= gate && (best == nullptr || d2 < bestD2)) {
       best = &p;
       bestD2 = d2;
     }
@@ -85,10 +85,30 @@ Percept* nearest(std::vector<Percept>& out, const Measurement& m) {
   return best;
 }
 
+// The Kalman update of a measurement H x with noise R, H the first N rows of the identity
+// (N = 2: the floor's, whose height then moves only as far as it correlates with them);
+// false when H (P + R) Hᵀ is not positive definite.
+template <int N>
+bool update(Percept& p, const Measurement& m) {
+  using MatN = Eigen::Matrix<double, N, N>;
+  const Eigen::Matrix<double, N, 3> h = Eigen::Matrix<double, N, 3>::Identity();
+  const MatN s = h * (p.covariance + m.covariance) * h.transpose();
+  const Eigen::LDLT<MatN> ldlt(s);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0.0)
+    return false;
+  const Eigen::Matrix<double, 3, N> gain =
+      p.covariance * h.transpose() * ldlt.solve(MatN::Identity());
+  p.position += gain * (h * (m.position - p.position));
+  const Mat3 updated = (Mat3::Identity() - gain * h) * p.covariance;
+  p.covariance = 0.5 * (updated + updated.transpose());  // symmetric against rounding
+  return true;
+}
+
 }  // namespace
 
 double largestDeviation(const Mat3& covariance) {
-  const Eigen::SelfAdjointEigenSolver<Mat3> solver(covariance, Eigen::EigenvaluesOnly);
+  Eigen::SelfAdjointEigenSolver<Mat3> solver;
+  solver.computeDirect(covariance, Eigen::EigenvaluesOnly);  // closed form: 3 x 3
   return std::sqrt(std::max(0.0, solver.eigenvalues().maxCoeff()));
 }
 
@@ -120,10 +140,6 @@ Measurement ofRegion(const Region& region, const Vec3& eye, double focal, bool s
   return m;
 }
 
-bool matches(const Percept& p, const Measurement& m) {
-  return within(m.position - p.position, p.covariance + m.covariance, m.floorOnly);
-}
-
 bool near(const Percept& p, const Measurement& m) {
   const Vec3 d = m.position - p.position;
   return d.norm() < kSameObject || within(d, p.covariance + m.loose, m.floorOnly);
@@ -131,29 +147,17 @@ bool near(const Percept& p, const Measurement& m) {
 
 void takeIn(Percept& p, const Measurement& m, double now) {
   age(p, now);
-  // The Kalman update of a measurement H x with noise R: H the identity, or for a floorOnly
-  // one the floor's two rows (its height then moves only as the floor's correlate with it).
-  const int rows = m.floorOnly ? 2 : 3;
-  const Eigen::MatrixXd h = Eigen::MatrixXd::Identity(rows, 3);
-  const Eigen::MatrixXd s = h * p.covariance * h.transpose() + h * m.covariance * h.transpose();
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0.0) {
+  if (!(m.floorOnly ? update<2>(p, m) : update<3>(p, m))) {
     p.position = m.position;  // two exact places (the oracle's): the newer
     p.covariance = m.covariance;
-  } else {
-    const Eigen::MatrixXd gain =
-        p.covariance * h.transpose() * ldlt.solve(Eigen::MatrixXd::Identity(rows, rows));
-    p.position += gain * (h * (m.position - p.position));
-    const Mat3 updated = (Mat3::Identity() - gain * h) * p.covariance;
-    p.covariance = 0.5 * (updated + updated.transpose());  // symmetric against rounding
   }
   p.error = largestDeviation(p.covariance);
 }
 
 void remember(const Look& look, const std::optional<Percept>& seen, const Vec3& eye, double focal,
               bool strip, double now, std::vector<Percept>& out) {
-  // Each region of the overview is taken in by the percept it matches best; the others it
-  // matches are still seen. The attended region is left to the look's percept, made of it.
+  // Each region of the overview is taken in by the percept it matches best; the others it is
+  // near are still seen. The attended region is left to the look's percept, made of it.
   for (std::size_t i = 0; i < look.regions.size(); ++i) {
     if (seen && static_cast<int>(i) == look.focus) continue;
     const Measurement m = ofRegion(look.regions[i], eye, focal, strip);

@@ -41,11 +41,6 @@ Measurement ofRegion(const Region& region, const Vec3& eye, double focal, bool s
 /// The square root of a covariance's largest eigenvalue, metres.
 double largestDeviation(const Mat3& covariance);
 
-/// Whether a measurement is of the percept's object: its Mahalanobis distance under both
-/// covariances, d² = νᵀ (P + R)⁻¹ ν, is at most 16.27 (χ² of 3 degrees of freedom at 0.999);
-/// on the floor alone for a floorOnly one (x and y: 13.82, χ² of 2 at 0.999).
-bool matches(const Percept& p, const Measurement& m);
-
 /// Whether a measurement may be of the percept's object, if not precisely enough to take in:
 /// within 0.15 m of it, or matching it under its loose covariance (a region off along the
 /// ray by a mismatch of stereo, but not another object beside it). A region near a percept

@@ -119,22 +119,21 @@ RetinaPerceiver::View RetinaPerceiver::viewOf(const Model& model, const State& s
   return View{eyePoses(model, state, agent), sceneFor(state, agent, instances)};
 }
 
-int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agent,
+int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agent, const Vec3& eye,
                                 const std::vector<Percept>& memory,
                                 const std::vector<Region>& regions) const {
   const formats::PerceptionSettings& settings =
       model.agents[static_cast<std::size_t>(agent)].perception;
   // Unknown first, else the one classified longest ago; the nearer the centre on a tie.
-  const Vec3 eye = eyePoses(model, state, agent).left;
   const double focal = classifier_->pipeline().retina.focal();
   const bool strip = classifier_->pipeline().retina.height == 1;
   int best = -1;
   double bestScore = -1e18;
   for (std::size_t i = 0; i < regions.size(); ++i) {
     double age = 1e6;  // unknown
+    const memory::Measurement m = memory::ofRegion(regions[i], eye, focal, strip);
     for (const Percept& p : memory)
-      if (memory::near(p, memory::ofRegion(regions[i], eye, focal, strip)))
-        age = std::min(age, state.time - p.classifiedAt);
+      if (memory::near(p, m)) age = std::min(age, state.time - p.classifiedAt);
     const double centre = std::abs(0.5 * (regions[i].x0 + regions[i].x1) - 0.5 * settings.width);
     const double score = std::min(age, 100.0) - 0.01 * centre;
     if (score > bestScore) {
@@ -208,7 +207,7 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
   g.look = takeLook(agent);
   runtime::overview(renderer_, *view.scene, view.eyes, classifier_->pipeline(), settings.range,
                     settings.noise, rng, g.look);
-  const int focus = leastKnown(model, state, agent, memory, g.look.regions);
+  const int focus = leastKnown(model, state, agent, view.eyes.left, memory, g.look.regions);
   if (saccade)
     attendRegion(model, state, agent, view, rng, focus, g);
   else

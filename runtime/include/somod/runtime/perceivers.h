@@ -77,7 +77,8 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
                 const std::vector<Percept>& memory, bool saccade) const;
   // The region the agent knows least (unknown first, else classified longest ago), or -1
   // when every region in view was classified within its perception's `refresh`.
-  int leastKnown(const Model& model, const State& state, int agent,
+  // `eye`: the left eye's place, which the regions' stereo errors are along rays from.
+  int leastKnown(const Model& model, const State& state, int agent, const Vec3& eye,
                  const std::vector<Percept>& memory, const std::vector<Region>& regions) const;
   // Saccades to g.look's region `focus` (none when -1), classifies it and makes its percept.
   void attendRegion(const Model& model, const State& state, int agent, const View& view, Rng& rng,
