@@ -154,8 +154,8 @@ void takeIn(Percept& p, const Measurement& m, double now) {
   p.error = largestDeviation(p.covariance);
 }
 
-void remember(const Look& look, const std::optional<Percept>& seen, const Vec3& eye, double focal,
-              bool strip, double now, std::vector<Percept>& out) {
+void remember(const Look& look, const std::optional<Percept>& seen, bool fovealPlace,
+              const Vec3& eye, double focal, bool strip, double now, std::vector<Percept>& out) {
   // Each region of the overview is taken in by the percept it matches best; the others it is
   // near are still seen. The attended region is left to the look's percept, made of it.
   for (std::size_t i = 0; i < look.regions.size(); ++i) {
@@ -172,7 +172,15 @@ void remember(const Look& look, const std::optional<Percept>& seen, const Vec3& 
     // The look's percept replaces those of its place; the place is both its own and that of
     // the one it matches best.
     Percept p = *seen;
-    const Measurement m{p.position, p.covariance, p.error};
+    const bool attended = look.focus >= 0 && look.focus < static_cast<int>(look.regions.size());
+    Measurement m;  // the look's, as attendRegion() made it
+    if (fovealPlace || !attended) {
+      m.position = p.position;
+      m.covariance = m.loose = p.covariance;
+      m.error = p.error;
+    } else {
+      m = ofRegion(look.regions[static_cast<std::size_t>(look.focus)], eye, focal, strip);
+    }
     if (const Percept* prior = nearest(out, m)) {
       Percept fused = *prior;
       takeIn(fused, m, now);

@@ -54,10 +54,11 @@ void takeIn(Percept& p, const Measurement& m, double now);
 
 /// Everything a tick's look tells the memory `out`: each region of the overview is taken in
 /// by the percept it matches best (the others it is near are kept alive); `seen`, the look's
-/// new percept, takes in the one of its place it replaces (that place's region, `look.focus`,
-/// is then left to it); percepts of one place are merged; distances are from `eye`, and the
-/// memory is sorted by them.
-void remember(const Look& look, const std::optional<Percept>& seen, const Vec3& eye, double focal,
-              bool strip, double now, std::vector<Percept>& out);
+/// new percept, placed by the attended region (`look.focus`) or by the foveal views
+/// (`fovealPlace`), takes in the one of its place it replaces (the attended region is then
+/// left to it); percepts of one place are merged; distances are from `eye`, and the memory
+/// is sorted by them.
+void remember(const Look& look, const std::optional<Percept>& seen, bool fovealPlace,
+              const Vec3& eye, double focal, bool strip, double now, std::vector<Percept>& out);
 
 }  // namespace somod::runtime::memory

@@ -189,6 +189,7 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
   p.covariance = place.covariance;
   p.error = place.error;
   g.percept = p;
+  g.fovealPlace = foveal;
 }
 
 RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State& state, int agent,
@@ -285,7 +286,8 @@ void RetinaPerceiver::finish(const Model& model, const State& state, int agent, 
 void RetinaPerceiver::remember(const State& state, const Vec3& eye, const Glance& g,
                                std::vector<Percept>& out) const {
   const RetinaSpec& retina = classifier_->pipeline().retina;
-  memory::remember(g.look, g.percept, eye, retina.focal(), retina.height == 1, state.time, out);
+  memory::remember(g.look, g.percept, g.fovealPlace, eye, retina.focal(), retina.height == 1,
+                   state.time, out);
 }
 
 void RetinaPerceiver::associate(const Model& model, const State& state, const AgentState& a,

@@ -46,6 +46,9 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
     Look look;
     Prediction prediction;
     std::optional<Percept> percept;
+    /// The percept's place is the foveal views' (a whole object, foveal stereo), not that of
+    /// the attended region, look.regions[look.focus].
+    bool fovealPlace = false;
     /// With no saccade allowed: the region attention would have attended, -1 when none.
     int wanted = -1;
   };
