@@ -138,6 +138,7 @@ nlohmann::json trackedPosition(int looks, int ticks, std::uint64_t seed) {
   Glances g("grasp.world.json");
   Perceiver& perceiver = g.perceivers->of(0);
   std::vector<double> first, last, firstFloor, lastFloor, reported;
+  int withinThree = 0;  // tracked percepts whose place is within three of their errors
   for (int k = 0; k < looks; ++k) {
     Rng rng = Rng::stream(seed, k, 1);
     const int instance = 1 + static_cast<int>(rng.next() % 3);  // cone, cylinder, sphere
@@ -166,7 +167,10 @@ nlohmann::json trackedPosition(int looks, int ticks, std::uint64_t seed) {
         first.push_back(relative);
         firstFloor.push_back(floor);
       }
-      if (t == ticks && p) reported.push_back(p->error / eyeRange);
+      if (t == ticks && p) {
+        reported.push_back(p->error / eyeRange);
+        withinThree += (p->position - target).norm() <= 3.0 * p->error;
+      }
     }
     if (relative >= 0.0) {
       last.push_back(relative);
@@ -187,7 +191,9 @@ nlohmann::json trackedPosition(int looks, int ticks, std::uint64_t seed) {
           {"ticks", ticks},
           {"first_look", summary(first, firstFloor)},
           {"tracked", summary(last, lastFloor)},
-          {"reported_error_median", quantile(reported, 0.5)}};
+          {"reported_error_median", quantile(reported, 0.5)},
+          {"within_three_errors",
+           reported.empty() ? 0.0 : static_cast<double>(withinThree) / reported.size()}};
 }
 
 }  // namespace
@@ -312,6 +318,10 @@ int main(int argc, char** argv) {
             p[when]["located"].get<int>(), looks, 100 * p[when]["median"].get<double>(),
             100 * p[when]["p95"].get<double>(), 100 * p[when]["within_5_percent"].get<double>(),
             100 * p[when]["floor_median"].get<double>(), 100 * p[when]["floor_p95"].get<double>());
+      std::printf(
+          "its error estimate then: median %.2f%% of range; %.1f%% within three of theirs\n",
+          100 * p["reported_error_median"].get<double>(),
+          100 * p["within_three_errors"].get<double>());
     }
     for (const char* key : {"grasp_retina", "grasp_oracle", "chair_retina", "chair_oracle"}) {
       if (!out.contains(key)) continue;
