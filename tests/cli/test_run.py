@@ -43,6 +43,22 @@ def test_the_same_seed_gives_the_same_trace(somod, samples, tmp_path):
     assert any(r.get("object") == "lift" and r["actions"]["raise"] == 3.0 for r in records)
 
 
+def test_a_trace_says_how_sure_each_percept_is_of_its_place(somod, samples, tmp_path):
+    """Retina percepts carry their position's error and distance (docs/trace.md); the
+    oracle's are exact."""
+    for perceiver, exact in (("retina", False), ("oracle", True)):
+        trace = tmp_path / (perceiver + ".jsonl")
+        r = somod("run", world(samples, "grasp"), "--perceiver", perceiver, "--trace", trace, "-q")
+        assert r.returncode == 0, r.stderr
+        seen = [p for l in trace.read_text().splitlines() for p in json.loads(l).get("perceived", [])]
+        assert seen, "something perceived"
+        assert all(p["distance"] > 0 for p in seen)
+        if exact:
+            assert all(p["error"] == 0 for p in seen)
+        else:
+            assert all(0 < p["error"] < 1.0 for p in seen), max(p["error"] for p in seen)
+
+
 def test_frames_are_pictures(somod, samples, tmp_path):
     r = somod("run", world(samples, "grasp"), "--frames", tmp_path / "frames", "--frame-every", "2", "-q")
     assert r.returncode == 0

@@ -124,6 +124,9 @@ void applyAgent(const runtime::Model& model, const Json& j, runtime::State& stat
     percept.whole = x.value("whole", true);
     percept.position = vec3(x.at("position"), "a percept's position");
     percept.confidence = x.value("confidence", 1.0);
+    // Traces of before the fused memory have neither (docs/trace.md).
+    percept.error = x.value("error", 0.0);
+    percept.distance = x.value("distance", 0.0);
     a.percepts.push_back(percept);
   }
   a.contact = j.value("contact", false);

@@ -96,6 +96,8 @@ Json agentRecord(const Model& model, const State& state, std::size_t i) {
                         : Json(nullptr);
     x["whole"] = p.whole;
     x["position"] = vec(p.position);
+    x["error"] = r6(p.error);
+    x["distance"] = r6(p.distance);
     x["confidence"] = r6(p.confidence);
     seen.push_back(x);
   }
