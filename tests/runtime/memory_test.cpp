@@ -83,8 +83,10 @@ TEST(Memory, AnObjectWatchedIsOnePerceptWhosePlaceGetsMoreCertain) {
   }
   const Percept& p = *w.ofTarget()[0];
   const double range = (w.centre - eyePoses(*w.model, w.state, 0).left).norm();
-  // The strips' regions say where it stands on the floor; the fused place is within 2% of
-  // the range there (the first look's was 2.1 cm off: 1.3%).
+  // The strips' regions say where it stands on the floor; the fused place stays within 2% of
+  // the range there (2.0 cm off, the first look's 1.9 cm: 26 ticks of regions agree on that
+  // offset, a bias of the strips' place from this side that fusing cannot take out; what it
+  // takes out is noise, and the deviation falls).
   EXPECT_LT((p.position - w.centre).head<2>().norm(), 0.02 * range);
   EXPECT_LT(onFloor(p), 0.7 * firstDeviation) << "25 ticks of regions taken in";
   // A covariance: symmetric, positive definite, its largest deviation the percept's error.
