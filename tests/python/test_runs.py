@@ -35,8 +35,10 @@ def test_the_papers_grasp_experiment(samples):
     assert run.model.classes == ["cone", "counter", "cylinder", "sphere"]
     held = set()
     events = []
+    percepts = []
     while not run.missions_ended and run.tick < 20000:
         events += run.step(10)
+        percepts += run.agent("ana").percepts
         for name in ("cone", "cylinder", "sphere"):
             if run.instance(name).variables["held"]:
                 held.add(name)
@@ -44,6 +46,13 @@ def test_the_papers_grasp_experiment(samples):
                 assert ana.held_mass > 0 or ana.behaviour in ("grasp", "release")
     assert held == {"cone", "cylinder", "sphere"}
     assert any(e.kind == "task-started" for e in events)
+    # Every percept says how sure its place is: a covariance whose largest deviation is its
+    # error (docs/perception.md, "The visual memory").
+    assert percepts
+    for p in percepts:
+        assert p.covariance.shape == (3, 3) and np.allclose(p.covariance, p.covariance.T)
+        assert 0 < p.error < 1.0
+        assert p.error == pytest.approx(np.sqrt(np.linalg.eigvalsh(p.covariance).max()))
     ana = run.agent(0)
     assert ana.mission_status == "completed" and ana.failure == ""
     assert ana.pose.shape == (4, 4) and ana.pose[0, 3] == pytest.approx(ana.x)

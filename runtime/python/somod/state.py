@@ -44,6 +44,12 @@ class Percept:
     """Whole object, or a primitive seen as part of a larger shape."""
     position: np.ndarray
     """World, metres (3,)."""
+    error: float
+    """Metres: one standard deviation of the position along its worst direction (0 from the
+    oracle)."""
+    covariance: np.ndarray
+    """The position's covariance, world, square metres (3, 3); docs/perception.md, "The
+    visual memory"."""
     distance: float
     """From the eyes, metres."""
     confidence: float

@@ -72,9 +72,13 @@ py::object armToPy(const rt::Model& m, const rt::State& s, std::size_t agent, st
 py::object perceptToPy(const rt::Model& m, const rt::Percept& p) {
   const std::string className =
       p.classIndex >= 0 ? m.classes[static_cast<std::size_t>(p.classIndex)] : "";
+  py::array_t<double> covariance({3, 3});
+  auto view = covariance.mutable_unchecked<2>();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) view(r, c) = p.covariance(r, c);
   return cls("Percept")(className, rt::instanceName(m, p.instance),
                         rt::partName(m, p.instance, p.part), p.whole, array(p.position.data(), 3),
-                        p.distance, p.confidence);
+                        p.error, covariance, p.distance, p.confidence);
 }
 
 }  // namespace
