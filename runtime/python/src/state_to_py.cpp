@@ -22,13 +22,17 @@ py::array_t<double> array(const double* data, std::size_t n) {
   return py::array_t<double>(static_cast<py::ssize_t>(n), data);
 }
 
-py::array_t<double> pose(const rt::Iso3& iso) {
-  const Eigen::Matrix4d m = iso.matrix();
-  py::array_t<double> out({4, 4});
+template <int N>
+py::array_t<double> matrix(const Eigen::Matrix<double, N, N>& m) {
+  py::array_t<double> out({N, N});
   auto view = out.mutable_unchecked<2>();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) view(r, c) = m(r, c);
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) view(r, c) = m(r, c);
   return out;
+}
+
+py::array_t<double> pose(const rt::Iso3& iso) {
+  return matrix<4>(iso.matrix());
 }
 
 const char* armModeName(rt::ArmState::Mode mode) {
@@ -72,13 +76,9 @@ py::object armToPy(const rt::Model& m, const rt::State& s, std::size_t agent, st
 py::object perceptToPy(const rt::Model& m, const rt::Percept& p) {
   const std::string className =
       p.classIndex >= 0 ? m.classes[static_cast<std::size_t>(p.classIndex)] : "";
-  py::array_t<double> covariance({3, 3});
-  auto view = covariance.mutable_unchecked<2>();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) view(r, c) = p.covariance(r, c);
   return cls("Percept")(className, rt::instanceName(m, p.instance),
                         rt::partName(m, p.instance, p.part), p.whole, array(p.position.data(), 3),
-                        p.error, covariance, p.distance, p.confidence);
+                        p.error, matrix<3>(p.covariance), p.distance, p.confidence);
 }
 
 }  // namespace

@@ -18,12 +18,17 @@ constexpr double kGate = 16.27;           // χ² of 3 degrees of freedom at 0.9
 constexpr double kFloorGate = 13.82;      // χ² of 2 degrees of freedom at 0.999
 constexpr double kLeastAlongRay = 0.03;   // metres: the sub-pixel disparity's floor, measured
 
+template <typename Matrix>
+bool positiveDefinite(const Eigen::LDLT<Matrix>& ldlt) {
+  return ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.vectorD().minCoeff() > 0.0;
+}
+
 // d² of a difference under a covariance; infinite when the covariance is singular (two
 // exact places: the oracle's, or percepts from before covariances).
 template <typename Vector, typename Matrix>
 double mahalanobis2(const Vector& difference, const Matrix& covariance) {
   const Eigen::LDLT<Matrix> ldlt(covariance);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0.0)
+  if (!positiveDefinite(ldlt))
     return difference.squaredNorm() == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
   return difference.dot(ldlt.solve(difference));
 }
@@ -42,7 +47,6 @@ bool within(const Vec3& difference, const Mat3& covariance, bool floorOnly) {
 void age(Percept& p, double now) {
   const double dt = std::max(0.0, now - p.seenAt);
   p.covariance.diagonal().array() += kDrift * kDrift * dt;
-  p.error = largestDeviation(p.covariance);
   p.seenAt = now;
 }
 
@@ -63,7 +67,6 @@ void merge(std::vector<Percept>& out, bool floorOnly) {
     } else if (p.covariance.trace() < same->covariance.trace()) {
       same->position = p.position;
       same->covariance = p.covariance;
-      same->error = p.error;
       same->distance = p.distance;
     }
   }
@@ -94,8 +97,7 @@ bool update(Percept& p, const Measurement& m) {
   const Eigen::Matrix<double, N, 3> h = Eigen::Matrix<double, N, 3>::Identity();
   const MatN s = h * (p.covariance + m.covariance) * h.transpose();
   const Eigen::LDLT<MatN> ldlt(s);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0.0)
-    return false;
+  if (!positiveDefinite(ldlt)) return false;
   const Eigen::Matrix<double, 3, N> gain =
       p.covariance * h.transpose() * ldlt.solve(MatN::Identity());
   p.position += gain * (h * (m.position - p.position));
@@ -112,31 +114,32 @@ double largestDeviation(const Mat3& covariance) {
   return std::sqrt(std::max(0.0, solver.eigenvalues().maxCoeff()));
 }
 
-Measurement measured(const Vec3& eye, const Vec3& at, double alongRay, double across,
-                     double height) {
+Measurement measured(const Vec3& eye, const Vec3& at, double alongRay, double across, double height,
+                     double looseAlongRay) {
   Vec3 u = at - eye;
   u = u.norm() > 1e-9 ? Vec3(u.normalized()) : Vec3(Vec3::UnitX());
   Vec3 h = u.cross(Vec3::UnitZ());
   if (h.norm() < 1e-6) h = u.cross(Vec3::UnitX());  // looking straight down or up
   h.normalize();
   const Vec3 v = h.cross(u);
+  const Mat3 sideways = across * across * h * h.transpose() + height * height * v * v.transpose();
+  const auto withAlong = [&](double sd) {
+    const Mat3 c = sd * sd * u * u.transpose() + sideways;
+    return Mat3(0.5 * (c + c.transpose()));  // exactly symmetric: six numbers say it all
+  };
   Measurement m;
   m.position = at;
-  const Mat3 c = alongRay * alongRay * u * u.transpose() + across * across * h * h.transpose() +
-                 height * height * v * v.transpose();
-  m.covariance = 0.5 * (c + c.transpose());  // exactly symmetric: six numbers say it all
-  m.error = std::max({alongRay, across, height});
-  m.loose = m.covariance;
+  m.covariance = withAlong(alongRay);
+  m.loose = looseAlongRay > alongRay ? withAlong(looseAlongRay) : m.covariance;
   return m;
 }
 
 Measurement ofRegion(const Region& region, const Vec3& eye, double focal, bool strip) {
   const double pixel = region.depth / focal;  // metres per pixel at its depth
-  Measurement m = measured(eye, region.position,
-                           std::max(kLeastAlongRay, kDisparityShare * region.error), pixel, pixel);
+  Measurement m =
+      measured(eye, region.position, std::max(kLeastAlongRay, kDisparityShare * region.error),
+               pixel, pixel, std::max(kLeastAlongRay, region.error));
   m.floorOnly = strip;
-  m.loose = measured(eye, region.position, std::max(kLeastAlongRay, region.error), pixel, pixel)
-                .covariance;
   return m;
 }
 
@@ -151,7 +154,6 @@ void takeIn(Percept& p, const Measurement& m, double now) {
     p.position = m.position;  // two exact places (the oracle's): the newer
     p.covariance = m.covariance;
   }
-  p.error = largestDeviation(p.covariance);
 }
 
 void remember(const Look& look, const std::optional<Percept>& seen, bool fovealPlace,
@@ -177,7 +179,6 @@ void remember(const Look& look, const std::optional<Percept>& seen, bool fovealP
     if (fovealPlace || !attended) {
       m.position = p.position;
       m.covariance = m.loose = p.covariance;
-      m.error = p.error;
     } else {
       m = ofRegion(look.regions[static_cast<std::size_t>(look.focus)], eye, focal, strip);
     }
@@ -186,7 +187,6 @@ void remember(const Look& look, const std::optional<Percept>& seen, bool fovealP
       takeIn(fused, m, now);
       p.position = fused.position;
       p.covariance = fused.covariance;
-      p.error = fused.error;
     }
     p.distance = (p.position - eye).norm();
     out.erase(std::remove_if(out.begin(), out.end(), [&](const Percept& q) { return near(q, m); }),
@@ -194,6 +194,7 @@ void remember(const Look& look, const std::optional<Percept>& seen, bool fovealP
     if (p.classIndex >= 0) out.push_back(p);
   }
   merge(out, strip);
+  for (Percept& p : out) p.error = largestDeviation(p.covariance);  // derived: set once here
   std::stable_sort(out.begin(), out.end(),
                    [](const Percept& x, const Percept& y) { return x.distance < y.distance; });
 }

@@ -18,7 +18,6 @@ using Mat3 = Eigen::Matrix3d;
 struct Measurement {
   Vec3 position = Vec3::Zero();    ///< world, metres
   Mat3 covariance = Mat3::Zero();  ///< world, square metres
-  double error = 0.0;  ///< metres: the square root of the covariance's largest eigenvalue
   /// A strip's region: its row crosses the object at the height the eyes point at, not at
   /// its centre, so it tells where the object stands on the floor and nothing of its height.
   bool floorOnly = false;
@@ -29,9 +28,10 @@ struct Measurement {
 };
 
 /// A measurement at `at` seen from `eye`: standard deviations `alongRay` on the line of
-/// sight, `across` horizontally across it and `height` across it in height (metres).
-Measurement measured(const Vec3& eye, const Vec3& at, double alongRay, double across,
-                     double height);
+/// sight, `across` horizontally across it and `height` across it in height (metres); its
+/// loose covariance has `looseAlongRay` on the line of sight where that is larger.
+Measurement measured(const Vec3& eye, const Vec3& at, double alongRay, double across, double height,
+                     double looseAlongRay = 0.0);
 
 /// A region of an overview: a quarter of its stereo error (an eighth of a pixel of
 /// disparity, at least 3 cm) along the ray, a pixel across and a pixel in height; a strip's
@@ -49,15 +49,15 @@ bool near(const Percept& p, const Measurement& m);
 
 /// Takes a measurement of its object into the percept at time `now` (seconds): its
 /// covariance first grows for the time since it was last seen, then the two are fused (a
-/// Kalman update). Sets seenAt to `now`; not the distance.
+/// Kalman update). Sets seenAt to `now`; not the error nor the distance (remember() does).
 void takeIn(Percept& p, const Measurement& m, double now);
 
 /// Everything a tick's look tells the memory `out`: each region of the overview is taken in
 /// by the percept it matches best (the others it is near are kept alive); `seen`, the look's
 /// new percept, placed by the attended region (`look.focus`) or by the foveal views
 /// (`fovealPlace`), takes in the one of its place it replaces (the attended region is then
-/// left to it); percepts of one place are merged; distances are from `eye`, and the memory
-/// is sorted by them.
+/// left to it); percepts of one place are merged; every percept's error is its covariance's
+/// largest deviation; distances are from `eye`, and the memory is sorted by them.
 void remember(const Look& look, const std::optional<Percept>& seen, bool fovealPlace,
               const Vec3& eye, double focal, bool strip, double now, std::vector<Percept>& out);
 

@@ -187,7 +187,7 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
                                 0.5 * obs.fovea.metresPerColumn, 0.5 * obs.fovea.metresPerRow)
              : memory::ofRegion(obs.region, view.eyes.left, focal, strip);
   p.covariance = place.covariance;
-  p.error = place.error;
+  p.error = memory::largestDeviation(place.covariance);
   g.percept = p;
   g.fovealPlace = foveal;
 }
