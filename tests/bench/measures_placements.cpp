@@ -36,16 +36,27 @@ class CountingPerceiver : public Perceiver {
                                      : nullptr;
       if (g.percept && truth && truth->perceptible) {  // looks at objects perception knows
         ++looks;
-        if (g.percept->classIndex < 0)
+        // The look's own class, and the percept's: that and the earlier looks' evidence.
+        const int label = g.prediction.label;
+        const int own =
+            label >= 0
+                ? model.classIndex(retina.classifier().classes()[static_cast<std::size_t>(label)])
+                : -1;
+        if (own < 0)
           ++unknown;
-        else if (g.percept->classIndex != truth->classIndex)
+        else if (own != truth->classIndex)
           ++wrong[truth->classIndex];
+        if (g.percept->classIndex < 0)
+          ++unknownPercepts;
+        else if (g.percept->classIndex != truth->classIndex)
+          ++wrongPercepts;
       }
     }
     inner_.perceive(model, state, agent, rng, out);
   }
   int looks = 0, unknown = 0;
   std::map<int, int> wrong;  ///< looks at an object of this class classified as another
+  int wrongPercepts = 0, unknownPercepts = 0;  ///< the looks' percepts, evidence fused
 
  private:
   AgentPerceivers& inner_;
@@ -84,7 +95,7 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
                    const Conditions& conditions, std::uint64_t key, const Placer& place) {
   formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/" + world);
   if (!read.ok()) throw std::runtime_error(world + " does not read");
-  int completed = 0, looks = 0, unknown = 0, wrong = 0;
+  int completed = 0, looks = 0, unknown = 0, wrong = 0, wrongPercepts = 0, unknownPercepts = 0;
   double ticks = 0;
   std::map<std::string, int> causes{{"misclassified", 0},
                                     {"not found", 0},
@@ -118,6 +129,8 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
     ticks += static_cast<double>(state.tick);
     looks += counting.looks;
     unknown += counting.unknown;
+    wrongPercepts += counting.wrongPercepts;
+    unknownPercepts += counting.unknownPercepts;
     for (const auto& [cls, n] : counting.wrong) wrong += n;
     if (state.agents[0].mission.status == MissionState::Status::Completed) {
       ++completed;
@@ -140,6 +153,8 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"looks", looks},
           {"misclassified_looks", wrong},
           {"unknown_looks", unknown},
+          {"misclassified_percepts", wrongPercepts},
+          {"unknown_percepts", unknownPercepts},
           {"saccade_interval_s", conditions.saccadeInterval},
           {"light", conditions.light},
           {"noise", conditions.noise},

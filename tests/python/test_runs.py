@@ -53,6 +53,12 @@ def test_the_papers_grasp_experiment(samples):
         assert p.covariance.shape == (3, 3) and np.allclose(p.covariance, p.covariance.T)
         assert 0 < p.error < 1.0
         assert p.error == pytest.approx(np.sqrt(np.linalg.eigvalsh(p.covariance).max()))
+        # Its class is the best of the looks' evidence fused, its confidence that one's share
+        # (docs/perception.md, "Class evidence fused over looks").
+        assert max(p.evidence.values()) == 0 and min(p.evidence.values()) >= -9
+        if p.class_name:
+            assert p.evidence[p.class_name] == 0
+        assert p.confidence == pytest.approx(1 / sum(np.exp(list(p.evidence.values()))))
     ana = run.agent(0)
     assert ana.mission_status == "completed" and ana.failure == ""
     assert ana.pose.shape == (4, 4) and ana.pose[0, 3] == pytest.approx(ana.x)

@@ -131,5 +131,65 @@ TEST(Memory, ARegionBesideAPerceptIsAnotherObject) {
   EXPECT_EQ(looked, 1) << "the cylinder recognised where it is";
 }
 
+// Class evidence fused over looks (perception.md): the cylinder's percept made one that looks
+// had agreed was a sphere (the sphere 9 nats ahead of every other class) and left to go stale,
+// every other region in view fresh. The next look, at the cylinder, does not overturn it, but
+// each look adds to the cylinder's evidence until it is the cylinder again.
+TEST(Memory, OneContraryLookDoesNotOverturnWhatSeveralAgreedOn) {
+  Watch w;
+  ASSERT_TRUE(w.perceivers);
+  const int cylinder = w.model->classIndex("cylinder");
+  const int sphere = w.model->classIndex("sphere");
+  ASSERT_GE(sphere, 0);
+  int t = 0;
+  for (; t < 10; ++t) w.tick(t);  // everything in view looked at
+  ASSERT_EQ(w.ofTarget().size(), 1u);
+  const Percept& seen = *w.ofTarget()[0];
+  ASSERT_EQ(seen.classIndex, cylinder);
+  // A look's evidence: one log per class of the world, relative to the best, floored at -9;
+  // the confidence is the best class's softmax.
+  ASSERT_EQ(seen.evidence.size(), w.model->classes.size());
+  double sum = 0;
+  for (double e : seen.evidence) {
+    EXPECT_LE(e, 0.0);
+    EXPECT_GE(e, -9.0);
+    sum += std::exp(e);
+  }
+  EXPECT_EQ(seen.evidence[static_cast<std::size_t>(cylinder)], 0.0);
+  EXPECT_NEAR(seen.confidence, 1.0 / sum, 1e-12);
+
+  const auto stale = [&](int as) {
+    for (Percept& p : w.memory)  // the percept of the cylinder's place, whatever its class
+      if ((p.position - w.centre).head<2>().norm() < 0.1) {
+        if (as >= 0) {
+          p.evidence.assign(p.evidence.size(), -9.0);
+          p.evidence[static_cast<std::size_t>(as)] = 0.0;
+          p.classIndex = as;
+        }
+        p.classifiedAt = w.state.time - 5.0;  // seconds: attention goes back to it
+      }
+  };
+  stale(sphere);
+  double behind = -9.0;  // the cylinder's evidence against the best
+  int looks = 0;
+  for (; looks < 12; ++looks) {
+    w.tick(t++);
+    const auto at = std::find_if(w.memory.begin(), w.memory.end(),
+                                 [&](const Percept& p) { return p.classifiedAt == w.state.time; });
+    ASSERT_NE(at, w.memory.end()) << "look " << looks << ": the stale percept looked at again";
+    if (at->classIndex == cylinder) {
+      EXPECT_EQ(at->instance, w.target) << "the cylinder again, and so its instance";
+      break;
+    }
+    EXPECT_EQ(at->classIndex, sphere) << "look " << looks << ": not yet overturned";
+    const double now = at->evidence[static_cast<std::size_t>(cylinder)];
+    EXPECT_GT(now, behind) << "look " << looks << ": each look at the cylinder adds to it";
+    behind = now;
+    stale(-1);
+  }
+  EXPECT_GE(looks, 1) << "one look does not overturn what several agreed on";
+  EXPECT_LT(looks, 12) << "looks at the cylinder overturn it in the end";
+}
+
 }  // namespace
 }  // namespace somod::runtime

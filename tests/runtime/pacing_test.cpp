@@ -62,7 +62,8 @@ Paced run(const Model& model, std::int64_t ticks) {
         const double perceivedAt = static_cast<double>(tick) * model.timeStep;
         for (const Percept& p : state.agents[0].percepts) {
           out.oldestPercept = std::max(out.oldestPercept, perceivedAt - p.seenAt);
-          if (p.classifiedAt == perceivedAt) out.recognisedOn.insert(static_cast<long>(tick));
+          if (p.classifiedAt == perceivedAt && p.classIndex >= 0)
+            out.recognisedOn.insert(static_cast<long>(tick));
         }
       });
   out.status = end.agents[0].mission.status;

@@ -25,7 +25,8 @@ bool same(const rt::Percept& a, const rt::Percept& b) {
   return a.classIndex == b.classIndex && a.instance == b.instance && a.part == b.part &&
          a.whole == b.whole && a.position == b.position && eq(a.error, b.error) &&
          eq(a.distance, b.distance) && a.confidence == b.confidence && a.seenAt == b.seenAt &&
-         a.classifiedAt == b.classifiedAt && a.covariance == b.covariance;
+         a.classifiedAt == b.classifiedAt && a.covariance == b.covariance &&
+         a.evidence == b.evidence;
 }
 
 /// A server on a free loopback port, run on its own thread until the end of the test.
@@ -63,6 +64,7 @@ TEST(ServiceProtocol, PerceptsAndQueriesRoundTripExactly) {
   p.confidence = 0.7;
   p.seenAt = p.classifiedAt = 12.34;
   p.covariance << 0.04, 1.0 / 7.0 * 1e-3, -2e-4, 1.0 / 7.0 * 1e-3, 0.01, 3e-5, -2e-4, 3e-5, 1e-6;
+  p.evidence = {-1.0 / 3.0, -9.0, 0.0, -1e-300};
   const rt::Percept back =
       svc::perceptFromJson(svc::Json::parse(svc::perceptJson(p, {"a", "b", "c", "d"}).dump()));
   EXPECT_TRUE(same(p, back));
@@ -114,6 +116,28 @@ TEST(ServiceProtocol, APerceptsCovarianceIsOptionalButMustBeOne) {
     } catch (const svc::ServiceError& e) {
       EXPECT_EQ(e.code(), "bad-message");
       EXPECT_NE(std::string(e.what()).find("'percept/covariance' must be an array of 6 finite"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// Class evidence is optional (a percept without is one of a peer from before it, or the
+// oracle's); what cannot be evidence is refused by name.
+TEST(ServiceProtocol, APerceptsEvidenceIsOptionalButMustBeLogsNotAboveZero) {
+  rt::Percept p;
+  svc::Json j = svc::perceptJson(p, {});
+  EXPECT_FALSE(j.contains("evidence")) << "none: not sent";
+  EXPECT_TRUE(svc::perceptFromJson(j).evidence.empty());
+  for (const char* bad :
+       {R"([0.0, 0.5])", R"([-1, "nan"])", R"([-1, "-inf"])", R"("all")", R"([[-1]])"}) {
+    j["evidence"] = svc::Json::parse(bad);
+    try {
+      svc::perceptFromJson(j);
+      ADD_FAILURE() << bad;
+    } catch (const svc::ServiceError& e) {
+      EXPECT_EQ(e.code(), "bad-message");
+      EXPECT_NE(std::string(e.what()).find("'percept/evidence' must be an array of finite numbers"),
                 std::string::npos)
           << e.what();
     }

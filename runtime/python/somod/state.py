@@ -54,6 +54,10 @@ class Percept:
     """From the eyes, metres."""
     confidence: float
     """In [0, 1]."""
+    evidence: dict
+    """The looks' class evidence fused: a natural log per class name of the world, relative to
+    the best (0), never below -9; {} where perception gives none (the oracle).
+    docs/perception.md, "Class evidence fused over looks"."""
 
 
 @dataclass

@@ -76,9 +76,12 @@ py::object armToPy(const rt::Model& m, const rt::State& s, std::size_t agent, st
 py::object perceptToPy(const rt::Model& m, const rt::Percept& p) {
   const std::string className =
       p.classIndex >= 0 ? m.classes[static_cast<std::size_t>(p.classIndex)] : "";
+  py::dict evidence;
+  for (std::size_t c = 0; c < p.evidence.size() && c < m.classes.size(); ++c)
+    evidence[py::str(m.classes[c])] = p.evidence[c];
   return cls("Percept")(className, rt::instanceName(m, p.instance),
                         rt::partName(m, p.instance, p.part), p.whole, array(p.position.data(), 3),
-                        p.error, matrix<3>(p.covariance), p.distance, p.confidence);
+                        p.error, matrix<3>(p.covariance), p.distance, p.confidence, evidence);
 }
 
 }  // namespace

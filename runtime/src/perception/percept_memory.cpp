@@ -17,6 +17,8 @@ constexpr double kDisparityShare = 0.25;  // of a region's error (half a pixel):
 constexpr double kGate = 16.27;           // χ² of 3 degrees of freedom at 0.999
 constexpr double kFloorGate = 13.82;      // χ² of 2 degrees of freedom at 0.999
 constexpr double kLeastAlongRay = 0.03;   // metres: the sub-pixel disparity's floor, measured
+constexpr double kLookDoubt = 0.01;       // of a look's probability, spread over the classes
+constexpr double kEvidenceSpan = 9.0;     // nats: no class falls further behind the best
 
 template <typename Matrix>
 bool positiveDefinite(const Eigen::LDLT<Matrix>& ldlt) {
@@ -73,12 +75,14 @@ void merge(std::vector<Percept>& out, bool floorOnly) {
   out = std::move(kept);
 }
 
-// The percept of `out` a measurement matches with the smallest d², or null.
-Percept* nearest(std::vector<Percept>& out, const Measurement& m) {
-  Percept* best = nullptr;
+// The percept of `out` a measurement matches with the smallest d², or null (of a const
+// memory or not).
+template <typename Memory>
+auto nearest(Memory& out, const Measurement& m) -> decltype(&out.front()) {
+  decltype(&out.front()) best = nullptr;
   double bestD2 = std::numeric_limits<double>::infinity();
   const double gate = m.floorOnly ? kFloorGate : kGate;
-  for (Percept& p : out) {
+  for (auto& p : out) {
     const double d2 = distance2(m.position - p.position, p.covariance + m.covariance, m.floorOnly);
     if (d2 <= gate && (best == nullptr || d2 < bestD2)) {
       best = &p;
@@ -107,6 +111,53 @@ bool update(Percept& p, const Measurement& m) {
 }
 
 }  // namespace
+
+const Percept* matching(const std::vector<Percept>& memory, const Measurement& m) {
+  return nearest(memory, m);
+}
+
+std::vector<double> lookEvidence(const Prediction& prediction, const std::vector<int>& classMap,
+                                 std::size_t classes) {
+  std::vector<double> e;
+  const std::vector<double>& probabilities = prediction.probabilities;
+  if (classes == 0 || classMap.empty() || probabilities.size() != classMap.size()) return e;
+  // A look whose best class is one this world does not have says nothing of its classes.
+  const std::size_t top = static_cast<std::size_t>(
+      std::max_element(probabilities.begin(), probabilities.end()) - probabilities.begin());
+  if (classMap[top] < 0 || static_cast<std::size_t>(classMap[top]) >= classes) return e;
+  const double share = kLookDoubt / static_cast<double>(classMap.size());
+  e.assign(classes, std::log(share));  // a class of the world the model does not know
+  for (std::size_t c = 0; c < classMap.size(); ++c) {
+    const int world = classMap[c];
+    if (world < 0 || static_cast<std::size_t>(world) >= classes) continue;
+    const double probability = std::clamp(probabilities[c], 0.0, 1.0);
+    e[static_cast<std::size_t>(world)] = std::log((1.0 - kLookDoubt) * probability + share);
+  }
+  return e;
+}
+
+void fuseEvidence(Percept& p, const Percept* prior, double minimum) {
+  const bool priorHas = prior != nullptr && !prior->evidence.empty() &&
+                        (p.evidence.empty() || prior->evidence.size() == p.evidence.size());
+  if (p.evidence.empty() && !priorHas) return;
+  // A look that tells nothing of the world's classes leaves the prior's class as it was.
+  if (p.evidence.empty()) p.evidence.assign(prior->evidence.size(), 0.0);
+  if (priorHas)
+    for (std::size_t c = 0; c < p.evidence.size(); ++c) {
+      const double e = prior->evidence[c];  // as remembered: at worst the floor
+      p.evidence[c] += std::isfinite(e) ? std::clamp(e, -kEvidenceSpan, 0.0) : -kEvidenceSpan;
+    }
+  const auto top = std::max_element(p.evidence.begin(), p.evidence.end());
+  const double best = *top;
+  const int index = static_cast<int>(top - p.evidence.begin());
+  double sum = 0.0;
+  for (double& e : p.evidence) {
+    e = std::max(e - best, -kEvidenceSpan);
+    sum += std::exp(e);
+  }
+  p.confidence = 1.0 / sum;
+  p.classIndex = p.confidence >= minimum ? index : -1;
+}
 
 double largestDeviation(const Mat3& covariance) {
   Eigen::SelfAdjointEigenSolver<Mat3> solver;
@@ -191,7 +242,8 @@ void remember(const Look& look, const std::optional<Percept>& seen, bool fovealP
     p.distance = (p.position - eye).norm();
     out.erase(std::remove_if(out.begin(), out.end(), [&](const Percept& q) { return near(q, m); }),
               out.end());
-    if (p.classIndex >= 0) out.push_back(p);
+    // An unknown look is kept when it has evidence: the next looks at it add to it.
+    if (p.classIndex >= 0 || !p.evidence.empty()) out.push_back(p);
   }
   merge(out, strip);
   for (Percept& p : out) p.error = largestDeviation(p.covariance);  // derived: set once here

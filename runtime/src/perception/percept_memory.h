@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "somod/runtime/classifier.h"
 #include "somod/runtime/perception.h"
 #include "somod/runtime/state.h"
 
@@ -51,6 +52,26 @@ bool near(const Percept& p, const Measurement& m);
 /// covariance first grows for the time since it was last seen, then the two are fused (a
 /// Kalman update). Sets seenAt to `now`; not the error nor the distance (remember() does).
 void takeIn(Percept& p, const Measurement& m, double now);
+
+/// The percept of `memory` a measurement matches with the smallest d², or null.
+const Percept* matching(const std::vector<Percept>& memory, const Measurement& m);
+
+/// A look's class evidence over the world's `classes` (perception.md, "Class evidence fused
+/// over looks"): for each class the classifier knows (`classMap`: its class i is the world's
+/// classMap[i], -1 for none) the natural log of its probability with a hundredth of doubt
+/// spread evenly over the model's classes; a world's class the model does not know gets the
+/// log of that share alone. Empty when the prediction has no probabilities for the model's
+/// classes, or when its best class is one the world does not have (such a look says nothing
+/// of which of the world's classes is there).
+std::vector<double> lookEvidence(const Prediction& prediction, const std::vector<int>& classMap,
+                                 std::size_t classes);
+
+/// Adds the evidence of `prior` (the percept the look's place matches, when it has evidence
+/// for as many classes) to the look's percept's, makes it relative to its best class and
+/// floors it 9 nats below, and sets the class (the best, or -1 when its share is below
+/// `minimum`) and the confidence (the best's share, a softmax) from it. A look with no
+/// evidence takes the prior's, and so its class; with neither nothing changes.
+void fuseEvidence(Percept& p, const Percept* prior, double minimum);
 
 /// Everything a tick's look tells the memory `out`: each region of the overview is taken in
 /// by the percept it matches best (the others it is near are kept alive); `seen`, the look's

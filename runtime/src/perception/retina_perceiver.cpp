@@ -26,7 +26,7 @@ bool saccadeAllowed(const Model& model, const State& state, int agent,
   const double slack = 0.5 * model.timeStep;  // whole ticks: 0.08 s at 0.02 s is 4 of them
   if (interval < slack) return true;
   return std::none_of(memory.begin(), memory.end(), [&](const Percept& p) {
-    return state.time - p.classifiedAt < interval - slack;
+    return p.classIndex >= 0 && state.time - p.classifiedAt < interval - slack;
   });
 }
 
@@ -124,7 +124,8 @@ int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agen
                                 const std::vector<Region>& regions) const {
   const formats::PerceptionSettings& settings =
       model.agents[static_cast<std::size_t>(agent)].perception;
-  // Unknown first, else the one classified longest ago; the nearer the centre on a tie.
+  // Unknown first (no percept, or one whose evidence is not yet enough), else the one
+  // classified longest ago; the nearer the centre on a tie.
   const double focal = classifier_->pipeline().retina.focal();
   const bool strip = classifier_->pipeline().retina.height == 1;
   int best = -1;
@@ -132,8 +133,8 @@ int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agen
   for (std::size_t i = 0; i < regions.size(); ++i) {
     double age = 1e6;  // unknown
     const memory::Measurement m = memory::ofRegion(regions[i], eye, focal, strip);
-    for (const Percept& p : memory)
-      if (memory::near(p, m)) age = std::min(age, state.time - p.classifiedAt);
+    for (const Percept& p : memory)  // one still unknown is looked at again
+      if (p.classIndex >= 0 && memory::near(p, m)) age = std::min(age, state.time - p.classifiedAt);
     const double centre = std::abs(0.5 * (regions[i].x0 + regions[i].x1) - 0.5 * settings.width);
     const double score = std::min(age, 100.0) - 0.01 * centre;
     if (score > bestScore) {
@@ -145,7 +146,8 @@ int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agen
 }
 
 void RetinaPerceiver::attendRegion(const Model& model, const State& state, int agent,
-                                   const View& view, Rng& rng, int focus, Glance& g) const {
+                                   const View& view, Rng& rng, int focus,
+                                   const std::vector<Percept>& memory, Glance& g) const {
   const AgentState& a = state.agents[static_cast<std::size_t>(agent)];
   const formats::PerceptionSettings& settings =
       model.agents[static_cast<std::size_t>(agent)].perception;
@@ -178,9 +180,6 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
     p.distance = obs.fovea.depth;
   }
   const double focal = classifier_->pipeline().retina.focal();
-  const double width = (obs.region.x1 - obs.region.x0) * obs.region.depth / focal;
-  // The instance is looked for within three of the strips' errors of the place.
-  associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset, width);
   const bool strip = classifier_->pipeline().retina.height == 1;
   const memory::Measurement place =
       foveal ? memory::measured(view.eyes.left, p.position, obs.fovea.stereoError,
@@ -188,6 +187,13 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
              : memory::ofRegion(obs.region, view.eyes.left, focal, strip);
   p.covariance = place.covariance;
   p.error = memory::largestDeviation(place.covariance);
+  // The class is what this look and the earlier ones of the percept its place matches say
+  // together: one doubtful look neither forgets nor overturns what several agreed on.
+  p.evidence = memory::lookEvidence(g.prediction, classMap_, model.classes.size());
+  memory::fuseEvidence(p, memory::matching(memory, place), settings.confidence);
+  const double width = (obs.region.x1 - obs.region.x0) * obs.region.depth / focal;
+  // The instance is looked for within three of the strips' errors of the place.
+  associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset, width);
   g.percept = p;
   g.fovealPlace = foveal;
 }
@@ -210,7 +216,7 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
                     settings.noise, rng, g.look);
   const int focus = leastKnown(model, state, agent, view.eyes.left, memory, g.look.regions);
   if (saccade)
-    attendRegion(model, state, agent, view, rng, focus, g);
+    attendRegion(model, state, agent, view, rng, focus, memory, g);
   else
     g.wanted = focus;  // too soon after the last, or not granted one (perception.md, "Pacing")
   return g;
@@ -275,7 +281,7 @@ void RetinaPerceiver::finish(const Model& model, const State& state, int agent, 
   Glance& g = prepared->glance;
   if (granted) {
     rng = prepared->rng;
-    attendRegion(model, state, agent, prepared->view, rng, g.wanted, g);
+    attendRegion(model, state, agent, prepared->view, rng, g.wanted, prepared->memory, g);
     g.wanted = -1;
   }
   out = std::move(prepared->memory);

@@ -103,6 +103,22 @@ Json covarianceJson(const Eigen::Matrix3d& c) {
                       number(c(1, 2)), number(c(2, 2))});
 }
 
+// A percept's class evidence (natural logs relative to the best class, by class index):
+// finite numbers, none above 0.
+std::vector<double> evidence(const Json& j, const std::string& field) {
+  const char* expected = "must be an array of finite numbers, none above 0, one per class index";
+  if (!j.is_array() || j.size() > static_cast<std::size_t>(kMaxId)) bad(field, expected);
+  std::vector<double> e;
+  e.reserve(j.size());
+  for (const Json& x : j) {
+    if (!x.is_number()) bad(field, expected);  // "nan" and "inf" are not finite
+    const double v = x.get<double>();
+    if (!std::isfinite(v) || v > 0.0) bad(field, expected);
+    e.push_back(v);
+  }
+  return e;
+}
+
 Eigen::Matrix3d covariance(const Json& j, const std::string& field) {
   const char* expected =
       "must be an array of 6 finite numbers, xx xy xz yy yz zz, with xx, yy "
@@ -121,18 +137,25 @@ Eigen::Matrix3d covariance(const Json& j, const std::string& field) {
 
 Json perceptJson(const Percept& p, const std::vector<std::string>& classes) {
   const bool known = p.classIndex >= 0 && p.classIndex < static_cast<int>(classes.size());
-  return {{"object", p.instance},
-          {"class", known ? Json(classes[static_cast<std::size_t>(p.classIndex)]) : Json(nullptr)},
-          {"class_index", p.classIndex},
-          {"part", p.part},
-          {"whole", p.whole},
-          {"position", vec3(p.position)},
-          {"error", number(p.error)},
-          {"covariance", covarianceJson(p.covariance)},
-          {"distance", number(p.distance)},
-          {"confidence", number(p.confidence)},
-          {"seen_at", number(p.seenAt)},
-          {"classified_at", number(p.classifiedAt)}};
+  Json j = {
+      {"object", p.instance},
+      {"class", known ? Json(classes[static_cast<std::size_t>(p.classIndex)]) : Json(nullptr)},
+      {"class_index", p.classIndex},
+      {"part", p.part},
+      {"whole", p.whole},
+      {"position", vec3(p.position)},
+      {"error", number(p.error)},
+      {"covariance", covarianceJson(p.covariance)},
+      {"distance", number(p.distance)},
+      {"confidence", number(p.confidence)},
+      {"seen_at", number(p.seenAt)},
+      {"classified_at", number(p.classifiedAt)}};
+  if (!p.evidence.empty()) {
+    Json e = Json::array();
+    for (double v : p.evidence) e.push_back(number(v));
+    j["evidence"] = e;
+  }
+  return j;
 }
 
 Percept perceptFromJson(const Json& j) {
@@ -156,6 +179,7 @@ Percept perceptFromJson(const Json& j) {
   p.confidence = number(member(j, "confidence", w), w + "confidence");
   p.seenAt = number(member(j, "seen_at", w), w + "seen_at");
   p.classifiedAt = number(member(j, "classified_at", w), w + "classified_at");
+  if (j.contains("evidence")) p.evidence = evidence(j["evidence"], w + "evidence");  // optional
   return p;
 }
 

@@ -14,7 +14,7 @@ bool samePercept(const Percept& a, const Percept& b) {
   return a.classIndex == b.classIndex && a.instance == b.instance && a.part == b.part &&
          a.whole == b.whole && a.position == b.position && a.error == b.error &&
          a.covariance == b.covariance && a.distance == b.distance && a.confidence == b.confidence &&
-         a.seenAt == b.seenAt && a.classifiedAt == b.classifiedAt;
+         a.seenAt == b.seenAt && a.classifiedAt == b.classifiedAt && a.evidence == b.evidence;
 }
 
 bool samePercepts(const std::vector<Percept>& a, const std::vector<Percept>& b) {

@@ -18,6 +18,10 @@ namespace somod::runtime {
 struct Prediction {
   int label = -1;
   double confidence = 0.0;
+  /// What the classifier gives each of the model's classes, summing to 1 (the label's is the
+  /// confidence, before any minimum made the label -1): the evidence a look adds to a
+  /// percept's (perception.md, "Class evidence fused over looks").
+  std::vector<double> probabilities;
 };
 
 /// What a classifier kind is, for tools to list.

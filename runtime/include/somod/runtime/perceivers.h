@@ -85,7 +85,7 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
                  const std::vector<Percept>& memory, const std::vector<Region>& regions) const;
   // Saccades to g.look's region `focus` (none when -1), classifies it and makes its percept.
   void attendRegion(const Model& model, const State& state, int agent, const View& view, Rng& rng,
-                    int focus, Glance& g) const;
+                    int focus, const std::vector<Percept>& memory, Glance& g) const;
   // An agent's look buffers, kept from one tick to the next (an overview into them allocates
   // nothing): taken for a glance, given back once the glance is remembered.
   Look takeLook(int agent) const;

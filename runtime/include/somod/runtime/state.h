@@ -24,8 +24,13 @@ struct Percept {
   double error = 0.0;
   /// The position's covariance, world, square metres (perception.md, "The visual memory").
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  double distance = 0.0;      ///< from the eyes, metres
-  double confidence = 1.0;    ///< in [0, 1]
+  double distance = 0.0;    ///< from the eyes, metres
+  double confidence = 1.0;  ///< in [0, 1]
+  /// The looks' class evidence fused, one natural log per class of Model::classes relative to
+  /// the best (0 for it, never below -9): the class and confidence are its best and that
+  /// one's softmax. Empty where perception gives none (the oracle). perception.md, "Class
+  /// evidence fused over looks".
+  std::vector<double> evidence;
   double seenAt = 0.0;        ///< when the eyes last saw it, seconds
   double classifiedAt = 0.0;  ///< when it was last classified, seconds
 };

@@ -79,7 +79,9 @@ inline constexpr const char* kNotFinite =
 /// A new, untrained classifier of a kind, or null for an unknown kind.
 std::unique_ptr<Classifier> makeClassifier(const std::string& kind);
 
-/// Turns class scores into a prediction: the best class, confidence by a softmax.
-Prediction fromScores(const float* scores, int classes, double sharpness);
+/// Turns class scores into a prediction: the best class, confidence by a softmax (and the
+/// softmax of every class, unless `probabilities` is false: training's error counts).
+Prediction fromScores(const float* scores, int classes, double sharpness,
+                      bool probabilities = true);
 
 }  // namespace somod::runtime

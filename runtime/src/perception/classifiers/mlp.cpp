@@ -223,7 +223,8 @@ class Network : public Classifier {
     for (int i = 0; i < rows.rows; ++i) {
       forward_.scores(rows.ptr<float>(i), scores);
       const int label = of[static_cast<std::size_t>(i)];
-      if (fromScores(scores.data(), static_cast<int>(scores.size()), 4.0).label != label) ++s.wrong;
+      if (fromScores(scores.data(), static_cast<int>(scores.size()), 4.0, false).label != label)
+        ++s.wrong;
       for (std::size_t k = 0; k < scores.size(); ++k) {
         const double d = scores[k] - (static_cast<int>(k) == label ? 1.0 : 0.0);
         s.error += d * d;
@@ -429,14 +430,20 @@ std::unique_ptr<Classifier> makeMlp() {
   return std::make_unique<Mlp>();
 }
 
-Prediction fromScores(const float* scores, int classes, double sharpness) {
+Prediction fromScores(const float* scores, int classes, double sharpness, bool probabilities) {
   Prediction p;
   if (classes <= 0) return p;
   int best = 0;
   for (int c = 1; c < classes; ++c)
     if (scores[c] > scores[best]) best = c;
+  if (probabilities) p.probabilities.resize(static_cast<std::size_t>(classes));
   double sum = 0;
-  for (int c = 0; c < classes; ++c) sum += std::exp(sharpness * (scores[c] - scores[best]));
+  for (int c = 0; c < classes; ++c) {
+    const double e = std::exp(sharpness * (scores[c] - scores[best]));
+    sum += e;
+    if (probabilities) p.probabilities[static_cast<std::size_t>(c)] = e;
+  }
+  for (double& x : p.probabilities) x /= sum;
   p.label = best;
   p.confidence = 1.0 / sum;
   return p;

@@ -21,6 +21,18 @@ std::unique_ptr<Classifier> makeKnn();
 namespace {
 constexpr int kModelFormat = 1;
 
+// The kinds that give one class and a confidence (kNN's vote, the SOM's purity) say nothing of
+// the rest: the remainder is spread evenly over them. A label out of range is left as it is.
+void settle(Prediction& p, std::size_t classes, double minimum) {
+  const bool known = p.label >= 0 && static_cast<std::size_t>(p.label) < classes;
+  if (known && p.probabilities.size() != classes) {
+    const double rest = classes > 1 ? (1.0 - p.confidence) / static_cast<double>(classes - 1) : 0;
+    p.probabilities.assign(classes, rest);
+    p.probabilities[static_cast<std::size_t>(p.label)] = p.confidence;
+  }
+  if (!known || p.confidence < minimum) p.label = -1;
+}
+
 formats::Diagnostic problem(const std::string& path, std::string message) {
   formats::Diagnostic d;
   d.code = "bad-model";
@@ -100,8 +112,7 @@ Prediction PerceptionModel::predict(const std::vector<float>& features, double m
     normalised[f] = (features[f] - mean_[f]) * scale_[f];
   p = classifier_->predict(
       cv::Mat(1, static_cast<int>(normalised.size()), CV_32F, normalised.data()));
-  if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || p.confidence < minimum)
-    p.label = -1;
+  settle(p, classes_.size(), minimum);
   return p;
 }
 
@@ -127,9 +138,7 @@ std::vector<Prediction> PerceptionModel::predictBatch(const std::vector<float>& 
   }
   std::vector<Prediction> out;
   classifier_->predictRows(rows, out);
-  for (Prediction& p : out)
-    if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || p.confidence < minimum)
-      p.label = -1;
+  for (Prediction& p : out) settle(p, classes_.size(), minimum);
   return out;
 }
 
