@@ -99,6 +99,27 @@ TEST(ServiceProtocol, BadQueriesSayWhichField) {
   }
 }
 
+namespace {
+
+// Each of `bads` (JSON text) as a percept's `field` is refused: bad-message, naming the field
+// with what it must be (`says`).
+void refusedAsField(svc::Json j, const std::string& field, std::initializer_list<const char*> bads,
+                    const std::string& says) {
+  for (const char* bad : bads) {
+    j[field] = svc::Json::parse(bad);
+    try {
+      svc::perceptFromJson(j);
+      ADD_FAILURE() << field << " " << bad;
+    } catch (const svc::ServiceError& e) {
+      EXPECT_EQ(e.code(), "bad-message");
+      EXPECT_NE(std::string(e.what()).find("'percept/" + field + "' " + says), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+}  // namespace
+
 // A percept of a peer that sends no covariance (one older than the fused memory) is taken as error²
 // on the diagonal; a covariance that cannot be one is refused by name.
 TEST(ServiceProtocol, APerceptsCovarianceIsOptionalButMustBeOne) {
@@ -107,19 +128,10 @@ TEST(ServiceProtocol, APerceptsCovarianceIsOptionalButMustBeOne) {
   svc::Json j = svc::perceptJson(p, {});
   j.erase("covariance");
   EXPECT_TRUE(svc::perceptFromJson(j).covariance.isApprox(0.04 * Eigen::Matrix3d::Identity()));
-  for (const char* bad : {R"([0.1, 0, 0, 0.1, 0])", R"([-0.1, 0, 0, 0.1, 0, 0.1])",
-                          R"([0.1, 0, 0, 0.1, 0, "nan"])", R"("big")"}) {
-    j["covariance"] = svc::Json::parse(bad);
-    try {
-      svc::perceptFromJson(j);
-      ADD_FAILURE() << bad;
-    } catch (const svc::ServiceError& e) {
-      EXPECT_EQ(e.code(), "bad-message");
-      EXPECT_NE(std::string(e.what()).find("'percept/covariance' must be an array of 6 finite"),
-                std::string::npos)
-          << e.what();
-    }
-  }
+  refusedAsField(j, "covariance",
+                 {R"([0.1, 0, 0, 0.1, 0])", R"([-0.1, 0, 0, 0.1, 0, 0.1])",
+                  R"([0.1, 0, 0, 0.1, 0, "nan"])", R"("big")"},
+                 "must be an array of 6 finite");
 }
 
 // Class evidence is optional (a percept without is one of a peer from before it, or the
@@ -129,19 +141,9 @@ TEST(ServiceProtocol, APerceptsEvidenceIsOptionalButMustBeLogsNotAboveZero) {
   svc::Json j = svc::perceptJson(p, {});
   EXPECT_FALSE(j.contains("evidence")) << "none: not sent";
   EXPECT_TRUE(svc::perceptFromJson(j).evidence.empty());
-  for (const char* bad :
-       {R"([0.0, 0.5])", R"([-1, "nan"])", R"([-1, "-inf"])", R"("all")", R"([[-1]])"}) {
-    j["evidence"] = svc::Json::parse(bad);
-    try {
-      svc::perceptFromJson(j);
-      ADD_FAILURE() << bad;
-    } catch (const svc::ServiceError& e) {
-      EXPECT_EQ(e.code(), "bad-message");
-      EXPECT_NE(std::string(e.what()).find("'percept/evidence' must be an array of finite numbers"),
-                std::string::npos)
-          << e.what();
-    }
-  }
+  refusedAsField(j, "evidence",
+                 {R"([0.0, 0.5])", R"([-1, "nan"])", R"([-1, "-inf"])", R"("all")", R"([[-1]])"},
+                 "must be an array of finite numbers");
 }
 
 TEST(ServiceProtocol, Urls) {

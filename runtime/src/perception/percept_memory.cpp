@@ -75,23 +75,6 @@ void merge(std::vector<Percept>& out, bool floorOnly) {
   out = std::move(kept);
 }
 
-// The percept of `out` a measurement matches with the smallest d², or null (of a const
-// memory or not).
-template <typename Memory>
-auto nearest(Memory& out, const Measurement& m) -> decltype(&out.front()) {
-  decltype(&out.front()) best = nullptr;
-  double bestD2 = std::numeric_limits<double>::infinity();
-  const double gate = m.floorOnly ? kFloorGate : kGate;
-  for (auto& p : out) {
-    const double d2 = distance2(m.position - p.position, p.covariance + m.covariance, m.floorOnly);
-    if (d2 <= gate && (best == nullptr || d2 < bestD2)) {
-      best = &p;
-      bestD2 = d2;
-    }
-  }
-  return best;
-}
-
 // The Kalman update of a measurement H x with noise R, H the first N rows of the identity
 // (N = 2: the floor's, whose height then moves only as far as it correlates with them);
 // false when H (P + R) Hᵀ is not positive definite.
@@ -112,8 +95,19 @@ bool update(Percept& p, const Measurement& m) {
 
 }  // namespace
 
-const Percept* matching(const std::vector<Percept>& memory, const Measurement& m) {
-  return nearest(memory, m);
+int matching(const std::vector<Percept>& memory, const Measurement& m) {
+  int best = -1;
+  double bestD2 = std::numeric_limits<double>::infinity();
+  const double gate = m.floorOnly ? kFloorGate : kGate;
+  for (std::size_t i = 0; i < memory.size(); ++i) {
+    const Percept& p = memory[i];
+    const double d2 = distance2(m.position - p.position, p.covariance + m.covariance, m.floorOnly);
+    if (d2 <= gate && (best < 0 || d2 < bestD2)) {
+      best = static_cast<int>(i);
+      bestD2 = d2;
+    }
+  }
+  return best;
 }
 
 std::vector<double> lookEvidence(const Prediction& prediction, const std::vector<int>& classMap,
@@ -207,14 +201,15 @@ void takeIn(Percept& p, const Measurement& m, double now) {
   }
 }
 
-void remember(const Look& look, const std::optional<Percept>& seen, bool fovealPlace,
+void remember(const Look& look, const std::optional<Percept>& seen, int prior, bool fovealPlace,
               const Vec3& eye, double focal, bool strip, double now, std::vector<Percept>& out) {
   // Each region of the overview is taken in by the percept it matches best; the others it is
   // near are still seen. The attended region is left to the look's percept, made of it.
   for (std::size_t i = 0; i < look.regions.size(); ++i) {
     if (seen && static_cast<int>(i) == look.focus) continue;
     const Measurement m = ofRegion(look.regions[i], eye, focal, strip);
-    Percept* best = nearest(out, m);
+    const int index = matching(out, m);
+    Percept* best = index >= 0 ? &out[static_cast<std::size_t>(index)] : nullptr;
     for (Percept& p : out)
       if (&p != best && near(p, m)) age(p, now);
     if (best == nullptr) continue;
@@ -223,7 +218,8 @@ void remember(const Look& look, const std::optional<Percept>& seen, bool fovealP
   }
   if (seen) {
     // The look's percept replaces those of its place; the place is both its own and that of
-    // the one it matches best.
+    // the one it matched when the look was made (whose class evidence it took in): regions
+    // taken in above do not reorder the memory.
     Percept p = *seen;
     const bool attended = look.focus >= 0 && look.focus < static_cast<int>(look.regions.size());
     Measurement m;  // the look's, as attendRegion() made it
@@ -233,8 +229,8 @@ void remember(const Look& look, const std::optional<Percept>& seen, bool fovealP
     } else {
       m = ofRegion(look.regions[static_cast<std::size_t>(look.focus)], eye, focal, strip);
     }
-    if (const Percept* prior = nearest(out, m)) {
-      Percept fused = *prior;
+    if (prior >= 0 && prior < static_cast<int>(out.size())) {
+      Percept fused = out[static_cast<std::size_t>(prior)];
       takeIn(fused, m, now);
       p.position = fused.position;
       p.covariance = fused.covariance;

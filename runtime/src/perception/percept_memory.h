@@ -53,8 +53,8 @@ bool near(const Percept& p, const Measurement& m);
 /// Kalman update). Sets seenAt to `now`; not the error nor the distance (remember() does).
 void takeIn(Percept& p, const Measurement& m, double now);
 
-/// The percept of `memory` a measurement matches with the smallest d², or null.
-const Percept* matching(const std::vector<Percept>& memory, const Measurement& m);
+/// The index of the percept of `memory` a measurement matches with the smallest d², or -1.
+int matching(const std::vector<Percept>& memory, const Measurement& m);
 
 /// A look's class evidence over the world's `classes` (perception.md, "Class evidence fused
 /// over looks"): for each class the classifier knows (`classMap`: its class i is the world's
@@ -76,10 +76,11 @@ void fuseEvidence(Percept& p, const Percept* prior, double minimum);
 /// Everything a tick's look tells the memory `out`: each region of the overview is taken in
 /// by the percept it matches best (the others it is near are kept alive); `seen`, the look's
 /// new percept, placed by the attended region (`look.focus`) or by the foveal views
-/// (`fovealPlace`), takes in the one of its place it replaces (the attended region is then
-/// left to it); percepts of one place are merged; every percept's error is its covariance's
-/// largest deviation; distances are from `eye`, and the memory is sorted by them.
-void remember(const Look& look, const std::optional<Percept>& seen, bool fovealPlace,
+/// (`fovealPlace`), takes in `out[prior]` (the percept its place matched when the look was
+/// made, whose evidence it has; -1 for none) and replaces those of its place (the attended
+/// region is then left to it); percepts of one place are merged; every percept's error is its
+/// covariance's largest deviation; distances are from `eye`, and the memory is sorted by them.
+void remember(const Look& look, const std::optional<Percept>& seen, int prior, bool fovealPlace,
               const Vec3& eye, double focal, bool strip, double now, std::vector<Percept>& out);
 
 }  // namespace somod::runtime::memory

@@ -190,7 +190,9 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
   // The class is what this look and the earlier ones of the percept its place matches say
   // together: one doubtful look neither forgets nor overturns what several agreed on.
   p.evidence = memory::lookEvidence(g.prediction, classMap_, model.classes.size());
-  memory::fuseEvidence(p, memory::matching(memory, place), settings.confidence);
+  g.prior = memory::matching(memory, place);
+  memory::fuseEvidence(p, g.prior >= 0 ? &memory[static_cast<std::size_t>(g.prior)] : nullptr,
+                       settings.confidence);
   const double width = (obs.region.x1 - obs.region.x0) * obs.region.depth / focal;
   // The instance is looked for within three of the strips' errors of the place.
   associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset, width);
@@ -292,8 +294,8 @@ void RetinaPerceiver::finish(const Model& model, const State& state, int agent, 
 void RetinaPerceiver::remember(const State& state, const Vec3& eye, const Glance& g,
                                std::vector<Percept>& out) const {
   const RetinaSpec& retina = classifier_->pipeline().retina;
-  memory::remember(g.look, g.percept, g.fovealPlace, eye, retina.focal(), retina.height == 1,
-                   state.time, out);
+  memory::remember(g.look, g.percept, g.prior, g.fovealPlace, eye, retina.focal(),
+                   retina.height == 1, state.time, out);
 }
 
 void RetinaPerceiver::associate(const Model& model, const State& state, const AgentState& a,

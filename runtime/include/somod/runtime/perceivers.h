@@ -49,6 +49,9 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
     /// The percept's place is the foveal views' (a whole object, foveal stereo), not that of
     /// the attended region, look.regions[look.focus].
     bool fovealPlace = false;
+    /// The percept of the memory the glance was made with that the look's place matched (its
+    /// class evidence taken in, and its place when the glance is remembered), -1 for none.
+    int prior = -1;
     /// With no saccade allowed: the region attention would have attended, -1 when none.
     int wanted = -1;
   };
