@@ -17,8 +17,11 @@
 namespace somod::runtime {
 namespace {
 
-// The paper's grasp world, run with retinas until the agent first attends an object, so
-// that every measured look has an object in focus.
+// The paper's grasp world seen from where its agent starts, its head as on the sixth tick of
+// the sample run of 17 December (pan 0.06 rad, tilt -0.19 rad): the cylinder in focus and
+// recognised. A fixed view, so that a change to perception does not move the scene the
+// figures are of (they were of the first tick whose look recognised an object, which moved
+// with every change to what the agent remembers).
 struct GraspScene {
   std::shared_ptr<const Model> model;
   State state;
@@ -28,18 +31,22 @@ struct GraspScene {
     model = r.model;
     state = makeState(*model);
     formats::Diagnostics d;
+    auto oracle = makePerceivers(*model, "oracle", d);
     auto perceivers = makePerceivers(*model, "retina", d);
-    if (!perceivers) throw std::runtime_error("no retina perceiver");
-    const auto& retina = static_cast<const RetinaPerceiver&>(perceivers->of(0));
-    for (int t = 0; t < 2000; ++t) {
-      step(*model, state, *perceivers);
-      Rng rng(7);  // the benchmarks' noise
-      const RetinaPerceiver::Glance g = retina.glance(*model, state, 0, rng, {});
-      if (g.percept && g.percept->classIndex >= 0 && g.percept->instance >= 0 &&
-          g.percept->instance == g.look.observation->truthInstance)
-        return;
-    }
-    throw std::runtime_error("the agent never looked at an object");
+    if (!oracle || !perceivers) throw std::runtime_error("no oracle or retina perceiver");
+    while (state.tick < 6) step(*model, state, *oracle);  // near lists; nothing moves yet
+    AgentState& a = state.agents[0];
+    a.x = -1.0;  // metres
+    a.y = a.z = a.yaw = 0.0;
+    a.pan = 0.06;  // radians
+    a.tilt = -0.18999999999999992;  // as the run left it, to the last bit
+    a.vergence = 0.021665819118322705;
+    Rng rng(7);  // the benchmarks' noise
+    const RetinaPerceiver::Glance g =
+        static_cast<const RetinaPerceiver&>(perceivers->of(0)).glance(*model, state, 0, rng, {});
+    if (!g.percept || g.percept->classIndex < 0 ||
+        g.percept->instance != g.look.observation->truthInstance)
+      throw std::runtime_error("the fixed view does not recognise what it attends");
   }
 };
 

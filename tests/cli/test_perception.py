@@ -102,11 +102,10 @@ def test_train_takes_sizes_from_foveal_stereo_unless_told_the_overview(somod, sa
     assert "foveal_stereo: 1" in trained_and_used(somod, samples, tmp_path, "stereo.yml")
     text = trained_and_used(somod, samples, tmp_path, "overview.yml", "--fovea-depth", "overview")
     assert "foveal_stereo: 0" in text and "; depth from the overview" in text
-    # From tick 600 on, the first look that recognises what it attends (a whole primitive,
-    # sized by the foveal views).
+    # From tick 400 on, the first look that attends a region: the sphere, 0.97 m away.
     said = {}
     for name in ("stereo.yml", "overview.yml"):
-        r = somod("perceive", world(samples, "grasp"), "--tick", 600, "--until-recognised", "--model", tmp_path / name, "--png", tmp_path / "eyes.png")
+        r = somod("perceive", world(samples, "grasp"), "--tick", 400, "--until-attended", "--model", tmp_path / name, "--png", tmp_path / "eyes.png")
         assert r.returncode == 0, r.stderr
         assert "attended: " in r.stdout, r.stdout
         said[name] = r.stdout
@@ -145,12 +144,12 @@ def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_p
 
 
 def refused_past_the_missions_and_for_a_training_view(somod, samples, tmp_path, flag, says):
-    """The grasp mission has ended by tick 1700 with nothing found: exit 1, said, and the
+    """The grasp mission has ended by tick 1600 with nothing found: exit 1, said, and the
     last look still pictured; a training view is one look, so the flag is refused there."""
     late = tmp_path / "late.png"
-    r = somod("perceive", world(samples, "grasp"), "--tick", 1700, flag, "--png", late)
+    r = somod("perceive", world(samples, "grasp"), "--tick", 1600, flag, "--png", late)
     assert r.returncode == 1, r.stdout + r.stderr
-    assert "ana %s from tick 1700 to tick 1700 (its missions ended)" % says in r.stderr
+    assert "ana %s from tick 1600 to tick 1600 (its missions ended)" % says in r.stderr
     assert late.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     r = somod("perceive", "--training", os.path.join(samples, "objects", "cone.smobj"), flag,
               "--png", tmp_path / "t.png")

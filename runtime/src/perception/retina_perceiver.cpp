@@ -185,8 +185,6 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
       foveal ? memory::measured(view.eyes.left, p.position, obs.fovea.stereoError,
                                 0.5 * obs.fovea.metresPerColumn, 0.5 * obs.fovea.metresPerRow)
              : memory::ofRegion(obs.region, view.eyes.left, focal, strip);
-  p.covariance = place.covariance;
-  p.error = memory::largestDeviation(place.covariance);
   // The class is what this look and the earlier ones of the percept its place matches say
   // together: one doubtful look neither forgets nor overturns what several agreed on.
   p.evidence = memory::lookEvidence(g.prediction, classMap_, model.classes.size());
@@ -194,8 +192,11 @@ void RetinaPerceiver::attendRegion(const Model& model, const State& state, int a
   memory::fuseEvidence(p, g.prior >= 0 ? &memory[static_cast<std::size_t>(g.prior)] : nullptr,
                        settings.confidence);
   const double width = (obs.region.x1 - obs.region.x0) * obs.region.depth / focal;
-  // The instance is looked for within three of the strips' errors of the place.
+  // The instance is looked for within three of the strips' errors of the place (p.error is
+  // still the region's: half a pixel of disparity), then the percept takes its measurement's.
   associate(model, state, a, p, obs.fovea.pieceOfLarger || obs.region.inset, width);
+  p.covariance = place.covariance;
+  p.error = memory::largestDeviation(place.covariance);
   g.percept = p;
   g.fovealPlace = foveal;
 }
