@@ -38,7 +38,7 @@ struct GraspScene {
     AgentState& a = state.agents[0];
     a.x = -1.0;  // metres
     a.y = a.z = a.yaw = 0.0;
-    a.pan = 0.06;  // radians
+    a.pan = 0.06;                   // radians
     a.tilt = -0.18999999999999992;  // as the run left it, to the last bit
     a.vergence = 0.021665819118322705;
     Rng rng(7);  // the benchmarks' noise
