@@ -35,6 +35,8 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/perception/classifiers/som.cpp
   src/perception/face_cues.cpp
   src/perception/features.cpp
+  src/perception/glimpse_features.cpp
+  src/perception/silhouette_cues.cpp
   src/perception/strip_features.cpp
   src/perception/foveal.cpp
   src/perception/foveal_stereo.cpp

@@ -210,6 +210,34 @@ void BM_PerceptionStep1DStrips(benchmark::State& bench) {
 }
 BENCHMARK(BM_PerceptionStep1DStrips)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The fast look (`somod train --extractor glimpse_profile`): a saccade, one column through the
+// region, one small foveal view, read with no image filtering. The model (the default
+// committee) is trained at setup on 300 views per class; arg 0 columns, arg 1 rows of the
+// foveal view, arg 2 foveal stereo (1) or the overview's depth (0).
+void BM_PerceptionStep1DGlimpse(benchmark::State& bench) {
+  const GraspScene& g = grasp();
+  TrainingOptions options;
+  options.pipeline.extractor = "glimpse_profile";
+  options.pipeline.fovealColumns = static_cast<int>(bench.range(0));
+  options.pipeline.fovealRows = static_cast<int>(bench.range(1));
+  options.pipeline.fovealStereo = bench.range(2) != 0;
+  options.views = 300;
+  std::string error;
+  const std::shared_ptr<const PerceptionModel> classifier =
+      bench::trainedOn(*g.model, options, error);
+  if (!classifier) return bench.SkipWithError(error.c_str());
+  perceptionStep(bench, *g.model, classifier);
+  bench.SetLabel("two 128 px strips, glimpse_profile, fovea " + std::to_string(bench.range(0)) +
+                 "x" + std::to_string(bench.range(1)) + ", mlp 40/60,30" +
+                 (bench.range(2) != 0 ? ", foveal stereo" : ", depth from the overview"));
+}
+BENCHMARK(BM_PerceptionStep1DGlimpse)
+    ->Args({16, 8, 1})
+    ->Args({16, 8, 0})
+    ->Args({16, 16, 1})
+    ->Args({16, 16, 0})
+    ->Unit(benchmark::kMicrosecond);
+
 // The look of a tick where nothing needs attending (every region in view was classified
 // recently): both strips, disparity and regions, no saccade.
 void BM_OverviewStep1D(benchmark::State& bench) {

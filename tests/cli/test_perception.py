@@ -134,6 +134,17 @@ def test_train_strip_profile_classifies_from_the_strips_without_a_saccade(somod,
                 "--extractor", "strip_profile", *option)
 
 
+def test_train_glimpse_profile_looks_through_its_own_small_fovea_unless_told_another(somod, samples, tmp_path):
+    text = trained_and_used(somod, samples, tmp_path, "glimpse.yml", "--extractor", "glimpse_profile")
+    assert "extractor: glimpse_profile" in text
+    assert "foveal_columns: 16" in text and "foveal_rows: 16" in text and "foveal_stereo: 1" in text
+    r = somod("perceive", world(samples, "grasp"), "--tick", 400, "--until-attended", "--model", tmp_path / "glimpse.yml", "--png", tmp_path / "eyes.png")
+    assert r.returncode == 0, r.stderr
+    assert re.search(r"1 rad, glimpse_profile, foveal stereo, \d+ region\(s\)", r.stdout), r.stdout
+    text = trained_and_used(somod, samples, tmp_path, "glimpse-24.yml", "--extractor", "glimpse_profile", "--fovea", "24x32")
+    assert "foveal_columns: 24" in text and "foveal_rows: 32" in text
+
+
 def test_perceive_pictures_a_world_through_the_agents_eyes(somod, samples, tmp_path):
     png = tmp_path / "eyes.png"
     r = somod("perceive", world(samples, "grasp"), "--tick", 590, "--png", png)

@@ -9,6 +9,7 @@ add_executable(runtime_tests
   perceiver_test.cpp
   retina_test.cpp
   strip_features_test.cpp
+  glimpse_features_test.cpp
   scenario_test.cpp
   service_test.cpp
   threads_test.cpp

@@ -140,6 +140,7 @@ TEST(Classifier, SavedAndLoadedModelsPredictTheSame) {
     EXPECT_EQ(loaded->kind(), kind);
     EXPECT_TRUE(loaded->pipeline() == t.model->pipeline());
     EXPECT_TRUE(loaded->pipeline().fovealStereo);
+    EXPECT_TRUE(loaded->pipeline().widenFovea);
     std::ifstream in(file);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     if (kind == "mlp") {
@@ -152,9 +153,15 @@ TEST(Classifier, SavedAndLoadedModelsPredictTheSame) {
     ASSERT_NE(key, std::string::npos);
     text.erase(key, std::string("   foveal_stereo: 1\n").size());
     std::ofstream(file) << text;
+    // Nor, before 22 December 2026, a widen_fovea key: its fine views did not widen.
+    const std::size_t widen = text.find("   widen_fovea: 1\n");
+    ASSERT_NE(widen, std::string::npos);
+    text.erase(widen, std::string("   widen_fovea: 1\n").size());
+    std::ofstream(file) << text;
     const auto old = PerceptionModel::load(file.string(), d);
     ASSERT_TRUE(old);
     EXPECT_FALSE(old->pipeline().fovealStereo);
+    EXPECT_FALSE(old->pipeline().widenFovea);
     EXPECT_FALSE(old->pipeline() == t.model->pipeline());
     for (const TrainingView& v : unseen(t, 10)) {
       const Prediction a = t.model->predict(v.features), b = loaded->predict(v.features);
@@ -360,17 +367,18 @@ TEST(Classifier, DamagedModelFilesAreRefusedWithAReason) {
   // Cut in half: OpenCV may still parse a prefix; the model must not load.
   write(scratch("half.yml"), text.substr(0, text.size() / 2));
   EXPECT_NE(loadError(scratch("half.yml")).find("half.yml"), std::string::npos);
-  // A foveal_stereo that is neither 0 nor 1.
-  for (const std::string bad : {"2", "abc", "[ 1, 2 ]", "0.5"}) {
-    std::string damaged = text;
-    const std::string key = "   foveal_stereo: 1\n";
-    ASSERT_NE(damaged.find(key), std::string::npos);
-    damaged.replace(damaged.find(key), key.size(), "   foveal_stereo: " + bad + "\n");
-    write(scratch("stereo.yml"), damaged);
-    EXPECT_NE(loadError(scratch("stereo.yml")).find("foveal_stereo is neither 0 nor 1"),
-              std::string::npos)
-        << bad;
-  }
+  // A foveal_stereo or a widen_fovea that is neither 0 nor 1.
+  for (const std::string name : {"foveal_stereo", "widen_fovea"})
+    for (const std::string bad : {"2", "abc", "[ 1, 2 ]", "0.5"}) {
+      std::string damaged = text;
+      const std::string key = "   " + name + ": 1\n";
+      ASSERT_NE(damaged.find(key), std::string::npos) << name;
+      damaged.replace(damaged.find(key), key.size(), "   " + name + ": " + bad + "\n");
+      write(scratch("flag.yml"), damaged);
+      EXPECT_NE(loadError(scratch("flag.yml")).find(name + " is neither 0 nor 1"),
+                std::string::npos)
+          << name << ": " << bad;
+    }
   // A YAML file that is not a somod model.
   write(scratch("other.yml"), "%YAML:1.0\n---\nanswer: 42\n");
   EXPECT_NE(loadError(scratch("other.yml")).find("not a somod perception model"),

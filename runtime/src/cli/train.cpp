@@ -174,9 +174,14 @@ int run(const Options& o) {
   t.pipeline.retina.fieldOfView = o.fov;
   t.pipeline.extractor = o.extractor;
   t.stretch = o.stretch;
-  if (!o.fovea.empty())  // checked by the option's validator
+  const runtime::ExtractorManifest manifest = runtime::makeExtractor(o.extractor)->manifest();
+  if (!o.fovea.empty()) {  // checked by the option's validator
     parseFovea(o.fovea, t.pipeline.fovealColumns, t.pipeline.fovealRows);
-  const bool foveal = runtime::makeExtractor(o.extractor)->manifest().foveal;
+  } else if (manifest.fovealColumns > 0 && manifest.fovealRows > 0) {
+    t.pipeline.fovealColumns = manifest.fovealColumns;
+    t.pipeline.fovealRows = manifest.fovealRows;
+  }
+  const bool foveal = manifest.foveal;
   if (!foveal && (!o.fovea.empty() || !o.foveaDepth.empty())) {
     std::cerr << "somod train: --fovea and --fovea-depth set the foveal view, and '" << o.extractor
               << "' reads the overview strips without a saccade\n";

@@ -421,7 +421,8 @@ bool PipelineSettings::operator==(const PipelineSettings& o) const {
          retina.fieldOfView == o.retina.fieldOfView && extractor == o.extractor &&
          threshold == o.threshold && edge == o.edge && depthStep == o.depthStep &&
          fovealColumns == o.fovealColumns && fovealRows == o.fovealRows &&
-         scanHalfHeight == o.scanHalfHeight && fovealStereo == o.fovealStereo;
+         scanHalfHeight == o.scanHalfHeight && fovealStereo == o.fovealStereo &&
+         widenFovea == o.widenFovea;
 }
 
 std::string PipelineSettings::describe() const {

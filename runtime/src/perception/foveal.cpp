@@ -24,6 +24,8 @@ namespace {
 constexpr int kCoarseRows = 12;
 constexpr double kWidthMargin = 1.8;  // the fovea spans this many times the region's width
 constexpr double kFineMargin = 0.75;  // coarse rows or columns of the fine scan beyond the region
+constexpr int kFineWidenings = 3;     // at most, of the fine view, each by kFineWidening
+constexpr double kFineWidening = 1.5;
 
 // An object pixel: above the threshold, and so is the mean of its 3 x 3 neighbourhood, or of
 // the three pixels in line with it across or down (a lone noise pixel above the threshold
@@ -382,6 +384,16 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     fine.verticalFieldOfView = std::max(upper - lower, 0.005);
     renderer.render(scene, eye, fine, range, noise, &rng, f.patch);
     f.mask = inset ? insetComponent(f.patch, settings) : centreComponent(f.patch, settings);
+    // The coarse rows can miss the object's widest part (a cone's base seen level falls
+    // between two of them): widen the view about its centre while the silhouette runs off
+    // its sides.
+    for (int widen = 0; settings.widenFovea && !inset && widen < kFineWidenings &&
+                        fine.fieldOfView < kWidest && touchesSides(f.mask, fine.width, fine.height);
+         ++widen) {
+      fine.fieldOfView = std::min(kFineWidening * fine.fieldOfView, kWidest);
+      renderer.render(scene, eye, fine, range, noise, &rng, f.patch);
+      f.mask = centreComponent(f.patch, settings);
+    }
     f.inset = inset;
     f.eye = eye;
     // After the fine scan, so that the fovea's noise is the same with or without the probe.

@@ -21,6 +21,9 @@ const FeatureExtractor* sharedExtractor(const std::string& name);
 /// The strip_profile extractor (strip_features.cpp): reads the overview strips, no saccade.
 std::unique_ptr<FeatureExtractor> makeStripProfile();
 
+/// The glimpse_profile extractor (glimpse_features.cpp): shape cues of a small foveal view.
+std::unique_ptr<FeatureExtractor> makeGlimpseProfile();
+
 /// Samples f(t) for t in [0, 1] at n points, removes their mean, divides them by their
 /// deviation (plus 0.02, a grey level near the noise) and appends them to out.
 void normalised(const std::function<double(double)>& f, int n, std::vector<float>& out);

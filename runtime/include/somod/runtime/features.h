@@ -22,6 +22,9 @@ struct ExtractorManifest {
   /// Whether it reads the foveal view after a saccade (true), or the overview retinas as they
   /// are (false: the look casts no ray beyond the two overview retinas, as in the paper).
   bool foveal = true;
+  /// With foveal: the foveal view it is made for, columns and rows (0: the pipeline's
+  /// default, 32 x 48). `somod train` uses it unless --fovea says otherwise.
+  int fovealColumns = 0, fovealRows = 0;
 };
 
 /// Computes one feature vector per observation. extract() must be safe to call from several

@@ -28,6 +28,10 @@ struct SOMOD_RUNTIME_EXPORT PipelineSettings {
   /// views (true) or from the overview retinas' disparity only (models made before 18
   /// December 2026).
   bool fovealStereo = true;
+  /// Whether a 1D retina's fine foveal view widens about its centre while the silhouette runs
+  /// off its sides (true), or keeps the columns the coarse rows framed, which can miss the
+  /// widest part of an object between two of them (models made before 22 December 2026).
+  bool widenFovea = true;
   bool operator==(const PipelineSettings& o) const;
   bool operator!=(const PipelineSettings& o) const { return !(*this == o); }
   /// "1d 128 px, 1 rad, shape_profile[, foveal stereo]", for messages.

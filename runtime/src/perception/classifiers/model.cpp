@@ -155,7 +155,7 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
        << "threshold" << pipeline_.threshold << "edge" << pipeline_.edge << "depth_step"
        << pipeline_.depthStep << "foveal_columns" << pipeline_.fovealColumns << "foveal_rows"
        << pipeline_.fovealRows << "scan_half_height" << pipeline_.scanHalfHeight << "foveal_stereo"
-       << (pipeline_.fovealStereo ? 1 : 0);
+       << (pipeline_.fovealStereo ? 1 : 0) << "widen_fovea" << (pipeline_.widenFovea ? 1 : 0);
     fs << "}";
     fs << "feature_mean" << mean_ << "feature_scale" << scale_ << "notes" << notes;
     fs << "classifier_data"
@@ -405,6 +405,12 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
         stereo.empty() ||
         (stereo.isInt() && (static_cast<int>(stereo) == 0 || static_cast<int>(stereo) == 1));
     s.fovealStereo = !stereo.empty() && stereoKnown && static_cast<int>(stereo) == 1;
+    // Models made before the fine view widened have no such key: theirs did not.
+    const cv::FileNode widen = p["widen_fovea"];
+    const bool widenKnown =
+        widen.empty() ||
+        (widen.isInt() && (static_cast<int>(widen) == 0 || static_cast<int>(widen) == 1));
+    s.widenFovea = !widen.empty() && widenKnown && static_cast<int>(widen) == 1;
     fs["feature_mean"] >> model->mean_;
     fs["feature_scale"] >> model->scale_;
     model->notes = static_cast<std::string>(fs["notes"]);
@@ -419,6 +425,8 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
       error = "the pipeline settings are incomplete";
     } else if (!stereoKnown) {
       error = "the pipeline's foveal_stereo is neither 0 nor 1";
+    } else if (!widenKnown) {
+      error = "the pipeline's widen_fovea is neither 0 nor 1";
     } else if (!std::isfinite(s.retina.fieldOfView) || !std::isfinite(s.threshold) ||
                !std::isfinite(s.edge) || !std::isfinite(s.depthStep) ||
                !std::isfinite(s.scanHalfHeight)) {
