@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "foveal.h"
+#include "omp_simd.h"
 #include "somod/runtime/features.h"
 #include "somod/runtime/perception.h"
 
@@ -87,10 +88,39 @@ struct Geometry {
   // The same with the left ray's direction `a` (left.linear() * direction(x, y)) worked out
   // once for every shift tried.
   bool ahead(const Vec3& a, double x, double y, double d) const {
-    const Vec3 b = right.linear() * direction(x - d, y);
+    return meets(a, a.norm(), direction(x - d, y));
+  }
+  // The same with |a| worked out once and the right pixel's eye-frame direction given.
+  bool meets(const Vec3& a, double length, const Vec3& rightPixel) const {
+    const Vec3 b = right.linear() * rightPixel;
     double sa = 0, sb = 0;
     return nearestParameters(left.translation(), a, right.translation(), b, sa, sb) && sa > 0 &&
-           sb > 0 && sa * a.norm() <= range;
+           sb > 0 && sa * length <= range;
+  }
+  // direction(x - (k - shifts), y) for k in [0, 2 shifts]: the right pixels of every shift
+  // tried, their square roots in one vectorised loop (the same values bit for bit: Eigen's
+  // normalized() sums the squares as (1 + a^2) + b^2 and divides each component by the norm).
+  void shiftDirections(double x, double y, int shifts, std::vector<double>& norms,
+                       std::vector<Vec3>& out) const {
+    const int n = 2 * shifts + 1;
+    const double up = (0.5 * spec.height - y) / verticalFocal, up2 = up * up;
+    out.resize(static_cast<std::size_t>(n));
+    norms.resize(static_cast<std::size_t>(n));
+    double* const r = norms.data();
+    for (int k = 0; k < n; ++k)
+      out[static_cast<std::size_t>(k)].y() =
+          (0.5 * spec.width - (x - static_cast<double>(k - shifts))) / focal;
+#if SOMOD_OMP_SIMD
+#pragma omp simd
+#endif
+    for (int k = 0; k < n; ++k) {
+      const double across = out[static_cast<std::size_t>(k)].y();
+      r[k] = std::sqrt((1.0 + across * across) + up2);
+    }
+    for (int k = 0; k < n; ++k) {
+      Vec3& v = out[static_cast<std::size_t>(k)];
+      v = Vec3(1.0 / r[k], v.y() / r[k], up / r[k]);
+    }
   }
   double depth(double x, double y, double d) const {
     return (point(x, y, d) - left.translation()).norm();
@@ -122,11 +152,16 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
   std::vector<double> cost(static_cast<std::size_t>(2 * maxShift + 1));
   int best = -1;
   const Vec3 centre = g.left.linear() * g.direction(xc, yc);
+  const double length = centre.norm();
+  std::vector<double> norms;
+  std::vector<Vec3> rightPixels;
+  g.shiftDirections(xc, yc, maxShift, norms, rightPixels);
   for (int k = 0; k <= 2 * maxShift; ++k) {
     // Shifts that put the region behind the eyes or out of range are not matches.
-    cost[static_cast<std::size_t>(k)] = g.ahead(centre, xc, yc, k - maxShift)
-                                            ? sad(kMargin, k - maxShift)
-                                            : std::numeric_limits<double>::infinity();
+    cost[static_cast<std::size_t>(k)] =
+        g.meets(centre, length, rightPixels[static_cast<std::size_t>(k)])
+            ? sad(kMargin, k - maxShift)
+            : std::numeric_limits<double>::infinity();
     if (std::isfinite(cost[static_cast<std::size_t>(k)]) &&
         (best < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(best)]))
       best = k;
