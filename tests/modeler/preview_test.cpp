@@ -19,6 +19,7 @@
 #include "preview/perception_panel.h"
 #include "preview/perception_preview.h"
 #include "preview/run_pose.h"
+#include "somod/runtime/features.h"
 #include "views/main_window.h"
 #include "views/viewport.h"
 
@@ -276,6 +277,18 @@ class PreviewTest : public QObject {
     perception->setViewpoint(v);
     QVERIFY(!perception->picture().isNull());
     QVERIFY2(!perception->predictionText().isEmpty(), "no prediction shown");
+    // The model line names the model's extractor and lists every registered one, so that a
+    // user choosing what to train sees them all.
+    const QString details = perception->modelDetails();
+    QVERIFY2(details.contains("default-1d.yml"), qPrintable(details));
+    QVERIFY2(details.contains("Extractor: shape_profile: 260 values"), qPrintable(details));
+    for (const runtime::ExtractorManifest& m : runtime::extractorManifests())
+      QVERIFY2(details.contains("  " + QString::fromStdString(m.name) + ": " +
+                                QString::number(m.outputSize) + " values"),
+               qPrintable(details));
+    QVERIFY2(details.contains("glimpse_profile: 113 values, its own 16 x 16 fovea"),
+             qPrintable(details));
+    QVERIFY2(details.contains("strip_profile: 74 values, no saccade"), qPrintable(details));
     QCOMPARE(window.viewport()->scene()->overlays().count("perception"), std::size_t(1));
     window.viewport()->frameAll();
     settle(window);

@@ -17,6 +17,7 @@
 
 #include "preview/behaviour_preview.h"
 #include "preview/look_picture.h"
+#include "somod/runtime/features.h"
 
 namespace somod::modeler {
 
@@ -186,6 +187,43 @@ QString PerceptionPanel::predictionText() const {
   return prediction_->text();
 }
 
+QString PerceptionPanel::modelDetails() const {
+  return modelLabel_->toolTip();
+}
+
+namespace {
+
+// One extractor's manifest as a line: name, values, its own fovea or no saccade, parameters.
+QString manifestLine(const runtime::ExtractorManifest& m) {
+  QString line = QString::fromStdString(m.name) + ": " + QString::number(m.outputSize) +
+                 QObject::tr(" values");
+  if (!m.foveal)
+    line += QObject::tr(", no saccade");
+  else if (m.fovealColumns > 0)
+    line += QObject::tr(", its own %1 x %2 fovea").arg(m.fovealColumns).arg(m.fovealRows);
+  QStringList parameters;
+  for (const auto& [name, value] : m.parameters)
+    parameters << QString::fromStdString(name) + " " + QString::fromStdString(value);
+  if (!parameters.isEmpty()) line += " (" + parameters.join(", ") + ")";
+  return line;
+}
+
+// The model file, what its extractor reads, and every extractor somod train can use.
+QString modelTooltip(const QString& path, const runtime::PerceptionModel& model) {
+  QStringList lines{path};
+  QStringList all;
+  for (const runtime::ExtractorManifest& m : runtime::extractorManifests()) {
+    all << "  " + manifestLine(m);
+    if (m.name == model.pipeline().extractor)
+      lines << QObject::tr("Extractor: ") + manifestLine(m)
+            << "  " + QString::fromStdString(m.description);
+  }
+  lines << QObject::tr("Extractors (somod train --extractor):") << all;
+  return lines.join("\n");
+}
+
+}  // namespace
+
 void PerceptionPanel::lookNow() {
   later_->stop();
   stale_ = false;
@@ -203,7 +241,7 @@ void PerceptionPanel::showLook() {
   if (const runtime::PerceptionModel* c = preview_->classifier()) {
     modelLabel_->setText(QFileInfo(preview_->modelPath()).fileName() + " — " +
                          QString::fromStdString(c->pipeline().describe()));
-    modelLabel_->setToolTip(preview_->modelPath());
+    modelLabel_->setToolTip(modelTooltip(preview_->modelPath(), *c));
   }
   const runtime::RetinaPerceiver::Glance* g = preview_->glance();
   if (g == nullptr) {

@@ -41,6 +41,9 @@ class PerceptionPanel : public QWidget {
   const QImage& picture() const;
   /// The prediction line shown.
   QString predictionText() const;
+  /// What the model line's tooltip says: the model file, its feature extractor (manifest:
+  /// description, parameters, values) and every extractor the runtime registers.
+  QString modelDetails() const;
 
  protected:
   void showEvent(QShowEvent* event) override;
