@@ -24,8 +24,7 @@ class GlimpseProfile : public FeatureExtractor {
         "physical size, outline, grey-level profiles and face cues of a small foveal view, "
         "with no image filtering: a fast look";
     manifest_.parameters = {{"width_samples", std::to_string(kWidthSamples)},
-                            {"shade_samples", std::to_string(kShadeSamples)},
-                            {"fovea", "16x16"}};
+                            {"shade_samples", std::to_string(kShadeSamples)}};
     manifest_.outputSize = 5 + 2 * kWidthSamples + 4 * kShadeSamples + kSideSamples + 3 +
                            2 * kContourSamples + 1 + faceCueCount();
     manifest_.fovealColumns = 16;
