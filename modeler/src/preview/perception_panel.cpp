@@ -238,7 +238,10 @@ void PerceptionPanel::showLook() {
                                 .arg(v.distance, 0, 'f', 2)
                                 .arg(std::lround(v.azimuth / kDeg))
                                 .arg(std::lround(v.elevation / kDeg)));
-  if (const runtime::PerceptionModel* c = preview_->classifier()) {
+  const runtime::PerceptionModel* c = preview_->classifier();
+  if (c != nullptr && (c != described_ || preview_->modelPath() != describedPath_)) {
+    described_ = c;
+    describedPath_ = preview_->modelPath();
     modelLabel_->setText(QFileInfo(preview_->modelPath()).fileName() + " — " +
                          QString::fromStdString(c->pipeline().describe()));
     modelLabel_->setToolTip(modelTooltip(preview_->modelPath(), *c));

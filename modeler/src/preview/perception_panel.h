@@ -65,6 +65,9 @@ class PerceptionPanel : public QWidget {
   QLabel* viewLabel_;
   QPushButton* load_;
   QLabel* modelLabel_;
+  /// The model (and its file) the model line describes: rewritten only when it changes.
+  const runtime::PerceptionModel* described_ = nullptr;
+  QString describedPath_;
   QLabel* prediction_;
   PictureView* picture_;
   QTimer* later_;

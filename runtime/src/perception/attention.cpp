@@ -142,6 +142,15 @@ struct Geometry {
 // matched.
 constexpr int kMargin = 4, kContext = 16;  // pixels
 constexpr double kTie = 3.0;
+// The directions of a region's shifts, kept from one region to the next on each thread.
+struct ShiftScratch {
+  std::vector<double> norms;
+  std::vector<Vec3> rightPixels;
+};
+[[gnu::noinline]] ShiftScratch& shiftScratch() {
+  thread_local ShiftScratch scratch;
+  return scratch;
+}
 double regionDisparity(const RetinaImage& left, const RetinaImage& right, const Region& r,
                        int maxShift, const Geometry& g) {
   const double xc = 0.5 * (r.x0 + r.x1), yc = 0.5 * (r.y0 + r.y1);
@@ -153,9 +162,9 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
   int best = -1;
   const Vec3 centre = g.left.linear() * g.direction(xc, yc);
   const double length = centre.norm();
-  std::vector<double> norms;
-  std::vector<Vec3> rightPixels;
-  g.shiftDirections(xc, yc, maxShift, norms, rightPixels);
+  ShiftScratch& shifts = shiftScratch();
+  std::vector<Vec3>& rightPixels = shifts.rightPixels;
+  g.shiftDirections(xc, yc, maxShift, shifts.norms, rightPixels);
   for (int k = 0; k <= 2 * maxShift; ++k) {
     // Shifts that put the region behind the eyes or out of range are not matches.
     cost[static_cast<std::size_t>(k)] =

@@ -69,9 +69,11 @@ class ShapeProfile : public FeatureExtractor {
     manifest_.parameters = {{"width_samples", std::to_string(kWidthSamples)},
                             {"shade_samples", std::to_string(kShadeSamples)},
                             {"pyramid_levels", "3"}};
-    manifest_.outputSize = 5 + 2 * kWidthSamples + 4 * kShadeSamples + 9 + 2 +
-                           kCoarseColumns * kCoarseRows + kGrid * kGrid + kSideSamples + 2 + 1 +
-                           2 * kContourSamples + 1 + detail::faceCueCount();
+    // The silhouette's groups, then 9 derivative responses, the patch's mean and spread, the
+    // coarse view, the grid and the face cues.
+    manifest_.outputSize =
+        detail::silhouetteCueCount(kWidthSamples, kShadeSamples, kSideSamples, kContourSamples) +
+        9 + 2 + kCoarseColumns * kCoarseRows + kGrid * kGrid + detail::faceCueCount();
   }
   const ExtractorManifest& manifest() const override { return manifest_; }
 

@@ -25,8 +25,9 @@ class GlimpseProfile : public FeatureExtractor {
         "with no image filtering: a fast look";
     manifest_.parameters = {{"width_samples", std::to_string(kWidthSamples)},
                             {"shade_samples", std::to_string(kShadeSamples)}};
-    manifest_.outputSize = 5 + 2 * kWidthSamples + 4 * kShadeSamples + kSideSamples + 3 +
-                           2 * kContourSamples + 1 + faceCueCount();
+    manifest_.outputSize =
+        silhouetteCueCount(kWidthSamples, kShadeSamples, kSideSamples, kContourSamples) +
+        faceCueCount();
     manifest_.fovealColumns = 16;
     manifest_.fovealRows = 16;
   }

@@ -45,4 +45,9 @@ void contourCues(const Foveal& f, const Extent& e, int n, std::vector<float>& ou
 /// 1 value: the grey level of the top tenth of rows against the middle rows (a lit top face).
 void litTopCue(const Foveal& f, const Extent& e, std::vector<float>& out);
 
+/// How many values the six groups above append together at these samples.
+constexpr int silhouetteCueCount(int width, int shade, int side, int contour) {
+  return 5 + 2 * width + 4 * shade + side + 3 + 2 * contour + 1;
+}
+
 }  // namespace somod::runtime::detail

@@ -172,6 +172,15 @@ formats::Diagnostics PerceptionModel::save(const std::string& path) const {
 
 namespace {
 
+/// A pipeline flag: 1 or 0, or absent (false: models made before it). False when the key
+/// holds anything else, and `flag` is then false too.
+bool readFlag(const cv::FileNode& node, bool& flag) {
+  const bool known = node.empty() ||
+                     (node.isInt() && (static_cast<int>(node) == 0 || static_cast<int>(node) == 1));
+  flag = !node.empty() && known && static_cast<int>(node) == 1;
+  return known;
+}
+
 /// The first YAML tag ("!...") of a line outside quotes that is not !!opencv-matrix, or
 /// empty.
 std::string strayTag(const std::string& line) {
@@ -400,17 +409,9 @@ std::unique_ptr<PerceptionModel> PerceptionModel::load(const std::string& path,
     s.fovealRows = static_cast<int>(p["foveal_rows"]);
     s.scanHalfHeight = static_cast<double>(p["scan_half_height"]);
     // Models made before foveal stereo have no such key: their sizes came from the overview.
-    const cv::FileNode stereo = p["foveal_stereo"];
-    const bool stereoKnown =
-        stereo.empty() ||
-        (stereo.isInt() && (static_cast<int>(stereo) == 0 || static_cast<int>(stereo) == 1));
-    s.fovealStereo = !stereo.empty() && stereoKnown && static_cast<int>(stereo) == 1;
-    // Models made before the fine view widened have no such key: theirs did not.
-    const cv::FileNode widen = p["widen_fovea"];
-    const bool widenKnown =
-        widen.empty() ||
-        (widen.isInt() && (static_cast<int>(widen) == 0 || static_cast<int>(widen) == 1));
-    s.widenFovea = !widen.empty() && widenKnown && static_cast<int>(widen) == 1;
+    // Nor those made before the fine view widened: theirs did not.
+    const bool stereoKnown = readFlag(p["foveal_stereo"], s.fovealStereo);
+    const bool widenKnown = readFlag(p["widen_fovea"], s.widenFovea);
     fs["feature_mean"] >> model->mean_;
     fs["feature_scale"] >> model->scale_;
     model->notes = static_cast<std::string>(fs["notes"]);
