@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "bench_worlds.h"
+#include "somod/runtime/compile.h"
 #include "somod/runtime/perceivers.h"
 #include "somod/runtime/step.h"
 #include "somod/runtime/training.h"
@@ -180,6 +181,54 @@ BENCHMARK(BM_TickRetinaStrips)
     ->Iterations(500)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The paper's grasp world (samples/worlds/grasp.world.json) with its one agent perceiving
+// through its retinas (the shipped model), run mission after mission, each from the start
+// with the next seed: one iteration is one tick. What the figures are of is one agent's
+// perception step in a run (the overview every tick, a saccade and classification on the
+// ticks that need one), against the single looks of perception_bench. sense_us is the mean
+// perception time of a tick (sensing, features, classification: StepTimes::sense), p50/p99
+// of it over the ticks; looks_per_tick the share of ticks that classified a look.
+void BM_TickGraspWorld(benchmark::State& bench) {
+  runtime::CompileResult compiled =
+      runtime::compileWorldFile(std::string(SOMOD_SAMPLES_DIR) + "/worlds/grasp.world.json");
+  if (!compiled.ok()) return bench.SkipWithError("the grasp world does not compile");
+  const runtime::Model& model = *compiled.model;
+  formats::Diagnostics d;
+  auto perceiver = runtime::makePerceivers(model, "retina", d);
+  if (!perceiver) return bench.SkipWithError("no retina perceiver");
+  std::uint64_t seed = 1;
+  runtime::State state = runtime::makeState(model, seed);
+  std::vector<double> sense;
+  int looks = 0, missions = 0, completed = 0;
+  for (auto _ : bench) {
+    runtime::StepTimes phases;
+    runtime::step(model, state, *perceiver, &phases);
+    sense.push_back(phases.sense);
+    looks += phases.classify > 0 ? 1 : 0;
+    if (runtime::missionsEnded(state) || state.tick > 5000) {
+      bench.PauseTiming();
+      ++missions;
+      completed +=
+          state.agents[0].mission.status == runtime::MissionState::Status::Completed ? 1 : 0;
+      state = runtime::makeState(model, ++seed);
+      bench.ResumeTiming();
+    }
+  }
+  std::sort(sense.begin(), sense.end());
+  double total = 0;
+  for (double s : sense) total += s;
+  const auto n = static_cast<double>(sense.size());
+  bench.counters["sense_us"] = 1e6 * total / n;
+  bench.counters["sense_p50_us"] = 1e6 * sense[sense.size() / 2];
+  bench.counters["sense_p99_us"] =
+      1e6 * sense[std::min(sense.size() - 1, static_cast<std::size_t>(0.99 * n))];
+  bench.counters["looks_per_tick"] = looks / n;
+  bench.counters["missions"] = missions;
+  bench.counters["completed"] = completed;
+  bench.SetLabel("grasp world, 1 agent, retina (shipped model), tick = 0.02 s");
+}
+BENCHMARK(BM_TickGraspWorld)->Iterations(20000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace
 

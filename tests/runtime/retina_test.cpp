@@ -55,6 +55,39 @@ TEST(Retina, AFaceFacingTheEyeHasItsPhongIntensity) {
   EXPECT_EQ(img.at(0), 0.0f) << "background is dark";
 }
 
+// A light off to the side: the diffuse term is the cosine to the light and the highlight the
+// cosine between the mirrored light and the eye to the material's exponent (16 for the box).
+TEST(Retina, AHighlightOffTheMirrorDirectionFallsOffAsThePhongPower) {
+  const Vec3 light(-1.0, 0.6, 0.0);  // metres: in front of the face, to its left
+  const auto model = world("box", Vec3(1.0, 0, -0.08), light);
+  RetinaRenderer renderer(*model);
+  const State state = makeState(*model);
+  const auto scene = renderer.scene(state, {0});
+  RetinaSpec spec;
+  RetinaImage img;
+  renderer.render(*scene, eyeAt(Vec3::Zero()), spec, 10.0, 0.0, nullptr, img);
+  const int x = spec.width / 2;
+  const Vec3 dir = pixelDirection(spec, x + 0.5, 0.5);
+  const Vec3 point = static_cast<double>(img.depth[static_cast<std::size_t>(x)]) * dir;
+  ASSERT_NEAR(point.x(), 0.96, 1e-4) << "the face 0.04 m in front of the box's centre";
+  const Vec3 n(-1, 0, 0), l = (light - point).normalized();
+  const double diffuse = n.dot(l), towards = (2 * diffuse * n - l).dot(-dir);
+  const formats::Material& m = model->objects[0].parts[0].material;
+  ASSERT_EQ(m.shininess, 16.0);
+  ASSERT_GT(towards, 0.9);
+  ASSERT_LT(towards, 0.99);
+  const double highlight = std::pow(towards, m.shininess);  // about 0.5
+  const Vec3 rgb = m.diffuse * diffuse * m.color + m.specular * highlight * Vec3::Ones();
+  const double expected = 0.2126 * rgb.x() + 0.7152 * rgb.y() + 0.0722 * rgb.z();
+  EXPECT_NEAR(img.at(x), std::min(expected, 1.0), 1e-5);
+  // Neither no highlight nor one at its peak (or to another power) would give that grey.
+  const double luminance = 0.2126 + 0.7152 + 0.0722;
+  for (double other : {0.0, 1.0, std::pow(towards, 8.0), std::pow(towards, 32.0)})
+    EXPECT_GT(std::abs(img.at(x) - (expected + m.specular * (other - highlight) * luminance)),
+              0.01)
+        << "a highlight of " << other;
+}
+
 TEST(Retina, NoiseIsGaussianWithTheGivenSigma) {
   const auto model = world("box", Vec3(0.3, 0, -0.08), Vec3(-2, 0, 0.3));
   RetinaRenderer renderer(*model);

@@ -4,6 +4,29 @@
 
 namespace somod::runtime::detail {
 
+namespace {
+
+// x^s, x in [0, 1]. Materials' exponents are whole numbers (8, 16, 48 in the samples): for
+// those, repeated squaring (at most a dozen multiplications) instead of pow's exp and log, the
+// costliest step of a shaded pixel; the result differs from pow's in the last bits of a double
+// at most, far below the float a retina keeps.
+double specularPower(double x, double s) {
+  constexpr double kLargest = 4096;  // whole exponents up to this are squared out
+  if (s >= 1 && s <= kLargest && s == std::floor(s)) {
+    auto n = static_cast<unsigned>(s);
+    double result = 1.0, base = x;
+    while (true) {
+      if ((n & 1U) != 0) result *= base;
+      n >>= 1U;
+      if (n == 0) return result;
+      base *= base;
+    }
+  }
+  return std::pow(x, s);
+}
+
+}  // namespace
+
 double phong(const std::vector<formats::Light>& lights, double ambient, const formats::Material& m,
              const Vec3& point, const Vec3& normalIn, const Vec3& toViewer) {
   // Surfaces are two-sided: a normal facing away from the viewer is turned round.
@@ -15,10 +38,10 @@ double phong(const std::vector<formats::Light>& lights, double ambient, const fo
     if (diffuse <= 0) return;
     const Vec3 r = 2.0 * diffuse * n - l;
     // pow(0, s) is 0 for a positive exponent: no highlight to work out when the reflection
-    // turns away from the viewer (half the pixels; pow is the costliest step of shading).
+    // turns away from the viewer (half the pixels).
     const double towards = r.dot(toViewer);
     const double specular =
-        towards <= 0 && m.shininess > 0 ? 0.0 : std::pow(std::max(0.0, towards), m.shininess);
+        towards <= 0 && m.shininess > 0 ? 0.0 : specularPower(std::max(0.0, towards), m.shininess);
     rgb += intensity *
            (m.diffuse * diffuse * colour.cwiseProduct(m.color) + m.specular * specular * colour);
   };

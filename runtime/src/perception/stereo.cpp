@@ -86,13 +86,21 @@ void stripDisparity(const float* left, const float* right, int width, int window
       }
     }
     summedAt = inner ? x : -1;  // only an inner pixel's full windows slide on
-    int best = -1;
+    // Each shift's mean difference, then the first shift of the least: in two passes, each of
+    // which vectorises (the same costs, the same shift as one pass with a running best).
+    double* const mean = cost.data();
+    double least = std::numeric_limits<double>::infinity();
+#if SOMOD_OMP_SIMD
+#pragma omp simd reduction(min : least)
+#endif
     for (int s = 0; s < shifts; ++s) {
       const double c =
           counts[s] > half ? sum[s] / counts[s] : std::numeric_limits<double>::infinity();
-      cost[static_cast<std::size_t>(s)] = c;
-      if (best < 0 || c < cost[static_cast<std::size_t>(best)]) best = s;
+      mean[s] = c;
+      least = std::min(least, c);
     }
+    int best = 0;
+    while (best < shifts - 1 && mean[best] != least) ++best;
     if (best <= 0 || best >= 2 * maxShift || !std::isfinite(cost[static_cast<std::size_t>(best)]))
       continue;
     const double a = cost[static_cast<std::size_t>(best - 1)],
@@ -101,10 +109,17 @@ void stripDisparity(const float* left, const float* right, int width, int window
     const double curvature = a - 2 * b + c;
     if (!(curvature > 1e-6)) continue;  // a flat cost: no texture to match
     // Unique: every shift two or more away must cost clearly more, or the pixel sits in a
-    // uniform face where any shift matches as well.
+    // uniform face where any shift matches as well. The shifts below best - 1 and above
+    // best + 1 are two runs with no branch, which vectorise (a minimum is exact in any order).
     double rival = std::numeric_limits<double>::infinity();
-    for (int k = 0; k <= 2 * maxShift; ++k)
-      if (std::abs(k - best) >= 2) rival = std::min(rival, cost[static_cast<std::size_t>(k)]);
+#if SOMOD_OMP_SIMD
+#pragma omp simd reduction(min : rival)
+#endif
+    for (int k = 0; k < best - 1; ++k) rival = std::min(rival, mean[k]);
+#if SOMOD_OMP_SIMD
+#pragma omp simd reduction(min : rival)
+#endif
+    for (int k = best + 2; k < shifts; ++k) rival = std::min(rival, mean[k]);
     if (!(b < 0.8 * rival)) continue;
     out[x] = static_cast<float>(best - maxShift + 0.5 * (a - c) / curvature);
   }
