@@ -86,19 +86,25 @@ void stripDisparity(const float* left, const float* right, int width, int window
       }
     }
     summedAt = inner ? x : -1;  // only an inner pixel's full windows slide on
-    // Each shift's mean difference, then the first shift of the least: in two passes, each of
-    // which vectorises (the same costs, the same shift as one pass with a running best).
+    // Each shift's mean difference, then the first shift of the least: in passes that
+    // vectorise (the same costs, the same shift as one pass with a running best). A shift
+    // with too few pixels gets infinity added rather than chosen (GCC vectorises only that);
+    // with none it is 0 / 0 + infinity, not a number, which every test below treats as the
+    // infinity it was: never the least nor a rival, and a neighbour of the best that makes its
+    // curvature or its offset not finite.
     double* const mean = cost.data();
+    const double fewest = half;
+#if SOMOD_OMP_SIMD
+#pragma omp simd
+#endif
+    for (int s = 0; s < shifts; ++s)
+      mean[s] =
+          sum[s] / counts[s] + (counts[s] > fewest ? 0.0 : std::numeric_limits<double>::infinity());
     double least = std::numeric_limits<double>::infinity();
 #if SOMOD_OMP_SIMD
 #pragma omp simd reduction(min : least)
 #endif
-    for (int s = 0; s < shifts; ++s) {
-      const double c =
-          counts[s] > half ? sum[s] / counts[s] : std::numeric_limits<double>::infinity();
-      mean[s] = c;
-      least = std::min(least, c);
-    }
+    for (int s = 0; s < shifts; ++s) least = mean[s] < least ? mean[s] : least;
     int best = 0;
     while (best < shifts - 1 && mean[best] != least) ++best;
     if (best <= 0 || best >= 2 * maxShift || !std::isfinite(cost[static_cast<std::size_t>(best)]))
@@ -115,11 +121,11 @@ void stripDisparity(const float* left, const float* right, int width, int window
 #if SOMOD_OMP_SIMD
 #pragma omp simd reduction(min : rival)
 #endif
-    for (int k = 0; k < best - 1; ++k) rival = std::min(rival, mean[k]);
+    for (int k = 0; k < best - 1; ++k) rival = mean[k] < rival ? mean[k] : rival;
 #if SOMOD_OMP_SIMD
 #pragma omp simd reduction(min : rival)
 #endif
-    for (int k = best + 2; k < shifts; ++k) rival = std::min(rival, mean[k]);
+    for (int k = best + 2; k < shifts; ++k) rival = mean[k] < rival ? mean[k] : rival;
     if (!(b < 0.8 * rival)) continue;
     out[x] = static_cast<float>(best - maxShift + 0.5 * (a - c) / curvature);
   }
