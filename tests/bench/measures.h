@@ -65,6 +65,9 @@ struct Conditions {
   /// Placement i's world runs with seed i + 1 + runSeed: the same placements with other
   /// retina noise and odometry draws.
   std::uint64_t runSeed = 0;
+  /// When not empty: a folder that each placement whose mission did not complete is written
+  /// into as a world file (paths made absolute), to run again with `somod run`.
+  std::string failedWorlds;
 };
 
 /// The grasp world (section 7) with its cone, cylinder and sphere and the agent placed and

@@ -3,6 +3,7 @@
 // failure put down to one cause.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <map>
 
@@ -91,6 +92,32 @@ std::string cause(const Model& model, const State& state, const CountingPerceive
 
 using Placer = std::function<void(formats::WorldSpec&, Rng&)>;
 
+// Writes placement `seed`'s world into `folder` with its files' paths made absolute (they are
+// relative to the sample world's folder), so that it runs from there; the file's path, or
+// the reason it could not be written.
+std::string writeFailed(formats::WorldSpec w, const std::string& world, int seed,
+                        const Conditions& conditions) {
+  namespace fs = std::filesystem;
+  const fs::path from = fs::path(kSamples) / "worlds";
+  const auto absolute = [&](std::string& file) {
+    if (!file.empty() && fs::path(file).is_relative())
+      file = fs::weakly_canonical(from / file).string();
+  };
+  for (formats::ObjectInstance& o : w.objects) absolute(o.file);
+  for (formats::AgentSpec& a : w.agents) {
+    absolute(a.mission);
+    absolute(a.perception.model);
+  }
+  const std::string stem = world.substr(0, world.find('.'));
+  const fs::path out = fs::path(conditions.failedWorlds) /
+                       (stem + "-placement" + std::to_string(seed) + "-run-seed" +
+                        std::to_string(conditions.runSeed) + ".world.json");
+  std::error_code error;
+  fs::create_directories(conditions.failedWorlds, error);
+  const formats::Diagnostics d = formats::saveWorld(w, out.string());
+  return d.hasErrors() ? "not written: " + formats::formatDiagnostic(d.items()[0]) : out.string();
+}
+
 nlohmann::json run(const std::string& world, int placements, const std::string& perceiver,
                    const Conditions& conditions, std::uint64_t key, const Placer& place) {
   formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/" + world);
@@ -106,8 +133,9 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
   for (int seed = 0; seed < placements; ++seed) {
     Rng rng = Rng::stream(key, seed, 3);
     std::shared_ptr<const Model> model;
+    formats::WorldSpec w;
     for (int attempt = 0; attempt < 20 && !model; ++attempt) {  // redraw what cannot compile
-      formats::WorldSpec w = *read.world;
+      w = *read.world;
       place(w, rng);
       for (formats::AgentSpec& a : w.agents) {
         a.perception.saccadeInterval = conditions.saccadeInterval;
@@ -140,6 +168,8 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
     ++causes[why];
     failed.push_back(
         {{"seed", seed}, {"cause", why}, {"failure", state.agents[0].mission.failure}});
+    if (!conditions.failedWorlds.empty())
+      failed.back()["world_file"] = writeFailed(w, world, seed, conditions);
   }
   const double n = std::max(placements, 1);
   return {{"world", world},

@@ -6,7 +6,7 @@
 //
 //   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
 //                       [--light F] [--noise SIGMA] [--run-seed K] [--only WHAT[,WHAT]]
-//                       [--json]
+//                       [--failed-worlds DIR] [--json]
 //   WHAT: parts, position, tracked (the percept of a look watched for 25 ticks more), grasp,
 //   chair (all by default)
 //   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
@@ -15,6 +15,8 @@
 //   instead of 99 and 77): the same measure on looks no setting was tuned on.
 //   --run-seed K runs placement i's world with seed i + 1 + K instead of i + 1: the same
 //   placements with other retina noise and odometry (the spread of the placement measures).
+//   --failed-worlds DIR writes each placement whose mission did not complete into DIR as a
+//   world file (its seed set, its paths absolute): `somod run FILE --frames F` shows it.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -255,13 +257,16 @@ int main(int argc, char** argv) {
       conditions.runSeed = static_cast<std::uint64_t>(runSeed);
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
+    } else if (!std::strcmp(argv[i], "--failed-worlds") && i + 1 < argc) {
+      conditions.failedWorlds = argv[++i];
     } else if (!std::strcmp(argv[i], "--json")) {
       json = true;
     } else {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
                    "[--saccade-interval S] [--light F] [--noise SIGMA] [--run-seed K] "
-                   "[--only parts,position,tracked,grasp,chair] [--json]\n");
+                   "[--only parts,position,tracked,grasp,chair] [--failed-worlds DIR] "
+                   "[--json]\n");
       return 2;
     }
   }

@@ -263,6 +263,23 @@ TEST(Scenario, ARepeatingTaskStartsOverEveryTimeItCompletes) {
   }
 }
 
+// The sphere on the counter right beside the agent lies below the lowest tilt of the search's
+// nod: a full turn does not find it (nor did 600 s of turning before searches moved on). The
+// agent then walks a metre away from the counter and finds it from there. (Its retinas: the
+// oracle sees the sphere at once.)
+TEST(Scenario, ASearchThatFindsNothingInAFullTurnLooksAgainFromFartherAway) {
+  const WorldRun run =
+      test::runWorld(std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/beside_the_counter.world.json",
+                     0, 6000, {}, "retina");
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_TRUE(run.hasEvent("searching", "nothing after a full turn")) << run.eventLog();
+  const AgentState& a = run.state.agents[0];
+  EXPECT_GT((Vec3(a.x, a.y, 0) - Vec3(0.8695, 0.2674, 0)).norm(), 0.7) << "it moved away";
+  EXPECT_LT(a.x, 0.8695) << "away from the counter, not along it";
+  EXPECT_LT(run.state.time, 60.0) << run.eventLog();
+  EXPECT_FALSE(a.walk.active) << "the vantage walk ends with the find";
+}
+
 TEST(Scenario, StuckAgentsFailInsteadOfLooping) {
   const WorldRun run = test::runWorld(
       std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/walled_in.world.json", 0, 2000);

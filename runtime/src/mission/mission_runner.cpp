@@ -1,5 +1,6 @@
 // The mission runner: the paper's global plan. Tasks run in order; a more important task
 // whose object enters the dexterous workspace preempts the current one.
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -22,12 +23,20 @@ constexpr double kSearchRate = 0.5;  // rad/s the gaze sweeps round while search
 // (seconds), so that a 1D retina's strip crosses objects on the floor, on tables and higher.
 constexpr double kSearchTiltHigh = -0.05, kSearchTiltLow = -0.75, kSearchNod = 1.2;
 constexpr double kWorkspaceMargin = 0.5;  // metres beyond the arms' reach and the body
+// After each full turn of the sweep with nothing found the searcher walks this far (metres)
+// to another vantage point: an object right beside it (on a counter it stands at) can lie
+// below the lowest tilt of the nod, or keep being hidden.
+constexpr double kVantageStep = 1.0;
 
 std::string fixed(double x, int digits = 1) {
   std::ostringstream s;
   s.precision(digits);
   s << std::fixed << x;
   return s.str();
+}
+
+std::string where(const Vec3& p) {
+  return "(" + fixed(p.x(), 2) + ", " + fixed(p.y(), 2) + ")";
 }
 
 double workspace(const AgentModel& am) {
@@ -96,6 +105,9 @@ struct Runner {
       m.stepBegun = true;
       m.searchClock = 0;
       m.searchHeading = a.yaw + a.pan;
+      m.searchMoves = 0;
+      m.searchTurns = 0;
+      m.searchFrom = Vec3(a.x, a.y, 0.0);
       emit(state, agent, "searching",
            "looking for a " + s.className + (s.tag.empty() ? "" : " tagged " + s.tag));
     }
@@ -125,15 +137,18 @@ struct Runner {
     if (best != nullptr) {
       m.target = best->instance;
       a.gazeActive = false;
+      if (m.searchMoves > 0) a.walk.active = false;  // found on the way to a vantage point
       emit(state, agent, "object-found", "found " + describe(model, *best));
       return Result::Done;
     }
     if (s.timeout && state.time - m.stepStart > *s.timeout) {
+      if (m.searchMoves > 0) a.walk.active = false;
       m.failure = "did not find a " + s.className + " within " + fixed(*s.timeout) + " s";
       return Result::Failed;
     }
     // Search: the gaze sweeps round; beyond the neck's range the body turns with it.
     m.searchClock += model.timeStep;
+    moveOnAfterFullTurns();
     const EyePoses eyes = eyePoses(model, state, agent);
     const double heading = m.searchHeading + kSearchRate * m.searchClock;
     const double phase = std::fmod(m.searchClock / kSearchNod, 1.0);
@@ -143,6 +158,41 @@ struct Runner {
                    std::sin(tilt));
     lookAt(state, agent, eyes.center + 3.0 * dir);
     return Result::Blocked;
+  }
+
+  // After each full turn of the sweep with nothing found (and no walk of the search under
+  // way), walks to another vantage point: by turns kVantageStep metres from where the search
+  // began, away from what was nearest then (a quarter turn left, right, then behind for the
+  // next ones), and back to where it began. The searcher so stays within kVantageStep of
+  // it: far from everything a noisy eye recognises nothing. A vantage point with no path is
+  // skipped (the next turn tries the next). The gaze goes on sweeping meanwhile.
+  void moveOnAfterFullTurns() {
+    const int turns = static_cast<int>(m.searchClock * kSearchRate / (2.0 * M_PI));
+    if (turns <= m.searchTurns || a.walk.active) return;
+    m.searchTurns = turns;
+    if (m.searchMoves == 0) {
+      m.searchAway = Vec3(std::cos(a.yaw + M_PI), std::sin(a.yaw + M_PI), 0.0);  // nothing near
+      if (!a.near.empty()) {
+        const InstanceState& is = state.instances[static_cast<std::size_t>(a.near[0].first)];
+        const Vec3 from = is.partWorld.empty() ? m.searchFrom : is.partWorld[0].translation();
+        const Vec3 d(m.searchFrom.x() - from.x(), m.searchFrom.y() - from.y(), 0.0);
+        if (d.norm() > 1e-6) m.searchAway = d.normalized();
+      }
+    }
+    Vec3 goal = m.searchFrom;
+    if (m.searchMoves % 2 == 0) {  // out to a vantage point; back to the start after it
+      static constexpr std::array<double, 4> kTurns = {0.0, 0.5 * M_PI, -0.5 * M_PI, M_PI};
+      const double turn = kTurns[static_cast<std::size_t>(m.searchMoves / 2) % kTurns.size()];
+      const Vec3& away = m.searchAway;
+      goal += kVantageStep * Vec3(std::cos(turn) * away.x() - std::sin(turn) * away.y(),
+                                  std::sin(turn) * away.x() + std::cos(turn) * away.y(), 0.0);
+    }
+    ++m.searchMoves;
+    startWalk(model, state, agent, goal, std::nullopt, Vec3::Zero(), -1);
+    emit(state, agent, "searching",
+         a.walk.active ? "nothing after a full turn: moving to " + where(goal) + " to look again"
+                       : "nothing after a full turn, and no way to " + where(goal) + " (" +
+                             a.walk.failure + "): turning on");
   }
 
   Result use(const StepModel& s) {

@@ -102,13 +102,17 @@ struct MissionState {
   int task = 0;
   int step = 0;
   bool stepBegun = false;
-  double stepStart = 0.0;      ///< seconds
-  int target = -1;             ///< instance found by the task's last Find
-  std::vector<int> taskDone;   ///< per task: 0 pending, 1 completed, 2 abandoned
-  std::vector<int> taskRuns;   ///< per task: times it has completed so far (repeat)
-  int suspended = -1;          ///< task to resume after a preemption
-  double searchClock = 0.0;    ///< seconds spent searching
-  double searchHeading = 0.0;  ///< radians: where the search sweep began
+  double stepStart = 0.0;          ///< seconds
+  int target = -1;                 ///< instance found by the task's last Find
+  std::vector<int> taskDone;       ///< per task: 0 pending, 1 completed, 2 abandoned
+  std::vector<int> taskRuns;       ///< per task: times it has completed so far (repeat)
+  int suspended = -1;              ///< task to resume after a preemption
+  double searchClock = 0.0;        ///< seconds spent searching
+  double searchHeading = 0.0;      ///< radians: where the search sweep began
+  int searchMoves = 0;             ///< walks of this search to look again from elsewhere
+  int searchTurns = 0;             ///< full turns of the sweep the search has moved on after
+  Vec3 searchFrom = Vec3::Zero();  ///< where the search began (x, y), metres
+  Vec3 searchAway = Vec3::Zero();  ///< unit: away from what was nearest when it first moved
   std::string lastRefusal;
   std::string failure;
 };
