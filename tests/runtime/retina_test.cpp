@@ -37,16 +37,22 @@ TEST(Retina, ASphereIsAsWideAsItsTangents) {
   EXPECT_NEAR(img.depth[static_cast<std::size_t>(img.width / 2)], 0.94, 0.002);
 }
 
-TEST(Retina, AFaceFacingTheEyeHasItsPhongIntensity) {
-  // The sample box (0.08 x 0.12 x 0.16 m, centre 0.08 m up) seen along +x: its -x face.
-  const Vec3 light(-2.0, 0.0, 0.0);
-  const auto model = world("box", Vec3(1.0, 0, -0.08), light);
+// The sample box (0.08 x 0.12 x 0.16 m, centre 0.08 m up) 1 m ahead, seen along +x from the
+// origin with no noise under one light: its -x face across the middle of the strip.
+RetinaImage boxFace(const Vec3& light, std::shared_ptr<const Model>& model) {
+  model = world("box", Vec3(1.0, 0, -0.08), light);
   RetinaRenderer renderer(*model);
   const State state = makeState(*model);
   const auto scene = renderer.scene(state, {0});
-  RetinaSpec spec;
   RetinaImage img;
-  renderer.render(*scene, eyeAt(Vec3::Zero()), spec, 10.0, 0.0, nullptr, img);
+  renderer.render(*scene, eyeAt(Vec3::Zero()), RetinaSpec(), 10.0, 0.0, nullptr, img);
+  return img;
+}
+
+TEST(Retina, AFaceFacingTheEyeHasItsPhongIntensity) {
+  std::shared_ptr<const Model> model;
+  const RetinaImage img = boxFace(Vec3(-2.0, 0.0, 0.0), model);
+  const RetinaSpec spec;
   const formats::Material& m = model->objects[0].parts[0].material;
   // Normal (-1, 0, 0) points at the light and at the eye: diffuse 1, specular 1.
   const Vec3 rgb = m.diffuse * m.color + m.specular * Vec3::Ones();
@@ -59,13 +65,9 @@ TEST(Retina, AFaceFacingTheEyeHasItsPhongIntensity) {
 // cosine between the mirrored light and the eye to the material's exponent (16 for the box).
 TEST(Retina, AHighlightOffTheMirrorDirectionFallsOffAsThePhongPower) {
   const Vec3 light(-1.0, 0.6, 0.0);  // metres: in front of the face, to its left
-  const auto model = world("box", Vec3(1.0, 0, -0.08), light);
-  RetinaRenderer renderer(*model);
-  const State state = makeState(*model);
-  const auto scene = renderer.scene(state, {0});
-  RetinaSpec spec;
-  RetinaImage img;
-  renderer.render(*scene, eyeAt(Vec3::Zero()), spec, 10.0, 0.0, nullptr, img);
+  std::shared_ptr<const Model> model;
+  const RetinaImage img = boxFace(light, model);
+  const RetinaSpec spec;
   const int x = spec.width / 2;
   const Vec3 dir = pixelDirection(spec, x + 0.5, 0.5);
   const Vec3 point = static_cast<double>(img.depth[static_cast<std::size_t>(x)]) * dir;
@@ -83,8 +85,7 @@ TEST(Retina, AHighlightOffTheMirrorDirectionFallsOffAsThePhongPower) {
   // Neither no highlight nor one at its peak (or to another power) would give that grey.
   const double luminance = 0.2126 + 0.7152 + 0.0722;
   for (double other : {0.0, 1.0, std::pow(towards, 8.0), std::pow(towards, 32.0)})
-    EXPECT_GT(std::abs(img.at(x) - (expected + m.specular * (other - highlight) * luminance)),
-              0.01)
+    EXPECT_GT(std::abs(img.at(x) - (expected + m.specular * (other - highlight) * luminance)), 0.01)
         << "a highlight of " << other;
 }
 
