@@ -92,9 +92,9 @@ std::string cause(const Model& model, const State& state, const CountingPerceive
 
 using Placer = std::function<void(formats::WorldSpec&, Rng&)>;
 
-// Writes placement `seed`'s world into `folder` with its files' paths made absolute (they are
-// relative to the sample world's folder), so that it runs from there; the file's path, or
-// the reason it could not be written.
+// Writes placement `seed`'s world into the folder conditions.failedWorlds, its paths made
+// absolute (they are relative to the sample world's folder) so that it runs from there; the
+// file's path, or the reason it could not be written.
 std::string writeFailed(formats::WorldSpec w, const std::string& world, int seed,
                         const Conditions& conditions) {
   namespace fs = std::filesystem;
