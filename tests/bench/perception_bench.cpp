@@ -163,6 +163,16 @@ void BM_PerceptionStep1DVaried(benchmark::State& bench) {
 }
 BENCHMARK(BM_PerceptionStep1DVaried)->Unit(benchmark::kMicrosecond);
 
+// The foveal view of a benchmark's args: arg 0 columns, arg 1 rows, arg 2 foveal stereo (1)
+// or the overview's depth (0); the label's words for it.
+std::string fovealArgs(const benchmark::State& bench, PipelineSettings& pipeline) {
+  pipeline.fovealColumns = static_cast<int>(bench.range(0));
+  pipeline.fovealRows = static_cast<int>(bench.range(1));
+  pipeline.fovealStereo = bench.range(2) != 0;
+  return "fovea " + std::to_string(bench.range(0)) + "x" + std::to_string(bench.range(1)) +
+         (pipeline.fovealStereo ? ", foveal stereo" : ", depth from the overview");
+}
+
 // The same step with foveal views of other sizes (`somod train --fovea`; arg 0 columns, arg 1
 // rows), with or without foveal stereo (arg 2: 1 or 0, `--fovea-depth stereo|overview`): a
 // model for each is trained at setup on a few views (its accuracy does not matter here, only
@@ -170,17 +180,13 @@ BENCHMARK(BM_PerceptionStep1DVaried)->Unit(benchmark::kMicrosecond);
 void BM_PerceptionStep1DFovea(benchmark::State& bench) {
   const GraspScene& g = grasp();
   TrainingOptions options;
-  options.pipeline.fovealColumns = static_cast<int>(bench.range(0));
-  options.pipeline.fovealRows = static_cast<int>(bench.range(1));
-  options.pipeline.fovealStereo = bench.range(2) != 0;
+  const std::string fovea = fovealArgs(bench, options.pipeline);
   options.classifierOptions.hidden = {40};  // one network, as performance.md's figures
   std::string error;
   const std::shared_ptr<const PerceptionModel> classifier = quickModel(g, options, error);
   if (!classifier) return bench.SkipWithError(error.c_str());
   perceptionStep(bench, *g.model, classifier);
-  bench.SetLabel("two 128 px strips, fovea " + std::to_string(bench.range(0)) + "x" +
-                 std::to_string(bench.range(1)) +
-                 (bench.range(2) != 0 ? ", foveal stereo" : ", depth from the overview"));
+  bench.SetLabel("two 128 px strips, " + fovea);
 }
 BENCHMARK(BM_PerceptionStep1DFovea)
     ->Args({32, 48, 1})
@@ -218,18 +224,14 @@ void BM_PerceptionStep1DGlimpse(benchmark::State& bench) {
   const GraspScene& g = grasp();
   TrainingOptions options;
   options.pipeline.extractor = "glimpse_profile";
-  options.pipeline.fovealColumns = static_cast<int>(bench.range(0));
-  options.pipeline.fovealRows = static_cast<int>(bench.range(1));
-  options.pipeline.fovealStereo = bench.range(2) != 0;
+  const std::string fovea = fovealArgs(bench, options.pipeline);
   options.views = 300;
   std::string error;
   const std::shared_ptr<const PerceptionModel> classifier =
       bench::trainedOn(*g.model, options, error);
   if (!classifier) return bench.SkipWithError(error.c_str());
   perceptionStep(bench, *g.model, classifier);
-  bench.SetLabel("two 128 px strips, glimpse_profile, fovea " + std::to_string(bench.range(0)) +
-                 "x" + std::to_string(bench.range(1)) + ", mlp 40/60,30" +
-                 (bench.range(2) != 0 ? ", foveal stereo" : ", depth from the overview"));
+  bench.SetLabel("two 128 px strips, glimpse_profile, " + fovea + ", mlp 40/60,30");
 }
 BENCHMARK(BM_PerceptionStep1DGlimpse)
     ->Args({16, 8, 1})

@@ -21,6 +21,11 @@ namespace {
 using namespace somod;
 using Clock = std::chrono::steady_clock;
 
+// The q-quantile of sorted, non-empty values (the nearest rank at or below).
+double quantile(const std::vector<double>& sorted, double q) {
+  return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
+}
+
 void ticks(benchmark::State& bench, const std::string& perceiverName,
            const std::string& modelFile = "", double saccadeInterval = 0.0,
            int saccadesPerTick = 0) {
@@ -46,15 +51,12 @@ void ticks(benchmark::State& bench, const std::string& perceiverName,
     }
   }
   std::sort(seconds.begin(), seconds.end());
-  auto quantile = [&](double q) {
-    return seconds[std::min(seconds.size() - 1, static_cast<std::size_t>(q * seconds.size()))];
-  };
   const double n = static_cast<double>(bench.iterations());
   bench.counters["agents"] = agents;
   bench.counters["ticks/s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
   bench.counters["agent-ticks/s"] = benchmark::Counter(n * agents, benchmark::Counter::kIsRate);
-  bench.counters["p50_ms"] = 1e3 * quantile(0.50);
-  bench.counters["p99_ms"] = 1e3 * quantile(0.99);
+  bench.counters["p50_ms"] = 1e3 * quantile(seconds, 0.50);
+  bench.counters["p99_ms"] = 1e3 * quantile(seconds, 0.99);
   bench.counters["max_ms"] = 1e3 * seconds.back();
   bench.counters["near_ms"] = 1e3 * phases.near / n;
   bench.counters["sense_ms"] = 1e3 * phases.sense / n;
@@ -220,9 +222,8 @@ void BM_TickGraspWorld(benchmark::State& bench) {
   for (double s : sense) total += s;
   const auto n = static_cast<double>(sense.size());
   bench.counters["sense_us"] = 1e6 * total / n;
-  bench.counters["sense_p50_us"] = 1e6 * sense[sense.size() / 2];
-  bench.counters["sense_p99_us"] =
-      1e6 * sense[std::min(sense.size() - 1, static_cast<std::size_t>(0.99 * n))];
+  bench.counters["sense_p50_us"] = 1e6 * quantile(sense, 0.50);
+  bench.counters["sense_p99_us"] = 1e6 * quantile(sense, 0.99);
   bench.counters["looks_per_tick"] = looks / n;
   bench.counters["missions"] = missions;
   bench.counters["completed"] = completed;

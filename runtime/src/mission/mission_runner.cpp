@@ -108,6 +108,7 @@ struct Runner {
       m.searchMoves = 0;
       m.searchTurns = 0;
       m.searchFrom = Vec3(a.x, a.y, 0.0);
+      m.searchAway = awayFromNearest();
       emit(state, agent, "searching",
            "looking for a " + s.className + (s.tag.empty() ? "" : " tagged " + s.tag));
     }
@@ -160,6 +161,20 @@ struct Runner {
     return Result::Blocked;
   }
 
+  // The unit floor direction from the nearest object to the agent; straight back when
+  // nothing is near (or the agent stands at the object's origin).
+  Vec3 awayFromNearest() const {
+    if (!a.near.empty()) {
+      const InstanceState& is = state.instances[static_cast<std::size_t>(a.near[0].first)];
+      if (!is.partWorld.empty()) {
+        const Vec3 d(a.x - is.partWorld[0].translation().x(),
+                     a.y - is.partWorld[0].translation().y(), 0.0);
+        if (d.norm() > 1e-6) return d.normalized();
+      }
+    }
+    return Vec3(std::cos(a.yaw + M_PI), std::sin(a.yaw + M_PI), 0.0);
+  }
+
   // After each full turn of the sweep with nothing found (and no walk of the search under
   // way), walks to another vantage point: by turns kVantageStep metres from where the search
   // began, away from what was nearest then (a quarter turn left, right, then behind for the
@@ -170,15 +185,6 @@ struct Runner {
     const int turns = static_cast<int>(m.searchClock * kSearchRate / (2.0 * M_PI));
     if (turns <= m.searchTurns || a.walk.active) return;
     m.searchTurns = turns;
-    if (m.searchMoves == 0) {
-      m.searchAway = Vec3(std::cos(a.yaw + M_PI), std::sin(a.yaw + M_PI), 0.0);  // nothing near
-      if (!a.near.empty()) {
-        const InstanceState& is = state.instances[static_cast<std::size_t>(a.near[0].first)];
-        const Vec3 from = is.partWorld.empty() ? m.searchFrom : is.partWorld[0].translation();
-        const Vec3 d(m.searchFrom.x() - from.x(), m.searchFrom.y() - from.y(), 0.0);
-        if (d.norm() > 1e-6) m.searchAway = d.normalized();
-      }
-    }
     Vec3 goal = m.searchFrom;
     if (m.searchMoves % 2 == 0) {  // out to a vantage point; back to the start after it
       static constexpr std::array<double, 4> kTurns = {0.0, 0.5 * M_PI, -0.5 * M_PI, M_PI};

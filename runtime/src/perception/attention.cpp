@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "foveal.h"
-#include "omp_simd.h"
 #include "somod/runtime/features.h"
 #include "somod/runtime/perception.h"
+#include "unit_directions.h"
 
 namespace somod::runtime {
 
@@ -98,29 +98,18 @@ struct Geometry {
            sb > 0 && sa * length <= range;
   }
   // direction(x - (k - shifts), y) for k in [0, 2 shifts]: the right pixels of every shift
-  // tried, their square roots in one vectorised loop (the same values bit for bit: Eigen's
-  // normalized() sums the squares as (1 + a^2) + b^2 and divides each component by the norm).
-  void shiftDirections(double x, double y, int shifts, std::vector<double>& norms,
-                       std::vector<Vec3>& out) const {
+  // tried, made a row at a time (unitDirections: the same values bit for bit).
+  void shiftDirections(double x, double y, int shifts, std::vector<double>& across,
+                       std::vector<double>& norms, std::vector<Vec3>& out) const {
     const int n = 2 * shifts + 1;
-    const double up = (0.5 * spec.height - y) / verticalFocal, up2 = up * up;
-    out.resize(static_cast<std::size_t>(n));
+    across.resize(static_cast<std::size_t>(n));
     norms.resize(static_cast<std::size_t>(n));
-    double* const r = norms.data();
+    out.resize(static_cast<std::size_t>(n));
     for (int k = 0; k < n; ++k)
-      out[static_cast<std::size_t>(k)].y() =
+      across[static_cast<std::size_t>(k)] =
           (0.5 * spec.width - (x - static_cast<double>(k - shifts))) / focal;
-#if SOMOD_OMP_SIMD
-#pragma omp simd
-#endif
-    for (int k = 0; k < n; ++k) {
-      const double across = out[static_cast<std::size_t>(k)].y();
-      r[k] = std::sqrt((1.0 + across * across) + up2);
-    }
-    for (int k = 0; k < n; ++k) {
-      Vec3& v = out[static_cast<std::size_t>(k)];
-      v = Vec3(1.0 / r[k], v.y() / r[k], up / r[k]);
-    }
+    detail::unitDirections(across.data(), n, (0.5 * spec.height - y) / verticalFocal, norms.data(),
+                           out.data());
   }
   double depth(double x, double y, double d) const {
     return (point(x, y, d) - left.translation()).norm();
@@ -144,7 +133,7 @@ constexpr int kMargin = 4, kContext = 16;  // pixels
 constexpr double kTie = 3.0;
 // The directions of a region's shifts, kept from one region to the next on each thread.
 struct ShiftScratch {
-  std::vector<double> norms;
+  std::vector<double> across, norms;
   std::vector<Vec3> rightPixels;
 };
 [[gnu::noinline]] ShiftScratch& shiftScratch() {
@@ -164,7 +153,7 @@ double regionDisparity(const RetinaImage& left, const RetinaImage& right, const 
   const double length = centre.norm();
   ShiftScratch& shifts = shiftScratch();
   std::vector<Vec3>& rightPixels = shifts.rightPixels;
-  g.shiftDirections(xc, yc, maxShift, shifts.norms, rightPixels);
+  g.shiftDirections(xc, yc, maxShift, shifts.across, shifts.norms, rightPixels);
   for (int k = 0; k <= 2 * maxShift; ++k) {
     // Shifts that put the region behind the eyes or out of range are not matches.
     cost[static_cast<std::size_t>(k)] =

@@ -8,9 +8,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "omp_simd.h"
 #include "shading.h"
 #include "somod/runtime/retina.h"
+#include "unit_directions.h"
 
 namespace somod::runtime {
 
@@ -218,25 +218,16 @@ const std::vector<Vec3>& eyeDirections(RenderScratch& scratch, const RetinaSpec&
   across.resize(static_cast<std::size_t>(x1 - x0));
   for (int x = x0; x < x1; ++x)
     across[static_cast<std::size_t>(x - x0)] = (0.5 * spec.width - (x + 0.5)) / f;
-  // Each direction is Vec3(1, across, up).normalized() bit for bit: the squared norm summed
-  // in Eigen's order, each component divided by the norm. A foveal view's directions change
-  // with every look, and one pixel at a time the square roots and divisions were a third of a
-  // look with a small fovea; a row at a time they vectorise.
+  // A foveal view's directions change with every look, and one pixel at a time the square
+  // roots and divisions were a third of a look with a small fovea; a row at a time they
+  // vectorise (the same values bit for bit).
   const int n = x1 - x0;
   std::vector<double>& norms = scratch.norms;
   norms.resize(static_cast<std::size_t>(n));
-  const double* const a = across.data();
-  double* const r = norms.data();
   e.local.resize(static_cast<std::size_t>(n * (y1 - y0)));
-  for (int y = y0, k = 0; y < y1; ++y) {
-    const double up = (0.5 * spec.height - (y + 0.5)) / fv, up2 = up * up;
-#if SOMOD_OMP_SIMD
-#pragma omp simd
-#endif
-    for (int i = 0; i < n; ++i) r[i] = std::sqrt((1.0 + a[i] * a[i]) + up2);
-    for (int i = 0; i < n; ++i, ++k)
-      e.local[static_cast<std::size_t>(k)] = Vec3(1.0 / r[i], a[i] / r[i], up / r[i]);
-  }
+  for (int y = y0; y < y1; ++y)
+    detail::unitDirections(across.data(), n, (0.5 * spec.height - (y + 0.5)) / fv, norms.data(),
+                           e.local.data() + static_cast<std::ptrdiff_t>(y - y0) * n);
   return e.local;
 }
 

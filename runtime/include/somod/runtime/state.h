@@ -112,7 +112,7 @@ struct MissionState {
   int searchMoves = 0;             ///< walks of this search to look again from elsewhere
   int searchTurns = 0;             ///< full turns of the sweep the search has moved on after
   Vec3 searchFrom = Vec3::Zero();  ///< where the search began (x, y), metres
-  Vec3 searchAway = Vec3::Zero();  ///< unit: away from what was nearest when it first moved
+  Vec3 searchAway = Vec3::Zero();  ///< unit: away from what was nearest when it began
   std::string lastRefusal;
   std::string failure;
 };
