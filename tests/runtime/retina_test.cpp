@@ -270,6 +270,72 @@ TEST(Retina, RaysInPacketsStreamsAndOneByOneAgree) {
   EXPECT_GT(hit, 10);
 }
 
+// An image rendered again from the same view keeps its grey levels before noise and draws
+// only new noise; any change to the view (the eye, the scene, the retina, the range, a window
+// rendered into it) renders it again. Either way the pixels are those of a fresh render.
+TEST(Retina, ARenderOfTheSameViewAgainHasAFreshRendersPixels) {
+  const auto model = world("cone", Vec3(1.0, 0.02, -0.1), Vec3(1, 2, 3));
+  RetinaRenderer renderer(*model);
+  State state = makeState(*model);
+  const auto scene = renderer.scene(state, {0});
+  RetinaSpec spec;
+  spec.width = 37;
+  spec.height = 11;
+  const Iso3 eye = eyeAt(Vec3::Zero());
+  const auto fresh = [&](const RetinaRenderer::Scene& sc, const Iso3& e, const RetinaSpec& sp,
+                         std::uint64_t seed) {
+    RetinaImage img;
+    Rng rng(seed);
+    renderer.render(sc, e, sp, 10.0, 0.05, &rng, img);
+    return img;
+  };
+  RetinaImage kept;
+  Rng first(1), second(2);
+  renderer.render(*scene, eye, spec, 10.0, 0.05, &first, kept);
+  EXPECT_NE(kept.clean.scene, 0U);
+  // Written after the render: a render of the same view leaves it, and so shows it kept
+  // what it had rendered.
+  kept.depth[0] = 123.0f;
+  renderer.render(*scene, eye, spec, 10.0, 0.05, &second, kept);
+  EXPECT_EQ(kept.depth[0], 123.0f) << "the same view is rendered again only for its noise";
+  kept.depth[0] = fresh(*scene, eye, spec, 2).depth[0];
+  const RetinaImage again = fresh(*scene, eye, spec, 2);
+  EXPECT_EQ(kept.intensity, again.intensity) << "the same noise draws on the same grey levels";
+  EXPECT_EQ(kept.depth, again.depth);
+  EXPECT_NE(kept.intensity, fresh(*scene, eye, spec, 1).intensity) << "new noise";
+
+  // A new scene with the cone moved, from the same eye.
+  state.instances[0].partWorld[0].translate(Vec3(0.0, 0.05, 0.0));
+  const auto moved = renderer.scene(state, {0});
+  Rng third(3);
+  renderer.render(*moved, eye, spec, 10.0, 0.05, &third, kept);
+  EXPECT_EQ(kept.intensity, fresh(*moved, eye, spec, 3).intensity);
+  EXPECT_EQ(kept.instance, fresh(*moved, eye, spec, 3).instance);
+  // The eye turned by a microradian.
+  Iso3 turned = eye;
+  turned.rotate(Eigen::AngleAxisd(1e-6, Vec3::UnitZ()));
+  Rng fourth(4);
+  renderer.render(*moved, turned, spec, 10.0, 0.05, &fourth, kept);
+  EXPECT_EQ(kept.depth, fresh(*moved, turned, spec, 4).depth);
+  // A shorter range, then a wider retina of the same size.
+  Rng fifth(5);
+  renderer.render(*moved, turned, spec, 1.0, 0.05, &fifth, kept);
+  EXPECT_TRUE(std::all_of(kept.depth.begin(), kept.depth.end(),
+                          [](float d) { return !std::isfinite(d) || d <= 1.0f; }));
+  RetinaSpec wider = spec;
+  wider.fieldOfView = 1.2;
+  Rng sixth(6);
+  renderer.render(*moved, turned, wider, 10.0, 0.05, &sixth, kept);
+  EXPECT_EQ(kept.intensity, fresh(*moved, turned, wider, 6).intensity);
+  // A window rendered into it from elsewhere, then the whole view it held.
+  Rng seventh(7), eighth(8);
+  renderer.renderWindow(*moved, eyeAt(Vec3(0.0, 0.3, 0.0)), wider, 10, 20, 0, 11, 10.0, 0.05,
+                        &seventh, kept);
+  renderer.render(*moved, turned, wider, 10.0, 0.05, &eighth, kept);
+  EXPECT_EQ(kept.intensity, fresh(*moved, turned, wider, 8).intensity);
+  EXPECT_EQ(kept.depth, fresh(*moved, turned, wider, 8).depth);
+}
+
 TEST(Look, ClassifiesOnlyAFovealViewThatHoldsASilhouette) {
   Foveal f;
   PipelineSettings settings;

@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -26,6 +27,7 @@ struct RetinaRenderer::Impl {
 class RetinaRenderer::Scene {
  public:
   RTCScene handle = nullptr;
+  std::uint64_t id = 0;  // unique among the scenes of this process, from 1
   struct Entry {
     int instance;
     int part;
@@ -76,6 +78,8 @@ void RetinaImage::resize(int w, int h) {
   depth.assign(n, std::numeric_limits<float>::infinity());
   instance.assign(n, -1);
   part.assign(n, -1);
+  clean.scene = 0;
+  clean.value.assign(n, 0.0);
 }
 
 Vec3 pixelDirection(const RetinaSpec& spec, double x, double y) {
@@ -116,7 +120,9 @@ RetinaRenderer::~RetinaRenderer() = default;
 RetinaRenderer::ScenePtr RetinaRenderer::scene(const State& state,
                                                const std::vector<int>& instances,
                                                const SceneOptions* options) const {
+  static std::atomic<std::uint64_t> scenes{0};
   ScenePtr out(new Scene);
+  out->id = ++scenes;
   out->handle = rtcNewScene(impl_->device);
   out->lights = options != nullptr && !options->lights.empty() ? options->lights : model_.lights;
   out->ambient = options != nullptr && options->ambient >= 0 ? options->ambient : model_.ambient;
@@ -231,9 +237,9 @@ const std::vector<Vec3>& eyeDirections(RenderScratch& scratch, const RetinaSpec&
   return e.local;
 }
 
-void shadePixel(const Model& model, const RetinaRenderer::Scene& scene, const Vec3& origin,
-                const Vec3& dir, const Hit& h, double noise, Rng* rng, RetinaImage& out,
-                std::size_t index) {
+// The grey level of a pixel before noise; its depth, instance and part into out.
+double shadePixel(const Model& model, const RetinaRenderer::Scene& scene, const Vec3& origin,
+                  const Vec3& dir, const Hit& h, RetinaImage& out, std::size_t index) {
   double value = 0.0;
   if (h.hit && h.inst < scene.entries.size()) {
     const RetinaRenderer::Scene::Entry& e = scene.entries[h.inst];
@@ -250,8 +256,20 @@ void shadePixel(const Model& model, const RetinaRenderer::Scene& scene, const Ve
     out.instance[index] = e.instance;
     out.part[index] = e.part;
   }
+  return value;
+}
+
+// A pixel's grey level with noise, as the retina keeps it.
+float withNoise(double value, double noise, Rng* rng) {
   if (rng != nullptr && noise > 0) value += noise * rng->normal();
-  out.intensity[index] = static_cast<float>(std::clamp(value, 0.0, 1.0));
+  return static_cast<float>(std::clamp(value, 0.0, 1.0));
+}
+
+bool sameView(const RetinaImage::Clean& c, const RetinaRenderer::Scene& scene, const Iso3& eye,
+              const RetinaSpec& spec, double range) {
+  return c.scene == scene.id && c.range == range && c.spec.width == spec.width &&
+         c.spec.height == spec.height && c.spec.fieldOfView == spec.fieldOfView &&
+         c.spec.verticalFieldOfView == spec.verticalFieldOfView && c.eye.matrix() == eye.matrix();
 }
 
 }  // namespace
@@ -314,6 +332,17 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
   if (out.width != spec.width || out.height != spec.height || out.intensity.size() != pixels ||
       out.depth.size() != pixels || out.instance.size() != pixels || out.part.size() != pixels)
     out.resize(spec.width, spec.height);
+  RetinaImage::Clean& clean = out.clean;
+  const bool whole = x0 == 0 && x1 == spec.width && y0 == 0 && y1 == spec.height;
+  if (whole && sameView(clean, scene, eye, spec, range) && clean.value.size() == pixels) {
+    // The same view as last time: only the noise is new (the same draws, in the same order,
+    // as a render from scratch).
+    for (std::size_t k = 0; k < pixels; ++k)
+      out.intensity[k] = withNoise(clean.value[k], noise, rng);
+    return;
+  }
+  clean.scene = 0;  // what follows changes the image: until it is done, nothing is kept
+  clean.value.resize(pixels);
   const Vec3 origin = eye.translation();
   const Eigen::Matrix3d R = eye.linear();
   RTCIntersectContext context;
@@ -386,8 +415,15 @@ void RetinaRenderer::renderWindow(const Scene& scene, const Iso3& eye, const Ret
     out.depth[at] = std::numeric_limits<float>::infinity();
     out.instance[at] = -1;
     out.part[at] = -1;
-    shadePixel(model_, scene, origin, dirs[static_cast<std::size_t>(k)],
-               hits[static_cast<std::size_t>(k)], noise, rng, out, at);
+    clean.value[at] = shadePixel(model_, scene, origin, dirs[static_cast<std::size_t>(k)],
+                                 hits[static_cast<std::size_t>(k)], out, at);
+    out.intensity[at] = withNoise(clean.value[at], noise, rng);
+  }
+  if (whole) {
+    clean.scene = scene.id;
+    clean.eye = eye;
+    clean.spec = spec;
+    clean.range = range;
   }
 }
 

@@ -2,6 +2,7 @@
 // illumination, with Gaussian noise — the visual sensing of the paper's section 6.1.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -14,7 +15,8 @@
 namespace somod::runtime {
 
 /// How rays are handed to Embree: one at a time, in packets of 4, 8 or 16
-/// (rtcIntersect4/8/16), or as one stream (rtcIntersect1M). All give the same pixels.
+/// (rtcIntersect4/8/16), or as one stream (rtcIntersect1M, the default: the fastest here).
+/// All give the same pixels.
 enum class RayMode { Single, Packet8, Stream, Packet4, Packet16 };
 
 /// "single", "packet4", "packet8", "packet16" or "stream".
@@ -41,8 +43,19 @@ struct SOMOD_RUNTIME_EXPORT RetinaImage {
   std::vector<float> depth;      ///< metres along each ray; +infinity where nothing is hit
   std::vector<int> instance;     ///< instance hit, -1 for background (ground truth for tests
   std::vector<int> part;         ///< and pictures: perception never reads these two)
+  /// What the renderer last rendered into this image, whole, and each pixel's grey level
+  /// before noise: a render of the same view into it again (the same scene, eye, retina and
+  /// range: an agent's overview strips while it, its eyes and its near objects keep still)
+  /// draws only new noise, and leaves depth, instance and part as they are.
+  struct Clean {
+    std::uint64_t scene = 0;  ///< the scene's id; 0 when nothing is kept
+    Iso3 eye = Iso3::Identity();
+    RetinaSpec spec;
+    double range = 0.0;         ///< metres
+    std::vector<double> value;  ///< grey levels before noise, as intensity
+  } clean;
   float at(int x, int y = 0) const { return intensity[static_cast<std::size_t>(y * width + x)]; }
-  void resize(int w, int h);
+  void resize(int w, int h);  ///< and forgets what was rendered
 };
 
 /// The direction, in the eye's frame (x forward, y left, z up), of the centre of pixel
@@ -79,12 +92,12 @@ class SOMOD_RUNTIME_EXPORT RetinaRenderer {
   /// Renders a retina seen from `eye` (its x axis the line of sight) up to `range` metres,
   /// adding Gaussian noise of standard deviation `noise` from rng (no noise when null).
   void render(const Scene& scene, const Iso3& eye, const RetinaSpec& spec, double range,
-              double noise, Rng* rng, RetinaImage& out, RayMode mode = RayMode::Packet8) const;
+              double noise, Rng* rng, RetinaImage& out, RayMode mode = RayMode::Stream) const;
 
   /// Renders only columns [x0, x1) and rows [y0, y1) of a retina (a foveal window).
   void renderWindow(const Scene& scene, const Iso3& eye, const RetinaSpec& spec, int x0, int x1,
                     int y0, int y1, double range, double noise, Rng* rng, RetinaImage& out,
-                    RayMode mode = RayMode::Packet8) const;
+                    RayMode mode = RayMode::Stream) const;
 
   const Model& model() const { return model_; }
 
