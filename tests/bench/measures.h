@@ -62,6 +62,8 @@ struct Conditions {
   double saccadeInterval = 0.0;  ///< seconds, every agent's (perception.md, "Pacing")
   double light = 1.0;            ///< factor on the world's ambient level and lights' intensities
   double noise = -1.0;           ///< every agent's retina noise (standard deviation); < 0: as set
+  /// "2d": every agent's retinas made 64 x 64 images (the shipped 2D model's); empty: as set.
+  std::string retina;
   /// Placement i's world runs with seed i + 1 + runSeed: the same placements with other
   /// retina noise and odometry draws.
   std::uint64_t runSeed = 0;

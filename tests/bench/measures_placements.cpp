@@ -140,6 +140,10 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
       for (formats::AgentSpec& a : w.agents) {
         a.perception.saccadeInterval = conditions.saccadeInterval;
         if (conditions.noise >= 0) a.perception.noise = conditions.noise;
+        if (conditions.retina == "2d") {
+          a.perception.retina = "2d";
+          a.perception.width = a.perception.height = 64;
+        }
       }
       w.ambient *= conditions.light;
       for (formats::Light& l : w.lights) l.intensity *= conditions.light;
@@ -188,6 +192,7 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"saccade_interval_s", conditions.saccadeInterval},
           {"light", conditions.light},
           {"noise", conditions.noise},
+          {"retina", conditions.retina.empty() ? "as set" : conditions.retina},
           {"run_seed", conditions.runSeed}};
 }
 

@@ -5,12 +5,13 @@
 // and, with --json, one JSON object.
 //
 //   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
-//                       [--light F] [--noise SIGMA] [--run-seed K] [--only WHAT[,WHAT]]
-//                       [--failed-worlds DIR] [--json]
+//                       [--light F] [--noise SIGMA] [--retina 2d] [--run-seed K]
+//                       [--only WHAT[,WHAT]] [--failed-worlds DIR] [--json]
 //   WHAT: parts, position, tracked (the percept of a look watched for 25 ticks more), grasp,
 //   chair (all by default)
 //   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
-//   and --noise (every agent's retina noise) change the placements' worlds only.
+//   --noise (every agent's retina noise) and --retina 2d (every agent's retinas 64 x 64
+//   images, the shipped 2D model's) change the placements' worlds only.
 //   --seed K draws the looks of parts and position from other random streams (K and K + 1
 //   instead of 99 and 77): the same measure on looks no setting was tuned on.
 //   --run-seed K runs placement i's world with seed i + 1 + K instead of i + 1: the same
@@ -251,6 +252,15 @@ int main(int argc, char** argv) {
       if (!number(argv[++i], 0.0, 0.5, "--noise takes a standard deviation of 0 to 0.5",
                   conditions.noise))
         return 2;
+    } else if (!std::strcmp(argv[i], "--retina") && i + 1 < argc) {
+      conditions.retina = argv[++i];
+      if (conditions.retina != "1d" && conditions.retina != "2d") {
+        std::fprintf(stderr,
+                     "perception_measures: --retina takes 1d (as the worlds set) or 2d, not '%s'\n",
+                     conditions.retina.c_str());
+        return 2;
+      }
+      if (conditions.retina == "1d") conditions.retina.clear();
     } else if (!std::strcmp(argv[i], "--run-seed") && i + 1 < argc) {
       int runSeed = 0;
       if (!count(argv[++i], runSeed)) return 2;
@@ -264,7 +274,8 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
-                   "[--saccade-interval S] [--light F] [--noise SIGMA] [--run-seed K] "
+                   "[--saccade-interval S] [--light F] [--noise SIGMA] [--retina 1d|2d] "
+                   "[--run-seed K] "
                    "[--only parts,position,tracked,grasp,chair] [--failed-worlds DIR] "
                    "[--json]\n");
       return 2;
