@@ -103,6 +103,7 @@ void BM_EmbreeDepth(benchmark::State& bench) {
   const runtime::RetinaSpec spec = square(static_cast<int>(bench.range(1)));
   runtime::RetinaImage image;
   for (auto _ : bench) {
+    image.forget();  // each iteration a render from scratch, not the same view again
     s.embree->render(*s.rays, clutterEye(true), spec, kRange, 0.0, nullptr, image);
     benchmark::DoNotOptimize(image.depth.data());
   }

@@ -74,6 +74,7 @@ void BM_Rays(benchmark::State& bench) {
   RetinaImage image;
   Rng rng(3);
   for (auto _ : bench) {
+    image.forget();  // each iteration a render from scratch, not the same view again
     renderer.render(*scene, eye, spec, 6.0, 0.02, &rng, image, mode);
     benchmark::DoNotOptimize(image.intensity.data());
   }

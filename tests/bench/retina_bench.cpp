@@ -46,6 +46,7 @@ void BM_Retina(benchmark::State& bench) {
   RetinaImage image;
   Rng rng(3);
   for (auto _ : bench) {
+    image.forget();  // each iteration a render from scratch, not the same view again
     c.renderer->render(*c.scene, bench::clutterEye(spec.height > 1), spec, 30.0, 0.02, &rng, image,
                        mode);
     benchmark::DoNotOptimize(image.intensity.data());

@@ -56,6 +56,8 @@ struct SOMOD_RUNTIME_EXPORT RetinaImage {
   } clean;
   float at(int x, int y = 0) const { return intensity[static_cast<std::size_t>(y * width + x)]; }
   void resize(int w, int h);  ///< and forgets what was rendered
+  /// Forgets what was rendered: the next render casts every ray (the renderer's benchmarks).
+  void forget() { clean.scene = 0; }
 };
 
 /// The direction, in the eye's frame (x forward, y left, z up), of the centre of pixel
