@@ -92,7 +92,8 @@ class SOMOD_RUNTIME_EXPORT RetinaRenderer {
                  const SceneOptions* options = nullptr) const;
 
   /// Renders a retina seen from `eye` (its x axis the line of sight) up to `range` metres,
-  /// adding Gaussian noise of standard deviation `noise` from rng (no noise when null).
+  /// adding Gaussian noise of standard deviation `noise` from rng (no noise when null). When
+  /// `out` holds this very view already (RetinaImage::clean), only the noise is drawn anew.
   void render(const Scene& scene, const Iso3& eye, const RetinaSpec& spec, double range,
               double noise, Rng* rng, RetinaImage& out, RayMode mode = RayMode::Stream) const;
 
