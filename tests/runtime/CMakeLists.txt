@@ -7,6 +7,7 @@ add_executable(runtime_tests
   random_test.cpp
   reachability_test.cpp
   perceiver_test.cpp
+  regions_test.cpp
   retina_test.cpp
   strip_features_test.cpp
   glimpse_features_test.cpp
