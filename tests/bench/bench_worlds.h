@@ -32,6 +32,12 @@ inline std::shared_ptr<const runtime::PerceptionModel> trainedOn(
   return runtime::trainPerception(objects, options, report, error);
 }
 
+/// Makes an agent's retinas 64 x 64 images, the size the shipped 2D model was trained for.
+inline void asShipped2D(formats::PerceptionSettings& s) {
+  s.retina = "2d";
+  s.width = s.height = 64;
+}
+
 /// An empty world whose relative paths resolve against samples/worlds.
 inline formats::WorldSpec sampleWorld(const std::string& name) {
   formats::WorldSpec w;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 
+#include "bench_worlds.h"
 #include "measures.h"
 #include "somod/formats/io.h"
 
@@ -140,10 +141,7 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
       for (formats::AgentSpec& a : w.agents) {
         a.perception.saccadeInterval = conditions.saccadeInterval;
         if (conditions.noise >= 0) a.perception.noise = conditions.noise;
-        if (conditions.retina == "2d") {
-          a.perception.retina = "2d";
-          a.perception.width = a.perception.height = 64;
-        }
+        if (conditions.retina == "2d") bench::asShipped2D(a.perception);
       }
       w.ambient *= conditions.light;
       for (formats::Light& l : w.lights) l.intensity *= conditions.light;

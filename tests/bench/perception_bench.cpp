@@ -268,9 +268,7 @@ BENCHMARK(BM_OverviewStep1D)->Unit(benchmark::kMicrosecond);
 // The grasp world's model with its agent's retinas made 64x64 images (the shipped 2D model's).
 Model with2D(const Model& of) {
   Model model = of;
-  formats::PerceptionSettings& s = model.agents[0].perception;
-  s.retina = "2d";
-  s.width = s.height = 64;
+  bench::asShipped2D(model.agents[0].perception);
   return model;
 }
 

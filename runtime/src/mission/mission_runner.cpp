@@ -138,12 +138,12 @@ struct Runner {
     if (best != nullptr) {
       m.target = best->instance;
       a.gazeActive = false;
-      if (m.searchMoves > 0) a.walk.active = false;  // found on the way to a vantage point
+      stopVantageWalk();  // found on the way to a vantage point
       emit(state, agent, "object-found", "found " + describe(model, *best));
       return Result::Done;
     }
     if (s.timeout && state.time - m.stepStart > *s.timeout) {
-      if (m.searchMoves > 0) a.walk.active = false;
+      stopVantageWalk();
       m.failure = "did not find a " + s.className + " within " + fixed(*s.timeout) + " s";
       return Result::Failed;
     }
@@ -175,6 +175,11 @@ struct Runner {
     return Vec3(std::cos(a.yaw + M_PI), std::sin(a.yaw + M_PI), 0.0);
   }
 
+  // A search that ends stops the walk it started, if any.
+  void stopVantageWalk() {
+    if (m.searchMoves > 0) a.walk.active = false;
+  }
+
   // After each full turn of the sweep with nothing found (and no walk of the search under
   // way), walks to another vantage point: by turns kVantageStep metres from where the search
   // began, away from what was nearest then (a quarter turn left, right, then behind for the
@@ -189,9 +194,7 @@ struct Runner {
     if (m.searchMoves % 2 == 0) {  // out to a vantage point; back to the start after it
       static constexpr std::array<double, 4> kTurns = {0.0, 0.5 * M_PI, -0.5 * M_PI, M_PI};
       const double turn = kTurns[static_cast<std::size_t>(m.searchMoves / 2) % kTurns.size()];
-      const Vec3& away = m.searchAway;
-      goal += kVantageStep * Vec3(std::cos(turn) * away.x() - std::sin(turn) * away.y(),
-                                  std::sin(turn) * away.x() + std::cos(turn) * away.y(), 0.0);
+      goal += kVantageStep * (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * m.searchAway);
     }
     ++m.searchMoves;
     startWalk(model, state, agent, goal, std::nullopt, Vec3::Zero(), -1);
