@@ -46,6 +46,7 @@ add_library(somod_runtime ${SOMOD_LIBRARY_TYPE}
   src/perception/retina_perceiver.cpp
   src/perception/retina_render.cpp
   src/perception/shading.cpp
+  src/perception/specks.cpp
   src/perception/stereo.cpp
   src/perception/training.cpp
   src/perception/training_run.cpp

@@ -235,6 +235,15 @@ void lookAtChairLegs(int perLeg, std::uint64_t seed, const std::function<Vec3(in
                                              .partWorld[static_cast<std::size_t>(leg)])
                             .center();
     test::aim(*r.model, state, centre + place(k % perLeg), centre);
+    // The agent saw the same view on the tick before, as it would in a run: a leg far off is
+    // as dim and narrow as a speck of noise, which attention takes only once a tick before
+    // showed it too (perception.md, "Specks of noise"; tested in regions_test.cpp). The view
+    // before is drawn with the same noise, so that the look measured is the one these tests
+    // have always made, and what they measure is the part and the stereo, not attention.
+    state.tick = 3 * k;  // the aim before looked three ticks before this one: too long ago
+    Rng before = Rng::stream(seed, static_cast<std::uint64_t>(k), 1);
+    retina.glance(*r.model, state, 0, before, {});
+    state.tick = 3 * k + 1;
     Rng rng = Rng::stream(seed, static_cast<std::uint64_t>(k), 1);
     const RetinaPerceiver::Glance g = retina.glance(*r.model, state, 0, rng, {});
     visit({*r.model, state, chair, om, g, leg, centre});
@@ -303,7 +312,8 @@ TEST(PartDetection, ALegTheClassifierTakesForTheChairIsStillAPart) {
         legs += look.foundTheLegAsAPart() ? 1 : 0;
       });
   EXPECT_EQ(looks, 300);
-  // 194; 150 when the class alone decided (many looks see the seat hide the leg).
+  // 202 (194 on 18 December); 150 when the class alone decided (many looks see the seat
+  // hide the leg).
   EXPECT_GE(legs, 185) << "of " << looks << " looks at the legs";
 }
 
@@ -317,7 +327,8 @@ TEST(PartDetection, TwoRegionsAreNotMatchedToTheSamePlaceOfTheRightStrip) {
   const int right = legsAtTheirDepth(
       75, 31, [](int j) { return around(-M_PI + 0.083 * j, 0.8 + 0.03 * j); }, focused);
   ASSERT_GE(focused, 120) << "looks that attended the leg aimed at";
-  // 134 of 139; 129 when each region's best match was taken alone.
+  // 136 of 143 (134 of 139 on 18 December); 129 when each region's best match was taken
+  // alone.
   EXPECT_GE(right, 132) << "of " << focused << " looks at a leg";
 }
 

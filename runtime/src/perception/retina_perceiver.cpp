@@ -10,6 +10,7 @@
 
 #include "percept_memory.h"
 #include "somod/runtime/perceivers.h"
+#include "specks.h"
 
 namespace somod::runtime {
 
@@ -52,6 +53,9 @@ struct RetinaPerceiver::SceneSlot {
   // granted.
   std::optional<Prepared> prepared;
   Look spare;  // the buffers of the agent's last look (takeLook(), keepLook())
+  // The narrow regions of the agent's overview this tick and of its kTicksBack before.
+  detail::NarrowRegions narrowNow;
+  std::vector<detail::NarrowRegions> narrowBefore;  // the latest last
 };
 
 RetinaPerceiver::RetinaPerceiver(const Model& model,
@@ -119,9 +123,31 @@ RetinaPerceiver::View RetinaPerceiver::viewOf(const Model& model, const State& s
   return View{eyePoses(model, state, agent), sceneFor(state, agent, instances)};
 }
 
+std::vector<char> RetinaPerceiver::unconfirmedSpecks(const Model& model, const State& state,
+                                                     int agent, const EyePoses& eyes,
+                                                     const Look& look) const {
+  const PipelineSettings& pipeline = classifier_->pipeline();
+  if (agent < 0 || agent >= static_cast<int>(scenes_.size()) || pipeline.retina.height != 1)
+    return {};
+  const std::vector<Vec3> directions = detail::regionDirections(look, eyes, pipeline.retina);
+  SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
+  const std::lock_guard<std::mutex> lock(slot.mutex);
+  // Another glance on the same tick (a query's, perception_measures' count) is checked
+  // against the same overview before.
+  if (slot.narrowNow.tick != state.tick) {
+    if (slot.narrowBefore.size() >= static_cast<std::size_t>(detail::kTicksBack))
+      slot.narrowBefore.erase(slot.narrowBefore.begin());
+    slot.narrowBefore.push_back(std::move(slot.narrowNow));
+  }
+  slot.narrowNow = detail::narrowRegions(look, directions, state.tick);
+  return detail::unconfirmedSpecks(look, directions, slot.narrowBefore, state.tick, pipeline,
+                                   model.agents[static_cast<std::size_t>(agent)].perception.noise);
+}
+
 int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agent, const Vec3& eye,
                                 const std::vector<Percept>& memory,
-                                const std::vector<Region>& regions) const {
+                                const std::vector<Region>& regions,
+                                const std::vector<char>& skip) const {
   const formats::PerceptionSettings& settings =
       model.agents[static_cast<std::size_t>(agent)].perception;
   // Unknown first (no percept, or one whose evidence is not yet enough), else the one
@@ -131,7 +157,8 @@ int RetinaPerceiver::leastKnown(const Model& model, const State& state, int agen
   int best = -1;
   double bestScore = -1e18;
   for (std::size_t i = 0; i < regions.size(); ++i) {
-    double age = 1e6;  // unknown
+    if (i < skip.size() && skip[i] != 0) continue;  // a speck seen once
+    double age = 1e6;                               // unknown
     const memory::Measurement m = memory::ofRegion(regions[i], eye, focal, strip);
     for (const Percept& p : memory)  // one still unknown is looked at again
       if (p.classIndex >= 0 && memory::near(p, m)) age = std::min(age, state.time - p.classifiedAt);
@@ -217,7 +244,8 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
   g.look = takeLook(agent);
   runtime::overview(renderer_, *view.scene, view.eyes, classifier_->pipeline(), settings.range,
                     settings.noise, rng, g.look);
-  const int focus = leastKnown(model, state, agent, view.eyes.left, memory, g.look.regions);
+  const std::vector<char> skip = unconfirmedSpecks(model, state, agent, view.eyes, g.look);
+  const int focus = leastKnown(model, state, agent, view.eyes.left, memory, g.look.regions, skip);
   if (saccade)
     attendRegion(model, state, agent, view, rng, focus, memory, g);
   else

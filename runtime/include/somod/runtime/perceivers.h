@@ -82,10 +82,17 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
   Glance glance(const Model& model, const State& state, int agent, const View& view, Rng& rng,
                 const std::vector<Percept>& memory, bool saccade) const;
   // The region the agent knows least (unknown first, else classified longest ago), or -1
-  // when every region in view was classified within its perception's `refresh`.
-  // `eye`: the left eye's place, which the regions' stereo errors are along rays from.
+  // when every region in view was classified within its perception's `refresh`; the regions
+  // `skip` marks are left out. `eye`: the left eye's place, which the regions' stereo errors
+  // are along rays from.
   int leastKnown(const Model& model, const State& state, int agent, const Vec3& eye,
-                 const std::vector<Percept>& memory, const std::vector<Region>& regions) const;
+                 const std::vector<Percept>& memory, const std::vector<Region>& regions,
+                 const std::vector<char>& skip) const;
+  // 1 for each region of the agent's overview this tick that may be a speck of noise
+  // (mayBeNoise()) and that its overview of the tick before did not show (perception.md,
+  // "Specks of noise"); the overview's narrow regions are kept for the next tick's.
+  std::vector<char> unconfirmedSpecks(const Model& model, const State& state, int agent,
+                                      const EyePoses& eyes, const Look& look) const;
   // Saccades to g.look's region `focus` (none when -1), classifies it and makes its percept.
   void attendRegion(const Model& model, const State& state, int agent, const View& view, Rng& rng,
                     int focus, const std::vector<Percept>& memory, Glance& g) const;

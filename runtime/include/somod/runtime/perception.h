@@ -147,6 +147,14 @@ SOMOD_RUNTIME_EXPORT void attend(Look& look, int focus, const RetinaRenderer& re
                                  const PipelineSettings& settings, double range, double noise,
                                  Rng& rng);
 
+/// Whether a region of a strip may be a speck of noise rather than an object: at most two
+/// pixels wide, not an inset, and its brightest grey level, smoothed as the regions are ([1 2
+/// 1] / 4), less than two deviations of the smoothed noise (0.61 noise) above the threshold.
+/// Never without noise, nor in a 2D retina. The retina perceiver attends such a region only
+/// when the tick before showed it too (perception.md, "Specks of noise").
+SOMOD_RUNTIME_EXPORT bool mayBeNoise(const RetinaImage& left, const Region& region,
+                                     const PipelineSettings& settings, double noise);
+
 /// Disparity of each pixel of a left strip against a right strip by block matching (sum of
 /// absolute differences over `window` pixels, shifts within ±maxShift, sub-pixel by a
 /// parabola); NaN where the left pixel is background or the match is flat.
