@@ -228,3 +228,17 @@ def test_retina_and_oracle_runs_both_complete_the_grasp_world(somod, samples):
         assert r.returncode == 0, r.stdout + r.stderr
         for name in ("cone", "cylinder", "sphere"):
             assert "found %s (%s)" % (name, name) in r.stdout
+
+
+def test_perceive_says_when_attention_passed_over_a_speck_of_noise(somod, samples, tmp_path):
+    """A region two pixels wide no brighter than the noise, which no overview of the ticks
+    before showed, is passed over (perception.md, "Specks of noise"), and the caption says so."""
+    said = []
+    for tick in range(100, 320, 20):
+        r = somod("perceive", world(samples, "grasp"), "--tick", tick, "--png", tmp_path / "eyes.png")
+        assert r.returncode == 0, r.stderr
+        if "passed over" in r.stdout:
+            said.append(r.stdout)
+            assert re.search(r"passed over \d+ speck\(s\) of noise the ticks before did not show", r.stdout)
+            assert int(re.search(r"(\d+) region\(s\)", r.stdout).group(1)) >= 1
+    assert said, "some look of the grasp world's agent passes over a speck"

@@ -168,6 +168,9 @@ int worldView(const Options& o) {
   } else {
     caption.push_back(g.look.regions.empty() ? "nothing in view" : "no region attended");
   }
+  if (g.specksPassedOver > 0)
+    caption.push_back("passed over " + std::to_string(g.specksPassedOver) +
+                      " speck(s) of noise the ticks before did not show");
   for (const std::string& line : caption) std::cout << line << "\n";
   const formats::Diagnostics d = runtime::writeLookPicture(g.look, caption, o.png);
   printDiagnostics(d);

@@ -245,6 +245,7 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
   runtime::overview(renderer_, *view.scene, view.eyes, classifier_->pipeline(), settings.range,
                     settings.noise, rng, g.look);
   const std::vector<char> skip = unconfirmedSpecks(model, state, agent, view.eyes, g.look);
+  g.specksPassedOver = static_cast<int>(std::count(skip.begin(), skip.end(), 1));
   const int focus = leastKnown(model, state, agent, view.eyes.left, memory, g.look.regions, skip);
   if (saccade)
     attendRegion(model, state, agent, view, rng, focus, memory, g);

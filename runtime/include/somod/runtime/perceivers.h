@@ -54,6 +54,9 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
     int prior = -1;
     /// With no saccade allowed: the region attention would have attended, -1 when none.
     int wanted = -1;
+    /// Regions attention passed over as specks of noise that no overview of the ticks before
+    /// showed (perception.md, "Specks of noise").
+    int specksPassedOver = 0;
   };
   Glance glance(const Model& model, const State& state, int agent, Rng& rng,
                 const std::vector<Percept>& memory, bool saccade = true) const;
