@@ -1,5 +1,5 @@
 // Specks of noise in the overview strips: regions two pixels wide that stand no more than the
-// noise above the threshold, and whether the tick before showed a narrow region there.
+// noise above the threshold, and whether the ticks before showed a narrow region there.
 #include "specks.h"
 
 #include <algorithm>
@@ -11,8 +11,9 @@ namespace {
 // The deviation of noise of deviation 1 smoothed by the regions' [1 2 1] / 4 kernel:
 // sqrt(1 + 4 + 1) / 4.
 constexpr double kSmoothedNoise = 0.6124;
-constexpr double kDeviations =
-    2.0;                    // above the threshold: what a region must reach not to be a speck
+// Deviations of the smoothed noise above the threshold: what a region must reach not to be a
+// speck.
+constexpr double kDeviations = 2.0;
 constexpr int kWidest = 2;  // pixels: a wider region is never a speck
 }  // namespace
 

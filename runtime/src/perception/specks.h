@@ -1,6 +1,6 @@
-// Internal: specks of noise in the overview strips, and whether the tick before showed them
+// Internal: specks of noise in the overview strips, and whether the ticks before showed them
 // (perception.md, "Specks of noise"). The retina perceiver attends a region that may be noise
-// only once it has been seen on two ticks in a row.
+// only once an overview of one of the two ticks before showed it too.
 #pragma once
 
 #include <cstdint>

@@ -92,8 +92,9 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
                  const std::vector<Percept>& memory, const std::vector<Region>& regions,
                  const std::vector<char>& skip) const;
   // 1 for each region of the agent's overview this tick that may be a speck of noise
-  // (mayBeNoise()) and that its overview of the tick before did not show (perception.md,
-  // "Specks of noise"); the overview's narrow regions are kept for the next tick's.
+  // (mayBeNoise()) and that none of its overviews of the two ticks before showed
+  // (perception.md, "Specks of noise"); the overview's narrow regions are kept for the next
+  // ticks'.
   std::vector<char> unconfirmedSpecks(const Model& model, const State& state, int agent,
                                       const EyePoses& eyes, const Look& look) const;
   // Saccades to g.look's region `focus` (none when -1), classifies it and makes its percept.

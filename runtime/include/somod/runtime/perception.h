@@ -151,7 +151,7 @@ SOMOD_RUNTIME_EXPORT void attend(Look& look, int focus, const RetinaRenderer& re
 /// pixels wide, not an inset, and its brightest grey level, smoothed as the regions are ([1 2
 /// 1] / 4), less than two deviations of the smoothed noise (0.61 noise) above the threshold.
 /// Never without noise, nor in a 2D retina. The retina perceiver attends such a region only
-/// when the tick before showed it too (perception.md, "Specks of noise").
+/// when one of the two ticks before showed it too (perception.md, "Specks of noise").
 SOMOD_RUNTIME_EXPORT bool mayBeNoise(const RetinaImage& left, const Region& region,
                                      const PipelineSettings& settings, double noise);
 
