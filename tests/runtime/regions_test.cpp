@@ -88,7 +88,7 @@ TEST(Attention, ASpeckOfNoiseIsAttendedOnlyWhenATickBeforeShowedIt) {
   ASSERT_FALSE(objects.look.regions.empty());
   model.agents[0].perception.noise = noise;
   int specks = 0, attendedAtOnce = 0, attendedAfterAGap = 0;
-  for (std::int64_t k = 0; k < 1000; ++k) {
+  for (std::int64_t k = 0; k < 4000; ++k) {
     std::vector<Percept> memory;
     const auto glanceAt = [&](std::int64_t tick) {
       state.tick = tick;
@@ -116,7 +116,7 @@ TEST(Attention, ASpeckOfNoiseIsAttendedOnlyWhenATickBeforeShowedIt) {
     attendedAtOnce += first.look.focus >= 0 ? 1 : 0;
     attendedAfterAGap += glanceAt(tick + 4).look.focus >= 0 ? 1 : 0;
   }
-  EXPECT_GE(specks, 5) << "overviews with a speck the agent would look at";
+  EXPECT_GE(specks, 15) << "overviews with a speck the agent would look at";  // 27
   EXPECT_EQ(attendedAtOnce, 0) << "a speck seen for the first time";
   EXPECT_EQ(attendedAfterAGap, 0) << "a speck last seen three ticks before";
 }
