@@ -239,6 +239,6 @@ def test_perceive_says_when_attention_passed_over_a_speck_of_noise(somod, sample
         assert r.returncode == 0, r.stderr
         if "passed over" in r.stdout:
             said.append(r.stdout)
-            assert re.search(r"passed over \d+ speck\(s\) of noise the ticks before did not show", r.stdout)
+            assert re.search(r"passed over \d+ speck\(s\) of noise the ticks before did not show \(grey\)", r.stdout)
             assert int(re.search(r"(\d+) region\(s\)", r.stdout).group(1)) >= 1
     assert said, "some look of the grasp world's agent passes over a speck"

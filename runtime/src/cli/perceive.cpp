@@ -1,4 +1,5 @@
 // somod perceive — pictures of what an agent's eyes see (the paper's Figures 4 and 6).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -168,11 +169,12 @@ int worldView(const Options& o) {
   } else {
     caption.push_back(g.look.regions.empty() ? "nothing in view" : "no region attended");
   }
-  if (g.specksPassedOver > 0)
-    caption.push_back("passed over " + std::to_string(g.specksPassedOver) +
-                      " speck(s) of noise the ticks before did not show");
+  const auto specks = std::count(g.passedOver.begin(), g.passedOver.end(), 1);
+  if (specks > 0)
+    caption.push_back("passed over " + std::to_string(specks) +
+                      " speck(s) of noise the ticks before did not show (grey)");
   for (const std::string& line : caption) std::cout << line << "\n";
-  const formats::Diagnostics d = runtime::writeLookPicture(g.look, caption, o.png);
+  const formats::Diagnostics d = runtime::writeLookPicture(g.look, caption, o.png, g.passedOver);
   printDiagnostics(d);
   if (d.hasErrors()) return kUsage;
   if (notFound) {

@@ -37,7 +37,8 @@ void paste(cv::Mat& canvas, const cv::Mat& img, int x, int y) {
 }  // namespace
 
 formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::string>& caption,
-                                      const std::string& path) {
+                                      const std::string& path,
+                                      const std::vector<char>& passedOver) {
   const bool strips = look.left.height == 1;
   const int sx = strips ? std::max(1, 640 / std::max(look.left.width, 1))
                         : std::max(1, 256 / std::max(look.left.width, 1));
@@ -91,11 +92,14 @@ formats::Diagnostics writeLookPicture(const Look& look, const std::vector<std::s
   };
   for (std::size_t i = 0; i < look.regions.size(); ++i) {
     const Region& r = look.regions[i];
-    const cv::Scalar colour =
-        static_cast<int>(i) == look.focus ? cv::Scalar(0, 140, 255) : cv::Scalar(200, 120, 0);
+    // The attended region orange, the others blue, specks attention passed over grey.
+    const bool speck = i < passedOver.size() && passedOver[i] != 0;
+    const cv::Scalar colour = static_cast<int>(i) == look.focus ? cv::Scalar(0, 140, 255)
+                              : speck                           ? cv::Scalar(150, 150, 150)
+                                                                : cv::Scalar(200, 120, 0);
     cv::rectangle(
         canvas, cv::Rect(margin + r.x0 * sx, y + r.y0 * sy, (r.x1 - r.x0) * sx, (r.y1 - r.y0) * sy),
-        colour, 2);
+        colour, speck ? 1 : 2);
     char depth[32];
     std::snprintf(depth, sizeof depth, "%.2f m", r.depth);
     const int x = margin + r.x0 * sx;

@@ -244,9 +244,9 @@ RetinaPerceiver::Glance RetinaPerceiver::glance(const Model& model, const State&
   g.look = takeLook(agent);
   runtime::overview(renderer_, *view.scene, view.eyes, classifier_->pipeline(), settings.range,
                     settings.noise, rng, g.look);
-  const std::vector<char> skip = unconfirmedSpecks(model, state, agent, view.eyes, g.look);
-  g.specksPassedOver = static_cast<int>(std::count(skip.begin(), skip.end(), 1));
-  const int focus = leastKnown(model, state, agent, view.eyes.left, memory, g.look.regions, skip);
+  g.passedOver = unconfirmedSpecks(model, state, agent, view.eyes, g.look);
+  const int focus =
+      leastKnown(model, state, agent, view.eyes.left, memory, g.look.regions, g.passedOver);
   if (saccade)
     attendRegion(model, state, agent, view, rng, focus, memory, g);
   else

@@ -42,9 +42,11 @@ SOMOD_RUNTIME_EXPORT formats::Diagnostics writeTopView(const Model& model, const
                                                        const TopViewOptions& options = {});
 
 /// Draws one look (both retinas, 1D strips stretched for viewing, the candidate regions, the
-/// attended region's foveal view) with caption lines under it, as a PNG.
-SOMOD_RUNTIME_EXPORT formats::Diagnostics writeLookPicture(const Look& look,
-                                                           const std::vector<std::string>& caption,
-                                                           const std::string& path);
+/// attended region's foveal view) with caption lines under it, as a PNG. The regions marked
+/// in `passedOver` (one entry a region, as RetinaPerceiver::Glance::passedOver) are drawn grey
+/// and thin: specks of noise attention passed over.
+SOMOD_RUNTIME_EXPORT formats::Diagnostics writeLookPicture(
+    const Look& look, const std::vector<std::string>& caption, const std::string& path,
+    const std::vector<char>& passedOver = {});
 
 }  // namespace somod::runtime

@@ -54,9 +54,10 @@ class SOMOD_RUNTIME_EXPORT RetinaPerceiver : public Perceiver {
     int prior = -1;
     /// With no saccade allowed: the region attention would have attended, -1 when none.
     int wanted = -1;
-    /// Regions attention passed over as specks of noise that no overview of the ticks before
-    /// showed (perception.md, "Specks of noise").
-    int specksPassedOver = 0;
+    /// For each region of look.regions, 1 where attention passed over it as a speck of noise
+    /// that no overview of the ticks before showed (perception.md, "Specks of noise"); empty
+    /// for 2D retinas.
+    std::vector<char> passedOver;
   };
   Glance glance(const Model& model, const State& state, int agent, Rng& rng,
                 const std::vector<Percept>& memory, bool saccade = true) const;
