@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "foveal.h"
+#include "grey_smoothing.h"
 #include "somod/runtime/features.h"
 #include "somod/runtime/perception.h"
 #include "unit_directions.h"
@@ -49,11 +50,8 @@ double sideMedian(const std::vector<float>& depth, int rowStart, int from, int t
 void smoothRows(const RetinaImage& img, std::vector<float>& out) {
   out.resize(img.intensity.size());
   for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const int l = std::max(0, x - 1), r = std::min(img.width - 1, x + 1);
-      out[static_cast<std::size_t>(y * img.width + x)] =
-          0.25f * img.at(l, y) + 0.5f * img.at(x, y) + 0.25f * img.at(r, y);
-    }
+    for (int x = 0; x < img.width; ++x)
+      out[static_cast<std::size_t>(y * img.width + x)] = detail::smoothedGrey(img, x, y);
 }
 
 struct Geometry {

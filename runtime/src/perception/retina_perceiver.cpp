@@ -129,18 +129,18 @@ std::vector<char> RetinaPerceiver::unconfirmedSpecks(const Model& model, const S
   const PipelineSettings& pipeline = classifier_->pipeline();
   if (agent < 0 || agent >= static_cast<int>(scenes_.size()) || pipeline.retina.height != 1)
     return {};
-  const std::vector<Vec3> directions = detail::regionDirections(look, eyes, pipeline.retina);
+  detail::NarrowRegions now = detail::narrowRegions(look, eyes, pipeline.retina, state.tick);
   SceneSlot& slot = *scenes_[static_cast<std::size_t>(agent)];
   const std::lock_guard<std::mutex> lock(slot.mutex);
   // Another glance on the same tick (a query's, perception_measures' count) is checked
-  // against the same overview before.
+  // against the same overviews before.
   if (slot.narrowNow.tick != state.tick) {
     if (slot.narrowBefore.size() >= static_cast<std::size_t>(detail::kTicksBack))
       slot.narrowBefore.erase(slot.narrowBefore.begin());
     slot.narrowBefore.push_back(std::move(slot.narrowNow));
   }
-  slot.narrowNow = detail::narrowRegions(look, directions, state.tick);
-  return detail::unconfirmedSpecks(look, directions, slot.narrowBefore, state.tick, pipeline,
+  slot.narrowNow = std::move(now);
+  return detail::unconfirmedSpecks(look, eyes, slot.narrowBefore, state.tick, pipeline,
                                    model.agents[static_cast<std::size_t>(agent)].perception.noise);
 }
 

@@ -20,21 +20,18 @@ struct NarrowRegions {
   std::vector<Vec3> directions;  ///< unit, world
 };
 
-/// The unit world direction of each region's centre from the left eye.
-std::vector<Vec3> regionDirections(const Look& look, const EyePoses& eyes,
-                                   const RetinaSpec& retina);
-
-/// The look's narrow regions, of `directions` (regionDirections()), seen at `tick`.
-NarrowRegions narrowRegions(const Look& look, const std::vector<Vec3>& directions,
+/// The look's narrow regions, seen at `tick` from `eyes`.
+NarrowRegions narrowRegions(const Look& look, const EyePoses& eyes, const RetinaSpec& retina,
                             std::int64_t tick);
 
 /// Ticks: how far back a speck may have been seen for it to count as seen again.
 constexpr int kTicksBack = 2;
 
-/// For each region of the look, 1 when it may be noise (mayBeNoise()) and no narrow region of
-/// the overviews `before` of the kTicksBack ticks before `tick` lies within kSeenAgain pixels'
-/// angle of its direction; 0 otherwise. Overviews of other ticks in `before` are passed over.
-std::vector<char> unconfirmedSpecks(const Look& look, const std::vector<Vec3>& directions,
+/// For each region of the look seen from `eyes`, 1 when it may be noise (mayBeNoise()) and no
+/// narrow region of the overviews `before` of the kTicksBack ticks before `tick` lies within
+/// kSeenAgain pixels' angle of its direction; 0 otherwise. Overviews of other ticks in
+/// `before` are passed over.
+std::vector<char> unconfirmedSpecks(const Look& look, const EyePoses& eyes,
                                     const std::vector<NarrowRegions>& before, std::int64_t tick,
                                     const PipelineSettings& settings, double noise);
 
