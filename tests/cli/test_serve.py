@@ -142,12 +142,15 @@ def test_a_client_gone_mid_query_does_not_hurt(server):
 
 def test_too_many_queued_requests_are_refused_not_buffered(server):
     c, _ = declared(server.port, "retina")
-    for seq in range(40):
-        c.send(query(tick=seq, seq=seq))
+    # One write: the network thread dispatches every frame of a read before it can run the
+    # completion that lowers the count, so the queue overflows however fast a query is (40
+    # separate sends raced the workers, and a fast enough query left none busy).
+    c.send_raw(b"".join(json.dumps(query(tick=seq, seq=seq)).encode() + b"\n" for seq in range(40)))
     answers = [c.recv() for _ in range(40)]
     assert {a["seq"] for a in answers} == set(range(40))
     busy = [a for a in answers if a["type"] == "error"]
     assert busy and all(a["code"] == "busy" for a in busy)
+    assert len(busy) >= 30, len(busy)  # at most 4 queued per read of the socket
     assert c.call({"type": "ping"})["type"] == "pong"
     c.close()
 
