@@ -229,11 +229,22 @@ def test_max_clients_and_tokens(tmp_path):
         assert c.closed()
         a.close()
         b.close()
-        time.sleep(0.3)
-        c = Conn(s.port)
-        e = c.call({"type": "hello", "versions": [1], "token": "wrong"})
-        assert e["code"] == "unauthorized" and e["fatal"]
-        assert c.closed()
+
+        def wrong_token_refused():
+            # The server frees the two places once it has seen the closes: on a loaded
+            # machine that may take a while, and until then a third client is still refused.
+            c = Conn(s.port)
+            try:
+                e = c.call({"type": "hello", "versions": [1], "token": "wrong"})
+            except (OSError, EOFError):  # refused as full and closed before our hello
+                return False
+            if e.get("code") == "server-full":
+                return False
+            assert e["code"] == "unauthorized" and e["fatal"], e
+            assert c.closed()
+            return True
+
+        assert wait_for(wrong_token_refused, 20)
         Conn(s.port).hello(token="s3cret")
     finally:
         assert s.stop() == 0
