@@ -141,12 +141,21 @@ def report(d, images, plot_tool):
     p("| world | perceiver | placements | completed | mean simulated s | misclassified | "
       "not found | unreachable | grasp missed | timed out | looks misclassified / unknown / all |")
     p("|---|---|---|---|---|---|---|---|---|---|---|")
-    for key in ("grasp_retina", "grasp_oracle", "chair_retina", "chair_oracle"):
-        if key not in m:
+    # measures-clutter-N.json (when there): the grasp world with N boxes and prisms added.
+    rows = [(m, key, "") for key in ("grasp_retina", "grasp_oracle", "chair_retina",
+                                     "chair_oracle")]
+    for n in (2, 4):
+        f = os.path.join(d, "measures-clutter-%d.json" % n)
+        if os.path.exists(f):
+            mc = json.load(open(f))
+            rows += [(mc, key, ", %d pieces of clutter" % n) for key in ("grasp_retina",
+                                                                      "grasp_oracle")]
+    for ms, key, clutter in rows:
+        if key not in ms:
             continue
-        r, c = m[key], m[key]["causes"]
-        p("| %s | %s | %d | %d (%.0f%%) | %.1f | %d | %d | %d | %d | %d | %d / %d / %d |" % (
-            r["world"], r["perceiver"], r["placements"], r["completed"], 100 * r["rate"],
+        r, c = ms[key], ms[key]["causes"]
+        p("| %s%s | %s | %d | %d (%.0f%%) | %.1f | %d | %d | %d | %d | %d | %d / %d / %d |" % (
+            r["world"], clutter, r["perceiver"], r["placements"], r["completed"], 100 * r["rate"],
             r["mean_seconds"], c["misclassified"], c["not found"], c["unreachable"],
             c["grasp missed"], c["timed out"], r["misclassified_looks"], r["unknown_looks"],
             r["looks"]))

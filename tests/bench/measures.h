@@ -67,6 +67,9 @@ struct Conditions {
   /// Placement i's world runs with seed i + 1 + runSeed: the same placements with other
   /// retina noise and odometry draws.
   std::uint64_t runSeed = 0;
+  /// Boxes and prisms (classes the models know, no mission's target) put at random on the
+  /// grasp world's counter, in turn, beside, before and behind the three targets.
+  int clutter = 0;
   /// When not empty: a folder that each placement whose mission did not complete is written
   /// into as a world file (paths made absolute), to run again with `somod run`.
   std::string failedWorlds;

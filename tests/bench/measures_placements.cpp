@@ -119,11 +119,39 @@ std::string writeFailed(formats::WorldSpec w, const std::string& world, int seed
   return d.hasErrors() ? "not written: " + formats::formatDiagnostic(d.items()[0]) : out.string();
 }
 
+// How many of the world's objects other than the counter and the clutter have a piece of
+// clutter between them and agent 0's start, in plan: nearer to the agent, and its centre
+// within 0.13 m (the two objects' half widths) of the line of sight. A rough count of the
+// targets that start partly hidden; the eyes look down from 1.6 m, and the agent moves.
+int occludedAtStart(const formats::WorldSpec& w) {
+  const auto plan = [](const Vec3& v) { return Eigen::Vector2d(v.x(), v.y()); };
+  const Eigen::Vector2d eye = plan(w.agents[0].pose.translation);
+  const auto isClutter = [](const formats::ObjectInstance& o) {
+    return o.name.rfind("clutter", 0) == 0;
+  };
+  int hidden = 0;
+  for (const formats::ObjectInstance& t : w.objects) {
+    if (t.name == "counter" || isClutter(t)) continue;
+    const Eigen::Vector2d to = plan(t.pose.translation) - eye;
+    hidden +=
+        std::any_of(w.objects.begin(), w.objects.end(), [&](const formats::ObjectInstance& c) {
+          if (!isClutter(c)) return false;
+          const Eigen::Vector2d d = plan(c.pose.translation) - eye;
+          const double along = d.dot(to.normalized());
+          const double across = std::abs(d.x() * to.normalized().y() - d.y() * to.normalized().x());
+          return along > 0 && along < to.norm() && across < 0.13;
+        });
+  }
+  return hidden;
+}
+
 nlohmann::json run(const std::string& world, int placements, const std::string& perceiver,
                    const Conditions& conditions, std::uint64_t key, const Placer& place) {
   formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/" + world);
   if (!read.ok()) throw std::runtime_error(world + " does not read");
-  int completed = 0, looks = 0, unknown = 0, wrong = 0, wrongPercepts = 0, unknownPercepts = 0;
+  int completed = 0, looks = 0, unknown = 0, wrong = 0, wrongPercepts = 0, unknownPercepts = 0,
+      occluded = 0;
+  std::map<std::string, int> wrongByClass;  // looks at an object of this class taken for another
   double ticks = 0;
   std::map<std::string, int> causes{{"misclassified", 0},
                                     {"not found", 0},
@@ -131,10 +159,12 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
                                     {"grasp missed", 0},
                                     {"timed out", 0}};
   nlohmann::json failed = nlohmann::json::array();
+  nlohmann::json seconds = nlohmann::json::array();  // each placement's, simulated
   for (int seed = 0; seed < placements; ++seed) {
     Rng rng = Rng::stream(key, seed, 3);
     std::shared_ptr<const Model> model;
     formats::WorldSpec w;
+    std::string error;                                          // the last attempt's first error
     for (int attempt = 0; attempt < 20 && !model; ++attempt) {  // redraw what cannot compile
       w = *read.world;
       place(w, rng);
@@ -146,10 +176,15 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
       w.ambient *= conditions.light;
       for (formats::Light& l : w.lights) l.intensity *= conditions.light;
       w.seed = static_cast<std::uint64_t>(seed + 1) + conditions.runSeed;
-      model = compileWorld(w).model;
+      const CompileResult compiled = compileWorld(w);
+      model = compiled.model;
+      if (!compiled.diagnostics.items().empty())
+        error = formats::formatDiagnostic(compiled.diagnostics.items()[0]);
     }
     if (!model)
-      throw std::runtime_error(world + ": placement " + std::to_string(seed) + " never compiles");
+      throw std::runtime_error(world + ": placement " + std::to_string(seed) +
+                               " never compiles: " + error);
+    if (conditions.clutter > 0) occluded += occludedAtStart(w);
     formats::Diagnostics d;
     const auto perceivers = makePerceivers(*model, perceiver, d);
     if (!perceivers) throw std::runtime_error("no perceiver " + perceiver);
@@ -157,11 +192,15 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
     State state = makeState(*model);
     while (state.tick < kTickLimit && !missionsEnded(state)) step(*model, state, counting);
     ticks += static_cast<double>(state.tick);
+    seconds.push_back(static_cast<double>(state.tick) * read.world->timeStep);
     looks += counting.looks;
     unknown += counting.unknown;
     wrongPercepts += counting.wrongPercepts;
     unknownPercepts += counting.unknownPercepts;
-    for (const auto& [cls, n] : counting.wrong) wrong += n;
+    for (const auto& [cls, n] : counting.wrong) {
+      wrong += n;
+      wrongByClass[model->classes[static_cast<std::size_t>(cls)]] += n;
+    }
     if (state.agents[0].mission.status == MissionState::Status::Completed) {
       ++completed;
       continue;
@@ -180,10 +219,12 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"completed", completed},
           {"rate", completed / n},
           {"mean_seconds", ticks / n * read.world->timeStep},
+          {"seconds", seconds},
           {"causes", causes},
           {"failed", failed},
           {"looks", looks},
           {"misclassified_looks", wrong},
+          {"misclassified_looks_by_class", wrongByClass},
           {"unknown_looks", unknown},
           {"misclassified_percepts", wrongPercepts},
           {"unknown_percepts", unknownPercepts},
@@ -191,7 +232,9 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"light", conditions.light},
           {"noise", conditions.noise},
           {"retina", conditions.retina.empty() ? "as set" : conditions.retina},
-          {"run_seed", conditions.runSeed}};
+          {"run_seed", conditions.runSeed},
+          {"clutter", conditions.clutter},
+          {"targets_occluded_at_start", occluded}};
 }
 
 }  // namespace
@@ -200,34 +243,65 @@ nlohmann::json graspPlacements(int placements, const std::string& perceiver,
                                const Conditions& conditions) {
   return run(
       "grasp.world.json", placements, perceiver, conditions, 2024,
-      [](formats::WorldSpec& w, Rng& rng) {
+      [&conditions](formats::WorldSpec& w, Rng& rng) {
         std::vector<Vec3> placed;
+        const auto apart = [&](const Vec3& at) {
+          return std::none_of(placed.begin(), placed.end(),
+                              [&](const Vec3& p) { return (p - at).norm() < 0.2; });
+        };
         for (formats::ObjectInstance& o : w.objects) {
           if (o.name == "counter") continue;
           Vec3 at;
           do at = Vec3(uniform(rng, 1.2, 1.35), uniform(rng, -0.7, 0.7), 1.0);  // metres
-          while (std::any_of(placed.begin(), placed.end(),
-                             [&](const Vec3& p) { return (p - at).norm() < 0.2; }));
+          while (!apart(at));
           placed.push_back(at);
           o.pose.translation = at;
           o.pose.rpy.z() = uniform(rng, -0.5, 0.5);  // radians; the front stays off the counter
         }
         w.agents[0].pose.translation = Vec3(uniform(rng, -1.5, 0.0), uniform(rng, -1.2, 1.2), 0.0);
         w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
+        // Drawn after everything else, so that the placements without clutter stay the same.
+        // The counter's top is x 1.1 to 1.9 m, y -0.8 to 0.8 m, at z 1.0 m. A box's and a
+        // prism's place to stand ("front") is 0.45 m before it and must be off the counter
+        // (the world would not compile), so each is turned until it is: one in the middle of
+        // the counter faces its back.
+        const auto offCounter = [](const Vec3& at, double yaw) {
+          const double x = at.x() - 0.45 * std::cos(yaw), y = at.y() - 0.45 * std::sin(yaw);
+          return x < 1.05 || x > 1.95 || std::abs(y) > 0.85;  // metres, with 5 cm to spare
+        };
+        for (int k = 0; k < conditions.clutter; ++k) {
+          formats::ObjectInstance o;
+          o.name = "clutter" + std::to_string(k + 1);
+          o.file = k % 2 ? "../objects/prism.smobj" : "../objects/box.smobj";
+          Vec3 at;
+          double yaw = 0;
+          bool found = false;
+          for (int tries = 0; tries < 1000 && !found; ++tries) {
+            at = Vec3(uniform(rng, 1.15, 1.85), uniform(rng, -0.72, 0.72), 1.0);
+            yaw = uniform(rng, -M_PI, M_PI);
+            found = apart(at) && offCounter(at, yaw);
+          }
+          if (!found) break;  // the counter is full
+          placed.push_back(at);
+          o.pose.translation = at;
+          o.pose.rpy.z() = yaw;
+          w.objects.push_back(std::move(o));
+        }
       });
 }
 
 nlohmann::json chairPlacements(int placements, const std::string& perceiver,
                                const Conditions& conditions) {
-  return run("chair.world.json", placements, perceiver, conditions, 2025,
-             [](formats::WorldSpec& w, Rng& rng) {
-               // The chair anywhere 1.6 to 3.2 m ahead of the robot, turned any way (radians).
-               w.objects[0].pose.translation =
-                   Vec3(uniform(rng, 0.6, 2.2), uniform(rng, -1.2, 1.2), 0.0);
-               w.objects[0].pose.rpy.z() = uniform(rng, -M_PI, M_PI);
-               w.agents[0].pose.translation = Vec3(-1.0, uniform(rng, -0.5, 0.5), 0.0);
-               w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
-             });
+  Conditions asSet = conditions;
+  asSet.clutter = 0;  // the chair world stands on the floor: no counter to clutter
+  return run(
+      "chair.world.json", placements, perceiver, asSet, 2025, [](formats::WorldSpec& w, Rng& rng) {
+        // The chair anywhere 1.6 to 3.2 m ahead of the robot, turned any way (radians).
+        w.objects[0].pose.translation = Vec3(uniform(rng, 0.6, 2.2), uniform(rng, -1.2, 1.2), 0.0);
+        w.objects[0].pose.rpy.z() = uniform(rng, -M_PI, M_PI);
+        w.agents[0].pose.translation = Vec3(-1.0, uniform(rng, -0.5, 0.5), 0.0);
+        w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
+      });
 }
 
 }  // namespace somod::runtime::measures

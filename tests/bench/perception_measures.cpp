@@ -6,7 +6,7 @@
 //
 //   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
 //                       [--light F] [--noise SIGMA] [--retina 2d] [--run-seed K]
-//                       [--only WHAT[,WHAT]] [--failed-worlds DIR] [--json]
+//                       [--clutter N] [--only WHAT[,WHAT]] [--failed-worlds DIR] [--json]
 //   WHAT: parts, position, tracked (the percept of a look watched for 25 ticks more), grasp,
 //   chair (all by default)
 //   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
@@ -16,6 +16,8 @@
 //   instead of 99 and 77): the same measure on looks no setting was tuned on.
 //   --run-seed K runs placement i's world with seed i + 1 + K instead of i + 1: the same
 //   placements with other retina noise and odometry (the spread of the placement measures).
+//   --clutter N puts N boxes and prisms (known classes, no target of the mission) at random
+//   on the grasp world's counter with the three targets; the chair world is left as it is.
 //   --failed-worlds DIR writes each placement whose mission did not complete into DIR as a
 //   world file (its seed set, its paths absolute): `somod run FILE --frames F` shows it.
 #include <algorithm>
@@ -265,6 +267,13 @@ int main(int argc, char** argv) {
       int runSeed = 0;
       if (!count(argv[++i], runSeed)) return 2;
       conditions.runSeed = static_cast<std::uint64_t>(runSeed);
+    } else if (!std::strcmp(argv[i], "--clutter") && i + 1 < argc) {
+      if (!count(argv[++i], conditions.clutter)) return 2;
+      if (conditions.clutter > 12) {
+        std::fprintf(stderr, "perception_measures: --clutter takes 0 to 12 objects, not %d\n",
+                     conditions.clutter);
+        return 2;
+      }
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
     } else if (!std::strcmp(argv[i], "--failed-worlds") && i + 1 < argc) {
@@ -275,7 +284,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
                    "[--saccade-interval S] [--light F] [--noise SIGMA] [--retina 1d|2d] "
-                   "[--run-seed K] "
+                   "[--run-seed K] [--clutter N] "
                    "[--only parts,position,tracked,grasp,chair] [--failed-worlds DIR] "
                    "[--json]\n");
       return 2;
@@ -344,12 +353,18 @@ int main(int argc, char** argv) {
       const auto& p = out[key];
       std::printf(
           "%s, %-6s %d random placements: %d completed (%.1f%%), %.1f s simulated on average; "
-          "failures by cause %s; %d of %d looks misclassified, %d unknown\n",
+          "failures by cause %s; %d of %d looks misclassified %s, %d unknown%s\n",
           p["world"].get<std::string>().c_str(), p["perceiver"].get<std::string>().c_str(),
           placements, p["completed"].get<int>(), 100 * p["rate"].get<double>(),
           p["mean_seconds"].get<double>(), p["causes"].dump().c_str(),
           p["misclassified_looks"].get<int>(), p["looks"].get<int>(),
-          p["unknown_looks"].get<int>());
+          p["misclassified_looks_by_class"].dump().c_str(), p["unknown_looks"].get<int>(),
+          p["clutter"].get<int>() > 0 && p["world"] == "grasp.world.json"
+              ? ("; " + std::to_string(p["clutter"].get<int>()) + " pieces of clutter, " +
+                 std::to_string(p["targets_occluded_at_start"].get<int>()) +
+                 " targets behind one at the start")
+                    .c_str()
+              : "");
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "perception_measures: %s\n", e.what());

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "run_util.h"
@@ -263,10 +264,10 @@ TEST(Scenario, ARepeatingTaskStartsOverEveryTimeItCompletes) {
   }
 }
 
-// The sphere on the counter right beside the agent lies below the lowest tilt of the search's
-// nod: a full turn does not find it (nor did 600 s of turning before searches moved on). The
-// agent then walks a metre away from the counter and finds it from there. (Its retinas: the
-// oracle sees the sphere at once.)
+// The sphere on the counter's edge 0.25 m before the agent's eyes lies below the lowest tilt
+// of the search's nod (-1.0 rad; its top at -1.1): a full turn does not find it (nor did 600 s
+// of turning before searches moved on). The agent then walks a metre away from the counter
+// and finds it from there. (Its retinas: the oracle sees the sphere at once.)
 TEST(Scenario, ASearchThatFindsNothingInAFullTurnLooksAgainFromFartherAway) {
   const WorldRun run =
       test::runWorld(std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/beside_the_counter.world.json",
@@ -278,6 +279,35 @@ TEST(Scenario, ASearchThatFindsNothingInAFullTurnLooksAgainFromFartherAway) {
   EXPECT_LT(a.x, 0.8695) << "away from the counter, not along it";
   EXPECT_LT(run.state.time, 60.0) << run.eventLog();
   EXPECT_FALSE(a.walk.active) << "the vantage walk ends with the find";
+}
+
+// The sphere's place to stand is less than the approach's 0.5 m beside the cylinder's, so
+// the agent walks from one to the other sideways. It stands where the place says, not just
+// within the 4 cm of arrival: come from the side, it had stopped 3 cm past the place, and the
+// grasp site was then too near the body for the arm ("the palm stays 0.04 m from it"; one
+// such world in 75 of random ones, found by perception_measures --clutter).
+TEST(Scenario, AnAgentComingFromTheSideStandsOnThePlaceNotBesideIt) {
+  const Model* model = nullptr;
+  std::optional<Vec3> stance;  // where the agent stood when the sphere's grasp began
+  const WorldRun run = test::runWorld(
+      std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/grasp_from_the_side.world.json", 0, 3000,
+      [&](const WorldRun& r) {
+        model = r.model.get();
+        const AgentState& a = r.state.agents[0];
+        for (const ArmState& arm : a.arms)
+          if (!stance && arm.mode == ArmState::Mode::Reaching &&
+              r.model->instances[static_cast<std::size_t>(arm.gripInstance)].name == "sphere")
+            stance = Vec3(a.x, a.y, 0);
+      });
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  ASSERT_TRUE(stance.has_value());
+  const int sphere = model->findInstance("sphere");
+  const InstanceModel& im = model->instances[static_cast<std::size_t>(sphere)];
+  const ObjectModel& om = model->objects[static_cast<std::size_t>(im.object)];
+  ASSERT_EQ(om.positions.size(), 1u);
+  Vec3 place = (im.pose * om.positions[0].pose).translation();
+  place.z() = 0;
+  EXPECT_LT((*stance - place).norm(), 0.002) << "metres from the sphere's place to stand";
 }
 
 TEST(Scenario, StuckAgentsFailInsteadOfLooping) {

@@ -113,6 +113,7 @@ std::vector<Vec3> planPath(const Model& model, const State& state, int agent, co
   const int r = static_cast<int>(std::ceil(radius / g.cell));
   cv::dilate(g.raw, g.blocked,
              cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+  cv::Mat objectsOnly = g.blocked.clone();
   addAgents(model, state, agent, radius, g);
   const cv::Point s = g.toCell(start), t = g.toCell(goal);
   if (!g.inside(t) || g.raw.at<unsigned char>(t) != 0) return fail("the goal is inside an object");
@@ -122,46 +123,59 @@ std::vector<Vec3> planPath(const Model& model, const State& state, int agent, co
     cv::circle(disk, end, r, cv::Scalar(255), cv::FILLED);
     const cv::Mat onlyInflated = disk & (g.raw == 0);
     g.blocked.setTo(0, onlyInflated);
+    objectsOnly.setTo(0, onlyInflated);
   }
-  if (!g.free(s)) return fail("the agent is hemmed in where it stands");
-  if (!g.free(t)) return fail("the goal is hemmed in by objects");
+  const auto freeOf = [&](const cv::Mat& blocked, const cv::Point& c) {
+    return g.inside(c) && blocked.at<unsigned char>(c) == 0;
+  };
+  if (!freeOf(objectsOnly, s)) return fail("the agent is hemmed in where it stands");
+  if (!freeOf(objectsOnly, t)) return fail("the goal is hemmed in by objects");
 
   const int n = rows * cols;
-  std::vector<float> cost(static_cast<std::size_t>(n), 1e30f);
-  std::vector<int> from(static_cast<std::size_t>(n), -1);
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  std::vector<float> cost;
+  std::vector<int> from;
   auto id = [&](const cv::Point& c) { return c.y * cols + c.x; };
   auto heuristic = [&](const cv::Point& c) {
     const float dx = static_cast<float>(std::abs(c.x - t.x)),
                 dy = static_cast<float>(std::abs(c.y - t.y));
     return std::max(dx, dy) + 0.41421356f * std::min(dx, dy);
   };
-  cost[static_cast<std::size_t>(id(s))] = 0;
-  open.emplace(heuristic(s), id(s));
-  bool found = false;
-  while (!open.empty()) {
-    const auto [f, current] = open.top();
-    open.pop();
-    const cv::Point c(current % cols, current / cols);
-    if (c == t) {
-      found = true;
-      break;
-    }
-    if (f - heuristic(c) > cost[static_cast<std::size_t>(current)] + 1e-3f) continue;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const cv::Point nb(c.x + dx, c.y + dy);
-        if (!g.free(nb)) continue;
-        const float step = (dx != 0 && dy != 0) ? 1.41421356f : 1.0f;
-        const float next = cost[static_cast<std::size_t>(current)] + step;
-        if (next < cost[static_cast<std::size_t>(id(nb))]) {
-          cost[static_cast<std::size_t>(id(nb))] = next;
-          from[static_cast<std::size_t>(id(nb))] = current;
-          open.emplace(next + heuristic(nb), id(nb));
+  // A* from s to t on g.blocked.
+  const auto search = [&] {
+    cost.assign(static_cast<std::size_t>(n), 1e30f);
+    from.assign(static_cast<std::size_t>(n), -1);
+    using Item = std::pair<float, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    cost[static_cast<std::size_t>(id(s))] = 0;
+    open.emplace(heuristic(s), id(s));
+    while (!open.empty()) {
+      const auto [f, current] = open.top();
+      open.pop();
+      const cv::Point c(current % cols, current / cols);
+      if (c == t) return true;
+      if (f - heuristic(c) > cost[static_cast<std::size_t>(current)] + 1e-3f) continue;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const cv::Point nb(c.x + dx, c.y + dy);
+          if (!g.free(nb)) continue;
+          const float step = (dx != 0 && dy != 0) ? 1.41421356f : 1.0f;
+          const float next = cost[static_cast<std::size_t>(current)] + step;
+          if (next < cost[static_cast<std::size_t>(id(nb))]) {
+            cost[static_cast<std::size_t>(id(nb))] = next;
+            from[static_cast<std::size_t>(id(nb))] = current;
+            open.emplace(next + heuristic(nb), id(nb));
+          }
         }
-      }
+    }
+    return false;
+  };
+  bool found = g.free(s) && g.free(t) && search();
+  if (!found) {
+    // Only other agents close the way (one walking off past the goal, say): they move on, so
+    // the walk goes the way the objects leave, and waits or plans again if one is still there.
+    g.blocked = objectsOnly;
+    found = search();
   }
   if (!found) return fail("there is no way around the objects between them");
   std::vector<cv::Point> cells;

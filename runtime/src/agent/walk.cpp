@@ -12,6 +12,8 @@ namespace {
 
 constexpr double kApproachLength = 0.5;      // metres walked straight along the approach
 constexpr double kWaypointTolerance = 0.04;  // metres
+constexpr double kSidestep = 0.5;            // of the walking speed: the last few centimetres
+constexpr double kBesideTheLine = 0.01;      // metres off the line of approach to the goal
 constexpr double kHeadingTolerance = 0.05;   // radians
 constexpr double kStallSeconds = 3.0;
 constexpr int kMaxReplans = 3;
@@ -21,6 +23,15 @@ std::string where(double x, double y) {
   s.precision(2);
   s << std::fixed << "(" << x << ", " << y << ")";
   return s.str();
+}
+
+// Whether `toGoal` (from the agent to the goal, metres) leaves the agent beside the goal's line
+// of approach or past the goal along it; never when the goal has no approach.
+bool offTheApproach(const WalkState& w, const Vec3& toGoal) {
+  if (w.approach.squaredNorm() == 0) return false;
+  const double along = toGoal.dot(w.approach);
+  const double beside = (toGoal - along * w.approach).norm();
+  return along < -1e-4 || beside > kBesideTheLine;
 }
 
 double remaining(const WalkState& w, const AgentState& a) {
@@ -103,7 +114,15 @@ void walkStep(const Model& model, State& state, int agent, double dt, Rng& rng) 
   if (w.next < w.path.size()) {
     const Vec3 d = w.path[w.next] - Vec3(a.x, a.y, 0);
     const double distance = d.norm();
-    if (distance < kWaypointTolerance) {
+    if (distance < kWaypointTolerance && w.next + 1 == w.path.size() && offTheApproach(w, d)) {
+      // Within the tolerance of the place to stand but beside its line of approach or past it
+      // (come from the side, not along the approach): the rest is a sidestep straight to it,
+      // facing as it is. Standing 3 cm past a sphere's place left its grasp site too near the
+      // body for the arm (perception_measures --clutter, placement 87).
+      const double stride = std::min(distance, kSidestep * body.speed * dt);
+      a.x += stride * d.x() / distance;
+      a.y += stride * d.y() / distance;
+    } else if (distance < kWaypointTolerance) {
       ++w.next;
     } else {
       const double heading = std::atan2(d.y(), d.x());

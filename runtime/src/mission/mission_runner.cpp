@@ -20,8 +20,9 @@ enum class Result { Done, Blocked, Failed };
 
 constexpr double kSearchRate = 0.5;  // rad/s the gaze sweeps round while searching
 // While it sweeps round the gaze also nods between these tilts (radians) once per period
-// (seconds), so that a 1D retina's strip crosses objects on the floor, on tables and higher.
-constexpr double kSearchTiltHigh = -0.05, kSearchTiltLow = -0.75, kSearchNod = 1.2;
+// (seconds), so that a 1D retina's strip crosses objects on the floor, on tables and higher,
+// and on a counter beside the agent standing at it (below -0.75 rad from 0.3 to 0.5 m off).
+constexpr double kSearchTiltHigh = -0.05, kSearchTiltLow = -1.0, kSearchNod = 1.2;
 constexpr double kWorkspaceMargin = 0.5;  // metres beyond the arms' reach and the body
 // After each full turn of the sweep with nothing found the searcher walks this far (metres)
 // to another vantage point: an object right beside it (on a counter it stands at) can lie

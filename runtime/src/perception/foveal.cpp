@@ -211,13 +211,15 @@ bool narrowPieceOfLarger(const std::vector<unsigned char>& mask, int w, const Pi
 // thin and seen nearly edge-on, can fall between the row of a leg's top and the row above,
 // so that the leg looks like a whole object. When the piece's top is inside the view, this
 // scans kProbeRows rows between the two; a shape there, over the piece's columns, joined to
-// it row by row, at about its depth and at least kPieceRatio times wider, makes the piece
-// a part of it. Only the flag changes: what is classified is the same foveal view.
+// it row by row and at least kPieceRatio times wider, makes the piece a part of it. Only the
+// flag changes: what is classified is the same foveal view. Like the coarse mask, the probe
+// joins by the image alone, not by depth (it once also asked the renderer's depth of each
+// pixel, which the eyes do not see; no look of the measures or tests changed without it).
 constexpr int kProbeRows = 6;
 bool wideShapeAbove(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scene,
                     const Iso3& eye, const RetinaSpec& coarse, const RetinaImage& first,
-                    const std::vector<unsigned char>& mask, const Piece& piece, double depth,
-                    double range, double noise, Rng& rng, const PipelineSettings& settings) {
+                    const std::vector<unsigned char>& mask, const Piece& piece, double range,
+                    double noise, Rng& rng, const PipelineSettings& settings) {
   const int w = first.width, h = first.height;
   const int row = piece.row, x0 = piece.x0, x1 = piece.x1, strip = piece.width();
   if (kPieceRatio * strip + 2 > w) return false;  // nothing in view could be that much wider
@@ -241,13 +243,9 @@ bool wideShapeAbove(const RetinaRenderer& renderer, const RetinaRenderer::Scene&
   RetinaImage seen;
   renderer.render(scene, probeEye, probe, range, noise, &rng, seen);
   const std::vector<unsigned char> object = objectPixels(seen, settings.threshold);
-  const double tolerance = 0.3 + 0.1 * depth;  // metres: a seat's front edge over its leg
   int lo = x0, hi = x1;                        // the columns joined to the piece so far
   for (int y = kProbeRows - 1; y >= 0; --y) {  // from the piece's top upwards
-    const auto inShape = [&](int x) {
-      const std::size_t i = static_cast<std::size_t>(y * w + x);
-      return object[i] && std::abs(seen.depth[i] - depth) < tolerance;
-    };
+    const auto inShape = [&](int x) { return object[static_cast<std::size_t>(y * w + x)] != 0; };
     int best0 = -1, best1 = -2;
     for (int x = 0; x < w;) {
       if (!inShape(x)) {
@@ -399,7 +397,7 @@ Foveal foveate(const RetinaRenderer& renderer, const RetinaRenderer::Scene& scen
     // After the fine scan, so that the fovea's noise is the same with or without the probe.
     if (hasPiece && !f.pieceOfLarger)
       f.pieceOfLarger = wideShapeAbove(renderer, scene, coarseEye, coarse, first, mask, piece,
-                                       depth, range, noise, rng, settings);
+                                       range, noise, rng, settings);
     coarse = fine;
   }
   // Last, so that the views above have the same noise with or without it.
