@@ -264,10 +264,23 @@ TEST(Scenario, ARepeatingTaskStartsOverEveryTimeItCompletes) {
   }
 }
 
+// Standing at the counter, the search's nod goes down to -1.0 rad: the sphere on it 0.45 m
+// beside the agent (at -0.84 from its eyes) is found in the first turn. Its lowest tilt was
+// -0.75 everywhere before, and this sphere was found only from a vantage point 1 m away
+// after a full turn of 12.6 s.
+TEST(Scenario, ASearchAtACounterLooksDownOnWhatIsBesideIt) {
+  const WorldRun run =
+      test::runWorld(std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/at_the_counter.world.json", 0,
+                     6000, {}, "retina");
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_FALSE(run.hasEvent("searching", "nothing after a full turn")) << run.eventLog();
+  EXPECT_LT(run.state.time, 6.0) << run.eventLog();
+}
+
 // The sphere on the counter's edge 0.25 m before the agent's eyes lies below the lowest tilt
-// of the search's nod (-1.0 rad; its top at -1.1): a full turn does not find it (nor did 600 s
-// of turning before searches moved on). The agent then walks a metre away from the counter
-// and finds it from there. (Its retinas: the oracle sees the sphere at once.)
+// of the search's nod (-1.0 rad standing at the counter; its top at -1.1): a full turn does not
+// find it (nor did 600 s of turning before searches moved on). The agent then walks a metre away
+// from the counter and finds it from there. (Its retinas: the oracle sees the sphere at once.)
 TEST(Scenario, ASearchThatFindsNothingInAFullTurnLooksAgainFromFartherAway) {
   const WorldRun run =
       test::runWorld(std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/beside_the_counter.world.json",

@@ -20,9 +20,11 @@ enum class Result { Done, Blocked, Failed };
 
 constexpr double kSearchRate = 0.5;  // rad/s the gaze sweeps round while searching
 // While it sweeps round the gaze also nods between these tilts (radians) once per period
-// (seconds), so that a 1D retina's strip crosses objects on the floor, on tables and higher,
-// and on a counter beside the agent standing at it (below -0.75 rad from 0.3 to 0.5 m off).
-constexpr double kSearchTiltHigh = -0.05, kSearchTiltLow = -1.0, kSearchNod = 1.2;
+// (seconds), so that a 1D retina's strip crosses objects on the floor, on tables and higher.
+// Standing at something (within kStandingAt of its bounds) the nod goes lower, at the same
+// tilt speed: an object on a counter 0.3 to 0.5 m beside the agent at it lies below -0.75.
+constexpr double kSearchTiltHigh = -0.05, kSearchTiltLow = -0.75, kSearchNod = 1.2;
+constexpr double kSearchTiltLowAt = -1.0, kStandingAt = 0.5;  // radians, metres
 constexpr double kWorkspaceMargin = 0.5;  // metres beyond the arms' reach and the body
 // After each full turn of the sweep with nothing found the searcher walks this far (metres)
 // to another vantage point: an object right beside it (on a counter it stands at) can lie
@@ -153,13 +155,28 @@ struct Runner {
     moveOnAfterFullTurns();
     const EyePoses eyes = eyePoses(model, state, agent);
     const double heading = m.searchHeading + kSearchRate * m.searchClock;
-    const double phase = std::fmod(m.searchClock / kSearchNod, 1.0);
+    const double low = standingAtSomething() ? kSearchTiltLowAt : kSearchTiltLow;
+    const double period = kSearchNod * (kSearchTiltHigh - low) / (kSearchTiltHigh - kSearchTiltLow);
+    const double phase = std::fmod(m.searchClock / period, 1.0);
     const double tilt =
-        kSearchTiltHigh + (kSearchTiltLow - kSearchTiltHigh) * (1.0 - std::abs(2.0 * phase - 1.0));
+        kSearchTiltHigh + (low - kSearchTiltHigh) * (1.0 - std::abs(2.0 * phase - 1.0));
     const Vec3 dir(std::cos(heading) * std::cos(tilt), std::sin(heading) * std::cos(tilt),
                    std::sin(tilt));
     lookAt(state, agent, eyes.center + 3.0 * dir);
     return Result::Blocked;
+  }
+
+  // Whether an object's bounds come within kStandingAt of the agent's centre on the floor.
+  bool standingAtSomething() const {
+    for (const auto& [instance, distance] : a.near) {
+      (void)distance;
+      const Aabb& b = state.instances[static_cast<std::size_t>(instance)].bounds;
+      if (b.empty()) continue;
+      const double dx = std::max({b.min.x() - a.x, 0.0, a.x - b.max.x()});
+      const double dy = std::max({b.min.y() - a.y, 0.0, a.y - b.max.y()});
+      if (std::hypot(dx, dy) < kStandingAt) return true;
+    }
+    return false;
   }
 
   // The unit floor direction from the nearest object to the agent; straight back when
