@@ -150,7 +150,7 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
   formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/" + world);
   if (!read.ok()) throw std::runtime_error(world + " does not read");
   int completed = 0, looks = 0, unknown = 0, wrong = 0, wrongPercepts = 0, unknownPercepts = 0,
-      occluded = 0;
+      occluded = 0, placedClutter = 0;
   std::map<std::string, int> wrongByClass;  // looks at an object of this class taken for another
   double ticks = 0;
   std::map<std::string, int> causes{{"misclassified", 0},
@@ -185,6 +185,8 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
       throw std::runtime_error(world + ": placement " + std::to_string(seed) +
                                " never compiles: " + error);
     if (conditions.clutter > 0) occluded += occludedAtStart(w);
+    for (const formats::ObjectInstance& o : w.objects)
+      placedClutter += o.name.rfind("clutter", 0) == 0;
     formats::Diagnostics d;
     const auto perceivers = makePerceivers(*model, perceiver, d);
     if (!perceivers) throw std::runtime_error("no perceiver " + perceiver);
@@ -234,6 +236,7 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"retina", conditions.retina.empty() ? "as set" : conditions.retina},
           {"run_seed", conditions.runSeed},
           {"clutter", conditions.clutter},
+          {"clutter_placed", placedClutter},  // over all placements: a full counter takes fewer
           {"targets_occluded_at_start", occluded}};
 }
 
