@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <set>
 
@@ -321,6 +322,31 @@ TEST(Scenario, AnAgentComingFromTheSideStandsOnThePlaceNotBesideIt) {
   Vec3 place = (im.pose * om.positions[0].pose).translation();
   place.z() = 0;
   EXPECT_LT((*stance - place).norm(), 0.002) << "metres from the sphere's place to stand";
+}
+
+// A search that finds nothing walks from vantage point to vantage point, each 1 m from where
+// it began (away from the counter, a quarter turn left, right; behind is inside the counter
+// and skipped), never back to where it began: it had looked from there already (it went back
+// between two until 22 December, a full turn of 12.6 s more each time).
+TEST(Scenario, ASearchGoesFromVantagePointToVantagePoint) {
+  const WorldRun run = test::runWorld(
+      std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/search_pattern.world.json", 0, 4000);
+  ASSERT_EQ(run.state.agents.size(), 1u);
+  EXPECT_EQ(run.state.agents[0].mission.status, MissionState::Status::Failed);
+  const Vec3 start(0.8695, 0.2674, 0.0);  // the agent's, in the world file
+  std::vector<Vec3> goals;
+  for (const runtime::Event& e : run.events) {
+    double x = 0, y = 0;
+    if (e.kind == "searching" &&
+        std::sscanf(e.message.c_str(), "nothing after a full turn: moving to (%lf, %lf)", &x, &y) ==
+            2)
+      goals.emplace_back(x, y, 0.0);
+  }
+  ASSERT_GE(goals.size(), 4u) << run.eventLog();
+  for (const Vec3& g : goals) EXPECT_NEAR((g - start).norm(), 1.0, 0.02) << run.eventLog();
+  for (std::size_t k = 0; k + 1 < goals.size(); ++k)
+    EXPECT_GT((goals[k + 1] - goals[k]).norm(), 0.5) << "no two walks to one place in a row";
+  EXPECT_TRUE(run.hasEvent("searching", "no way to")) << "the place behind is in the counter";
 }
 
 TEST(Scenario, StuckAgentsFailInsteadOfLooping) {

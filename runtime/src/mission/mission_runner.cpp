@@ -199,21 +199,21 @@ struct Runner {
   }
 
   // After each full turn of the sweep with nothing found (and no walk of the search under
-  // way), walks to another vantage point: by turns kVantageStep metres from where the search
-  // began, away from what was nearest then (a quarter turn left, right, then behind for the
-  // next ones), and back to where it began. The searcher so stays within kVantageStep of
-  // it: far from everything a noisy eye recognises nothing. A vantage point with no path is
-  // skipped (the next turn tries the next). The gaze goes on sweeping meanwhile.
+  // way), walks to the next vantage point, kVantageStep metres from where the search began:
+  // away from what was nearest then, a quarter turn left of that, right, behind, and round
+  // again. The searcher so stays within kVantageStep of where it began: far from everything
+  // a noisy eye recognises nothing. (It went back there between two vantage points until 22
+  // December: a full turn more each time, from a place it had already looked from.) A
+  // vantage point with no path is skipped (the next turn tries the next). The gaze goes on
+  // sweeping meanwhile.
   void moveOnAfterFullTurns() {
     const int turns = static_cast<int>(m.searchClock * kSearchRate / (2.0 * M_PI));
     if (turns <= m.searchTurns || a.walk.active) return;
     m.searchTurns = turns;
-    Vec3 goal = m.searchFrom;
-    if (m.searchMoves % 2 == 0) {  // out to a vantage point; back to the start after it
-      static constexpr std::array<double, 4> kTurns = {0.0, 0.5 * M_PI, -0.5 * M_PI, M_PI};
-      const double turn = kTurns[static_cast<std::size_t>(m.searchMoves / 2) % kTurns.size()];
-      goal += kVantageStep * (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * m.searchAway);
-    }
+    static constexpr std::array<double, 4> kTurns = {0.0, 0.5 * M_PI, -0.5 * M_PI, M_PI};
+    const double turn = kTurns[static_cast<std::size_t>(m.searchMoves) % kTurns.size()];
+    const Vec3 goal =
+        m.searchFrom + kVantageStep * (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * m.searchAway);
     ++m.searchMoves;
     startWalk(model, state, agent, goal, std::nullopt, Vec3::Zero(), -1);
     emit(state, agent, "searching",
