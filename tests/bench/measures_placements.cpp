@@ -119,6 +119,11 @@ std::string writeFailed(formats::WorldSpec w, const std::string& world, int seed
   return d.hasErrors() ? "not written: " + formats::formatDiagnostic(d.items()[0]) : out.string();
 }
 
+// Whether an object is one of the pieces of clutter graspPlacements() adds.
+bool isClutter(const formats::ObjectInstance& o) {
+  return o.name.rfind("clutter", 0) == 0;
+}
+
 // How many of the world's objects other than the counter and the clutter have a piece of
 // clutter between them and agent 0's start, in plan: nearer to the agent, and its centre
 // within 0.13 m (the two objects' half widths) of the line of sight. A rough count of the
@@ -126,19 +131,16 @@ std::string writeFailed(formats::WorldSpec w, const std::string& world, int seed
 int occludedAtStart(const formats::WorldSpec& w) {
   const auto plan = [](const Vec3& v) { return Eigen::Vector2d(v.x(), v.y()); };
   const Eigen::Vector2d eye = plan(w.agents[0].pose.translation);
-  const auto isClutter = [](const formats::ObjectInstance& o) {
-    return o.name.rfind("clutter", 0) == 0;
-  };
   int hidden = 0;
   for (const formats::ObjectInstance& t : w.objects) {
     if (t.name == "counter" || isClutter(t)) continue;
     const Eigen::Vector2d to = plan(t.pose.translation) - eye;
+    const Eigen::Vector2d u = to.normalized();
     hidden +=
         std::any_of(w.objects.begin(), w.objects.end(), [&](const formats::ObjectInstance& c) {
           if (!isClutter(c)) return false;
           const Eigen::Vector2d d = plan(c.pose.translation) - eye;
-          const double along = d.dot(to.normalized());
-          const double across = std::abs(d.x() * to.normalized().y() - d.y() * to.normalized().x());
+          const double along = d.dot(u), across = std::abs(d.x() * u.y() - d.y() * u.x());
           return along > 0 && along < to.norm() && across < 0.13;
         });
   }
@@ -184,9 +186,11 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
     if (!model)
       throw std::runtime_error(world + ": placement " + std::to_string(seed) +
                                " never compiles: " + error);
-    if (conditions.clutter > 0) occluded += occludedAtStart(w);
-    for (const formats::ObjectInstance& o : w.objects)
-      placedClutter += o.name.rfind("clutter", 0) == 0;
+    if (conditions.clutter > 0) {
+      occluded += occludedAtStart(w);
+      placedClutter +=
+          static_cast<int>(std::count_if(w.objects.begin(), w.objects.end(), isClutter));
+    }
     formats::Diagnostics d;
     const auto perceivers = makePerceivers(*model, perceiver, d);
     if (!perceivers) throw std::runtime_error("no perceiver " + perceiver);

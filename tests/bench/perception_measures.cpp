@@ -351,6 +351,12 @@ int main(int argc, char** argv) {
     for (const char* key : {"grasp_retina", "grasp_oracle", "chair_retina", "chair_oracle"}) {
       if (!out.contains(key)) continue;
       const auto& p = out[key];
+      const int clutter = p["clutter"].get<int>();  // 0 for the chair world
+      const std::string cluttered =
+          clutter > 0 ? "; " + std::to_string(clutter) + " pieces of clutter, " +
+                            std::to_string(p["targets_occluded_at_start"].get<int>()) +
+                            " targets behind one at the start"
+                      : "";
       std::printf(
           "%s, %-6s %d random placements: %d completed (%.1f%%), %.1f s simulated on average; "
           "failures by cause %s; %d of %d looks misclassified %s, %d unknown%s\n",
@@ -359,12 +365,7 @@ int main(int argc, char** argv) {
           p["mean_seconds"].get<double>(), p["causes"].dump().c_str(),
           p["misclassified_looks"].get<int>(), p["looks"].get<int>(),
           p["misclassified_looks_by_class"].dump().c_str(), p["unknown_looks"].get<int>(),
-          p["clutter"].get<int>() > 0 && p["world"] == "grasp.world.json"
-              ? ("; " + std::to_string(p["clutter"].get<int>()) + " pieces of clutter, " +
-                 std::to_string(p["targets_occluded_at_start"].get<int>()) +
-                 " targets behind one at the start")
-                    .c_str()
-              : "");
+          cluttered.c_str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "perception_measures: %s\n", e.what());

@@ -170,7 +170,7 @@ std::vector<Vec3> planPath(const Model& model, const State& state, int agent, co
     }
     return false;
   };
-  bool found = g.free(s) && g.free(t) && search();
+  bool found = search();  // s and t are free: the clearing above freed them of agents too
   if (!found && state.agents.size() > 1) {
     // Only other agents close the way (one walking off past the goal, say): they move on, so
     // the walk goes the way the objects leave, and waits or plans again if one is still there.
