@@ -70,6 +70,9 @@ struct Conditions {
   /// Boxes and prisms (classes the models know, no mission's target) put at random on the
   /// grasp world's counter, in turn, beside, before and behind the three targets.
   int clutter = 0;
+  /// Whether the clutter is of classes the models know (boxes and prisms) or of classes no
+  /// shipped model knows (bottles and mugs, samples/objects): false / true.
+  bool unknownClutter = false;
   /// When not empty: a folder that each placement whose mission did not complete is written
   /// into as a world file (paths made absolute), to run again with `somod run`.
   std::string failedWorlds;

@@ -91,6 +91,22 @@ std::string cause(const Model& model, const State& state, const CountingPerceive
   return "grasp missed";
 }
 
+// Whether the instance agent 0's mission just found is of the class its task's find asked
+// for (the latest find step of the task, up to the current one). A mission that completes
+// on an object of another class (a bottle taken for the cylinder) has not done its task.
+bool foundWhatWasAsked(const Model& model, const State& state, int target) {
+  const MissionState& m = state.agents[0].mission;
+  const auto& tasks = model.agents[0].tasks;
+  if (m.task < 0 || m.task >= static_cast<int>(tasks.size())) return true;
+  const auto& steps = tasks[static_cast<std::size_t>(m.task)].steps;
+  for (int k = std::min(m.step, static_cast<int>(steps.size()) - 1); k >= 0; --k) {
+    const StepModel& s = steps[static_cast<std::size_t>(k)];
+    if (s.kind == formats::MissionStep::Kind::Find)
+      return model.objectOf(target).classIndex == s.classIndex;
+  }
+  return true;
+}
+
 using Placer = std::function<void(formats::WorldSpec&, Rng&)>;
 
 // Writes placement `seed`'s world into the folder conditions.failedWorlds, its paths made
@@ -155,11 +171,8 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
       occluded = 0, placedClutter = 0;
   std::map<std::string, int> wrongByClass;  // looks at an object of this class taken for another
   double ticks = 0;
-  std::map<std::string, int> causes{{"misclassified", 0},
-                                    {"not found", 0},
-                                    {"unreachable", 0},
-                                    {"grasp missed", 0},
-                                    {"timed out", 0}};
+  std::map<std::string, int> causes{{"misclassified", 0}, {"not found", 0}, {"unreachable", 0},
+                                    {"grasp missed", 0},  {"timed out", 0}, {"wrong object", 0}};
   nlohmann::json failed = nlohmann::json::array();
   nlohmann::json seconds = nlohmann::json::array();  // each placement's, simulated
   for (int seed = 0; seed < placements; ++seed) {
@@ -196,7 +209,15 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
     if (!perceivers) throw std::runtime_error("no perceiver " + perceiver);
     CountingPerceiver counting(*perceivers);
     State state = makeState(*model);
-    while (state.tick < kTickLimit && !missionsEnded(state)) step(*model, state, counting);
+    int lastTarget = -1;
+    bool wrongObject = false;  // a find took an object of another class for the one asked
+    while (state.tick < kTickLimit && !missionsEnded(state)) {
+      step(*model, state, counting);
+      const int target = state.agents[0].mission.target;
+      if (target == lastTarget) continue;
+      lastTarget = target;
+      if (target >= 0 && !foundWhatWasAsked(*model, state, target)) wrongObject = true;
+    }
     ticks += static_cast<double>(state.tick);
     seconds.push_back(static_cast<double>(state.tick) * read.world->timeStep);
     looks += counting.looks;
@@ -207,11 +228,11 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
       wrong += n;
       wrongByClass[model->classes[static_cast<std::size_t>(cls)]] += n;
     }
-    if (state.agents[0].mission.status == MissionState::Status::Completed) {
+    if (state.agents[0].mission.status == MissionState::Status::Completed && !wrongObject) {
       ++completed;
       continue;
     }
-    const std::string why = cause(*model, state, counting);
+    const std::string why = wrongObject ? "wrong object" : cause(*model, state, counting);
     ++causes[why];
     failed.push_back(
         {{"seed", seed}, {"cause", why}, {"failure", state.agents[0].mission.failure}});
@@ -240,6 +261,7 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"retina", conditions.retina.empty() ? "as set" : conditions.retina},
           {"run_seed", conditions.runSeed},
           {"clutter", conditions.clutter},
+          {"clutter_kind", conditions.unknownClutter ? "unknown" : "known"},
           {"clutter_placed", placedClutter},  // over all placements: a full counter takes fewer
           {"targets_occluded_at_start", occluded}};
 }
@@ -279,7 +301,9 @@ nlohmann::json graspPlacements(int placements, const std::string& perceiver,
         for (int k = 0; k < conditions.clutter; ++k) {
           formats::ObjectInstance o;
           o.name = "clutter" + std::to_string(k + 1);
-          o.file = k % 2 ? "../objects/prism.smobj" : "../objects/box.smobj";
+          o.file = conditions.unknownClutter
+                       ? (k % 2 ? "../objects/mug.smobj" : "../objects/bottle.smobj")
+                       : (k % 2 ? "../objects/prism.smobj" : "../objects/box.smobj");
           Vec3 at;
           double yaw = 0;
           bool found = false;

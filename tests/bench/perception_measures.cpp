@@ -6,7 +6,8 @@
 //
 //   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
 //                       [--light F] [--noise SIGMA] [--retina 2d] [--run-seed K]
-//                       [--clutter N] [--only WHAT[,WHAT]] [--failed-worlds DIR] [--json]
+//                       [--clutter N] [--clutter-kind known|unknown] [--only WHAT[,WHAT]]
+//                       [--failed-worlds DIR] [--json]
 //   WHAT: parts, position, tracked (the percept of a look watched for 25 ticks more), grasp,
 //   chair (all by default)
 //   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
@@ -18,6 +19,7 @@
 //   placements with other retina noise and odometry (the spread of the placement measures).
 //   --clutter N puts N boxes and prisms (known classes, no target of the mission) at random
 //   on the grasp world's counter with the three targets; the chair world is left as it is.
+//   --clutter-kind unknown makes them bottles and mugs instead, classes no shipped model knows.
 //   --failed-worlds DIR writes each placement whose mission did not complete into DIR as a
 //   world file (its seed set, its paths absolute): `somod run FILE --frames F` shows it.
 #include <algorithm>
@@ -274,6 +276,16 @@ int main(int argc, char** argv) {
                      conditions.clutter);
         return 2;
       }
+    } else if (!std::strcmp(argv[i], "--clutter-kind") && i + 1 < argc) {
+      const std::string kind = argv[++i];
+      if (kind != "known" && kind != "unknown") {
+        std::fprintf(stderr,
+                     "perception_measures: --clutter-kind takes known (boxes and prisms) or "
+                     "unknown (bottles and mugs), not '%s'\n",
+                     kind.c_str());
+        return 2;
+      }
+      conditions.unknownClutter = kind == "unknown";
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
     } else if (!std::strcmp(argv[i], "--failed-worlds") && i + 1 < argc) {
@@ -284,7 +296,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
                    "[--saccade-interval S] [--light F] [--noise SIGMA] [--retina 1d|2d] "
-                   "[--run-seed K] [--clutter N] "
+                   "[--run-seed K] [--clutter N] [--clutter-kind known|unknown] "
                    "[--only parts,position,tracked,grasp,chair] [--failed-worlds DIR] "
                    "[--json]\n");
       return 2;
@@ -353,7 +365,8 @@ int main(int argc, char** argv) {
       const auto& p = out[key];
       const int clutter = p["clutter"].get<int>();  // 0 for the chair world
       const std::string cluttered =
-          clutter > 0 ? "; " + std::to_string(clutter) + " pieces of clutter, " +
+          clutter > 0 ? "; " + std::to_string(clutter) + " pieces of " +
+                            p["clutter_kind"].get<std::string>() + " clutter, " +
                             std::to_string(p["targets_occluded_at_start"].get<int>()) +
                             " targets behind one at the start"
                       : "";

@@ -3,6 +3,7 @@
 // capacities that hold at every tick, preemption, determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -117,6 +118,52 @@ TEST(Scenario, APartClassifiedAsItsObjectsClassAnswersFind) {
   ASSERT_TRUE(completed(run)) << run.eventLog();
   EXPECT_TRUE(run.hasEvent("object-found", "found chair")) << run.eventLog();
   EXPECT_EQ(std::get<bool>(test::variable(run, "chair", "out_of_place")), false);
+}
+
+// The oracle's percepts, but until `until` seconds the sphere is seen as a cylinder and the
+// cylinder is not seen at all: a look that took one object for another, as the retinas'
+// looks sometimes do (a sphere for a cylinder, a bottle for one).
+class SphereForCylinder : public Perceiver {
+ public:
+  explicit SphereForCylinder(double until) : until_(until) {}
+  std::string name() const override { return "sphere-for-cylinder"; }
+  void perceive(const Model& model, const State& state, int agent, Rng& rng,
+                std::vector<Percept>& out) override {
+    oracle_.perceive(model, state, agent, rng, out);
+    if (state.time >= until_) return;
+    const int cylinder = model.classIndex("cylinder"), sphere = model.classIndex("sphere");
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](const Percept& p) { return p.classIndex == cylinder; }),
+              out.end());
+    for (Percept& p : out)
+      if (p.classIndex == sphere) p.classIndex = cylinder;  // still the sphere's instance
+  }
+
+ private:
+  double until_;
+  OraclePerceiver oracle_;
+};
+
+// A percept of one class whose place fetches a smart object of another class (the sphere,
+// seen as a cylinder) does not answer `find cylinder`: the fetched object's own description
+// says it is no cylinder. The agent goes on looking, and grasps the cylinder once it sees it.
+TEST(Scenario, AnObjectTakenForAnotherClassDoesNotAnswerFind) {
+  std::vector<std::string> order;  // the objects held, in turn (each once while held)
+  const WorldRun run = test::runWorldWith(
+      "worlds/grasp.world.json", 0, 20000,
+      [&](const WorldRun& r) {
+        for (const ArmState& s : r.state.agents[0].arms) {
+          if (s.mode != ArmState::Mode::Holding) continue;
+          const std::string& name =
+              r.model->instances[static_cast<std::size_t>(s.gripInstance)].name;
+          if (order.empty() || order.back() != name) order.push_back(name);
+        }
+      },
+      [](const Model&, std::string&) { return std::make_unique<SphereForCylinder>(12.0); });
+  ASSERT_TRUE(completed(run)) << run.eventLog();
+  EXPECT_EQ(order, (std::vector<std::string>{"cone", "cylinder", "sphere"})) << run.eventLog();
+  EXPECT_FALSE(run.hasEvent("object-found", "found cylinder (sphere)")) << run.eventLog();
+  EXPECT_TRUE(run.hasEvent("object-found", "found cylinder (cylinder)")) << run.eventLog();
 }
 
 TEST(Scenario, AnAttachedPartGoesWhereTheHandGoes) {

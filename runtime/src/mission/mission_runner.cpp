@@ -49,12 +49,14 @@ double workspace(const AgentModel& am) {
   return reach + kWorkspaceMargin;
 }
 
-// Whether a percept shows an instance of a class: the whole object classified as it, or a
-// part of one (a chair's leg) whose view the classifier took for the class itself. A part
-// classified as another class (a door's handle as a cylinder) is not a cylinder to find.
+// Whether a percept shows an instance of a class: classified as that class, and the smart
+// object its place fetches is of that class, whole or by a part (a chair's leg whose view the
+// classifier took for the chair). The fetched object's own description has the last word: a
+// part classified as another class (a door's handle as a cylinder) is not a cylinder to
+// find, nor is an object taken for another (a sphere, or a bottle, seen as a cylinder).
 bool shows(const Model& model, const Percept& p, int classIndex) {
-  if (p.classIndex != classIndex || p.instance < 0) return false;
-  return p.whole || model.objectOf(p.instance).classIndex == classIndex;
+  return p.classIndex == classIndex && p.instance >= 0 &&
+         model.objectOf(p.instance).classIndex == classIndex;
 }
 
 bool hasTag(const Model& model, int instance, const std::string& tag) {
