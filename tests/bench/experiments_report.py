@@ -139,26 +139,29 @@ def report(d, images, plot_tool):
     p("Commands: `%s/commands.txt`.\n" % d)
     p("## Placements (section 7 grasp, Figure 11 chair)\n")
     p("| world | perceiver | placements | completed | mean simulated s | misclassified | "
-      "not found | unreachable | grasp missed | timed out | looks misclassified / unknown / all |")
-    p("|---|---|---|---|---|---|---|---|---|---|---|")
-    # measures-clutter-N.json (when there): the grasp world with N boxes and prisms added.
+      "not found | unreachable | grasp missed | timed out | wrong object | "
+      "looks misclassified / unknown / all |")
+    p("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    # measures-clutter-N.json and measures-unknown-clutter-N.json (when there): the grasp
+    # world with N boxes and prisms, or N bottles and mugs, added.
     rows = [(m, key, "") for key in ("grasp_retina", "grasp_oracle", "chair_retina",
                                      "chair_oracle")]
     for n in (2, 4):
-        f = os.path.join(d, "measures-clutter-%d.json" % n)
-        if os.path.exists(f):
-            mc = json.load(open(f))
-            rows += [(mc, key, ", %d pieces of clutter" % n) for key in ("grasp_retina",
-                                                                      "grasp_oracle")]
+        for stem, kind in (("clutter", "known"), ("unknown-clutter", "unknown")):
+            f = os.path.join(d, "measures-%s-%d.json" % (stem, n))
+            if os.path.exists(f):
+                mc = json.load(open(f))
+                rows += [(mc, key, ", %d pieces of %s clutter" % (n, kind))
+                         for key in ("grasp_retina", "grasp_oracle")]
     for ms, key, clutter in rows:
         if key not in ms:
             continue
         r, c = ms[key], ms[key]["causes"]
-        p("| %s%s | %s | %d | %d (%.0f%%) | %.1f | %d | %d | %d | %d | %d | %d / %d / %d |" % (
-            r["world"], clutter, r["perceiver"], r["placements"], r["completed"], 100 * r["rate"],
-            r["mean_seconds"], c["misclassified"], c["not found"], c["unreachable"],
-            c["grasp missed"], c["timed out"], r["misclassified_looks"], r["unknown_looks"],
-            r["looks"]))
+        p("| %s%s | %s | %d | %d (%.0f%%) | %.1f | %d | %d | %d | %d | %d | %d | %d / %d / %d |"
+          % (r["world"], clutter, r["perceiver"], r["placements"], r["completed"],
+             100 * r["rate"], r["mean_seconds"], c["misclassified"], c["not found"],
+             c["unreachable"], c["grasp missed"], c["timed out"], c["wrong object"],
+             r["misclassified_looks"], r["unknown_looks"], r["looks"]))
         for f in r["failed"]:
             p("\n- %s %s seed %d: %s (%s)" % (r["world"], r["perceiver"], f["seed"], f["cause"],
                                               f["failure"]))
