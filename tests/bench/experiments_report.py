@@ -153,6 +153,11 @@ def report(d, images, plot_tool):
                 mc = json.load(open(f))
                 rows += [(mc, key, ", %d pieces of %s clutter" % (n, kind))
                          for key in ("grasp_retina", "grasp_oracle")]
+    f = os.path.join(d, "measures-occluded.json")  # each target set back behind a box
+    if os.path.exists(f):
+        mo = json.load(open(f))
+        rows += [(mo, key, ", a box before each target") for key in ("grasp_retina",
+                                                                    "grasp_oracle")]
     for ms, key, clutter in rows:
         if key not in ms:
             continue

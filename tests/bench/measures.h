@@ -73,6 +73,9 @@ struct Conditions {
   /// Whether the clutter is of classes the models know (boxes and prisms) or of classes no
   /// shipped model knows (bottles and mugs, samples/objects): false / true.
   bool unknownClutter = false;
+  /// A box before each target, between it and the agent's start, the targets set back on
+  /// the counter to make room (graspPlacements()).
+  bool occlude = false;
   /// When not empty: a folder that each placement whose mission did not complete is written
   /// into as a world file (paths made absolute), to run again with `somod run`.
   std::string failedWorlds;

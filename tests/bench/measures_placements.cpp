@@ -135,9 +135,9 @@ std::string writeFailed(formats::WorldSpec w, const std::string& world, int seed
   return d.hasErrors() ? "not written: " + formats::formatDiagnostic(d.items()[0]) : out.string();
 }
 
-// Whether an object is one of the pieces of clutter graspPlacements() adds.
+// Whether an object is one of the pieces of clutter (or the occluders) graspPlacements() adds.
 bool isClutter(const formats::ObjectInstance& o) {
-  return o.name.rfind("clutter", 0) == 0;
+  return o.name.rfind("clutter", 0) == 0 || o.name.rfind("occluder", 0) == 0;
 }
 
 // How many of the world's objects other than the counter and the clutter have a piece of
@@ -163,12 +163,49 @@ int occludedAtStart(const formats::WorldSpec& w) {
   return hidden;
 }
 
+// One box for each target, drawn last: 0.2 to 0.3 m before it on the line, in plan, from
+// the target to agent 0's start, its wide face (0.12 m across, 0.16 m tall) to the agent,
+// on the counter, 0.2 m from every other object and 0.1 m at least beside the target's line
+// of approach (the arm reaches past it); a target with no such place in 100 draws gets none.
+void addOccluders(formats::WorldSpec& w, Rng& rng, std::vector<Vec3>& placed,
+                  const std::function<bool(const Vec3&)>& apart,
+                  const std::function<bool(const Vec3&, double)>& offCounter) {
+  const Vec3 start = w.agents[0].pose.translation;
+  std::vector<formats::ObjectInstance> boxes;
+  for (const formats::ObjectInstance& t : w.objects) {
+    if (t.name == "counter" || isClutter(t)) continue;
+    const Vec3 target = t.pose.translation;
+    Vec3 toAgent = start - target;
+    toAgent.z() = 0;
+    toAgent.normalize();
+    const double yaw = std::atan2(-toAgent.y(), -toAgent.x());  // its front to the agent
+    const Vec3 approach(std::cos(t.pose.rpy.z()), std::sin(t.pose.rpy.z()), 0.0);
+    for (int tries = 0; tries < 100; ++tries) {
+      const Vec3 at = target + uniform(rng, 0.2, 0.3) * toAgent;  // metres
+      const Vec3 off = at - target;
+      const double beside = std::abs(approach.x() * off.y() - approach.y() * off.x());
+      if (at.x() < 1.15 || at.x() > 1.85 || std::abs(at.y()) > 0.72 || beside < 0.1 || !apart(at) ||
+          !offCounter(at, yaw))
+        continue;
+      placed.push_back(at);
+      formats::ObjectInstance o;
+      o.name = "occluder" + std::to_string(boxes.size() + 1);
+      o.file = "../objects/box.smobj";
+      o.pose.translation = at;
+      o.pose.rpy.z() = yaw;
+      boxes.push_back(std::move(o));
+      break;
+    }
+  }
+  for (formats::ObjectInstance& o : boxes) w.objects.push_back(std::move(o));
+}
+
 nlohmann::json run(const std::string& world, int placements, const std::string& perceiver,
                    const Conditions& conditions, std::uint64_t key, const Placer& place) {
   formats::WorldRead read = formats::readWorldFile(kSamples + "/worlds/" + world);
   if (!read.ok()) throw std::runtime_error(world + " does not read");
   int completed = 0, looks = 0, unknown = 0, wrong = 0, wrongPercepts = 0, unknownPercepts = 0,
-      occluded = 0, placedClutter = 0;
+      occluded = 0, placedClutter = 0, placedOccluders = 0;
   std::map<std::string, int> wrongByClass;  // looks at an object of this class taken for another
   double ticks = 0;
   std::map<std::string, int> causes{{"misclassified", 0}, {"not found", 0}, {"unreachable", 0},
@@ -199,10 +236,12 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
     if (!model)
       throw std::runtime_error(world + ": placement " + std::to_string(seed) +
                                " never compiles: " + error);
-    if (conditions.clutter > 0) {
+    if (conditions.clutter > 0 || conditions.occlude) {
       occluded += occludedAtStart(w);
-      placedClutter +=
-          static_cast<int>(std::count_if(w.objects.begin(), w.objects.end(), isClutter));
+      for (const formats::ObjectInstance& o : w.objects) {
+        placedClutter += o.name.rfind("clutter", 0) == 0;
+        placedOccluders += o.name.rfind("occluder", 0) == 0;
+      }
     }
     formats::Diagnostics d;
     const auto perceivers = makePerceivers(*model, perceiver, d);
@@ -262,6 +301,8 @@ nlohmann::json run(const std::string& world, int placements, const std::string& 
           {"run_seed", conditions.runSeed},
           {"clutter", conditions.clutter},
           {"clutter_kind", conditions.unknownClutter ? "unknown" : "known"},
+          {"occlude", conditions.occlude},
+          {"occluders_placed", placedOccluders},
           {"clutter_placed", placedClutter},  // over all placements: a full counter takes fewer
           {"targets_occluded_at_start", occluded}};
 }
@@ -278,14 +319,22 @@ nlohmann::json graspPlacements(int placements, const std::string& perceiver,
           return std::none_of(placed.begin(), placed.end(),
                               [&](const Vec3& p) { return (p - at).norm() < 0.2; });
         };
+        // With occluders, the targets stand 0.15 to 0.25 m farther back (x 1.35 to 1.45 m)
+        // and turn less (their place to stand, 0.45 m before them, stays off the counter),
+        // leaving room before them; the same draws.
+        const auto setBack = [&](Vec3 at) {
+          if (conditions.occlude) at.x() = 1.35 + (at.x() - 1.2) * (0.1 / 0.15);
+          return at;
+        };
         for (formats::ObjectInstance& o : w.objects) {
           if (o.name == "counter") continue;
           Vec3 at;
-          do at = Vec3(uniform(rng, 1.2, 1.35), uniform(rng, -0.7, 0.7), 1.0);  // metres
+          do at = setBack(Vec3(uniform(rng, 1.2, 1.35), uniform(rng, -0.7, 0.7), 1.0));  // metres
           while (!apart(at));
           placed.push_back(at);
           o.pose.translation = at;
-          o.pose.rpy.z() = uniform(rng, -0.5, 0.5);  // radians; the front stays off the counter
+          // Radians; the front stays off the counter.
+          o.pose.rpy.z() = uniform(rng, -0.5, 0.5) * (conditions.occlude ? 0.6 : 1.0);
         }
         w.agents[0].pose.translation = Vec3(uniform(rng, -1.5, 0.0), uniform(rng, -1.2, 1.2), 0.0);
         w.agents[0].pose.rpy.z() = uniform(rng, -M_PI / 2, M_PI / 2);
@@ -318,6 +367,7 @@ nlohmann::json graspPlacements(int placements, const std::string& perceiver,
           o.pose.rpy.z() = yaw;
           w.objects.push_back(std::move(o));
         }
+        if (conditions.occlude) addOccluders(w, rng, placed, apart, offCounter);
       });
 }
 

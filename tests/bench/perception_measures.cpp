@@ -6,8 +6,8 @@
 //
 //   perception_measures [--placements N] [--looks N] [--seed K] [--saccade-interval S]
 //                       [--light F] [--noise SIGMA] [--retina 2d] [--run-seed K]
-//                       [--clutter N] [--clutter-kind known|unknown] [--only WHAT[,WHAT]]
-//                       [--failed-worlds DIR] [--json]
+//                       [--clutter N] [--clutter-kind known|unknown] [--occlude]
+//                       [--only WHAT[,WHAT]] [--failed-worlds DIR] [--json]
 //   WHAT: parts, position, tracked (the percept of a look watched for 25 ticks more), grasp,
 //   chair (all by default)
 //   --saccade-interval, --light (a factor on the ambient level and every light's intensity)
@@ -20,6 +20,8 @@
 //   --clutter N puts N boxes and prisms (known classes, no target of the mission) at random
 //   on the grasp world's counter with the three targets; the chair world is left as it is.
 //   --clutter-kind unknown makes them bottles and mugs instead, classes no shipped model knows.
+//   --occlude sets the grasp world's targets back on the counter and puts a box before each,
+//   between it and the agent's start.
 //   --failed-worlds DIR writes each placement whose mission did not complete into DIR as a
 //   world file (its seed set, its paths absolute): `somod run FILE --frames F` shows it.
 #include <algorithm>
@@ -286,6 +288,8 @@ int main(int argc, char** argv) {
         return 2;
       }
       conditions.unknownClutter = kind == "unknown";
+    } else if (!std::strcmp(argv[i], "--occlude")) {
+      conditions.occlude = true;
     } else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) {
       only = argv[++i];
     } else if (!std::strcmp(argv[i], "--failed-worlds") && i + 1 < argc) {
@@ -296,7 +300,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: perception_measures [--placements N] [--looks N] [--seed K] "
                    "[--saccade-interval S] [--light F] [--noise SIGMA] [--retina 1d|2d] "
-                   "[--run-seed K] [--clutter N] [--clutter-kind known|unknown] "
+                   "[--run-seed K] [--clutter N] [--clutter-kind known|unknown] [--occlude] "
                    "[--only parts,position,tracked,grasp,chair] [--failed-worlds DIR] "
                    "[--json]\n");
       return 2;
@@ -364,12 +368,17 @@ int main(int argc, char** argv) {
       if (!out.contains(key)) continue;
       const auto& p = out[key];
       const int clutter = p["clutter"].get<int>();  // 0 for the chair world
+      const bool occluders = p.value("occlude", false);
       const std::string cluttered =
-          clutter > 0 ? "; " + std::to_string(clutter) + " pieces of " +
-                            p["clutter_kind"].get<std::string>() + " clutter, " +
-                            std::to_string(p["targets_occluded_at_start"].get<int>()) +
-                            " targets behind one at the start"
-                      : "";
+          clutter > 0 || occluders
+              ? "; " + std::to_string(clutter) + " pieces of " +
+                    p["clutter_kind"].get<std::string>() + " clutter, " +
+                    (occluders
+                         ? std::to_string(p["occluders_placed"].get<int>()) + " occluding boxes, "
+                         : "") +
+                    std::to_string(p["targets_occluded_at_start"].get<int>()) +
+                    " targets behind one at the start"
+              : "";
       std::printf(
           "%s, %-6s %d random placements: %d completed (%.1f%%), %.1f s simulated on average; "
           "failures by cause %s; %d of %d looks misclassified %s, %d unknown%s\n",

@@ -38,6 +38,20 @@ TEST(RetinaRuns, FindEachPrimitiveAsAWholeObjectOfItsClass) {
   EXPECT_FALSE(run.hasEvent("object-found", ", part,")) << run.eventLog();
 }
 
+// The cone stands 0.27 m behind a box on the line from the agent's start, and is hidden or
+// unknown from every place within 1 m of it (perception_measures --occlude, placement 35):
+// the search's second round of vantage points, 2 m out, sees it from the side. Before the
+// rounds widened the agent turned at the same four places until the time ran out.
+TEST(RetinaRuns, ATargetHiddenBehindAnotherObjectIsFoundFromAWiderRound) {
+  const test::WorldRun run =
+      test::runWorld(std::string(SOMOD_TESTS_DIR) + "/runtime/worlds/occluded_cone.world.json", 0,
+                     15000, {}, "retina");
+  ASSERT_EQ(run.state.agents.size(), 1u);
+  EXPECT_EQ(run.state.agents[0].mission.status, MissionState::Status::Completed) << run.eventLog();
+  EXPECT_TRUE(run.hasEvent("object-found", "found cone (cone)")) << run.eventLog();
+  EXPECT_TRUE(run.hasEvent("searching", "moving to")) << "found only by moving on";
+}
+
 TEST(RetinaRuns, ASeedGivesTheSameTraceByteForByte) {
   const test::WorldRun first = test::runWorld("worlds/grasp.world.json", 5, 3000, {}, "retina");
   const test::WorldRun second = test::runWorld("worlds/grasp.world.json", 5, 3000, {}, "retina");

@@ -381,16 +381,20 @@ TEST(Scenario, ASearchGoesFromVantagePointToVantagePoint) {
   ASSERT_EQ(run.state.agents.size(), 1u);
   EXPECT_EQ(run.state.agents[0].mission.status, MissionState::Status::Failed);
   const Vec3 start(0.8695, 0.2674, 0.0);  // the agent's, in the world file
-  std::vector<Vec3> goals;
+  std::vector<Vec3> goals;                // every vantage point in turn, reached or not
   for (const runtime::Event& e : run.events) {
     double x = 0, y = 0;
     if (e.kind == "searching" &&
-        std::sscanf(e.message.c_str(), "nothing after a full turn: moving to (%lf, %lf)", &x, &y) ==
-            2)
+        (std::sscanf(e.message.c_str(), "nothing after a full turn: moving to (%lf, %lf)", &x,
+                     &y) == 2 ||
+         std::sscanf(e.message.c_str(), "nothing after a full turn, and no way to (%lf, %lf)", &x,
+                     &y) == 2))
       goals.emplace_back(x, y, 0.0);
   }
-  ASSERT_GE(goals.size(), 4u) << run.eventLog();
-  for (const Vec3& g : goals) EXPECT_NEAR((g - start).norm(), 1.0, 0.02) << run.eventLog();
+  ASSERT_GE(goals.size(), 5u) << run.eventLog();
+  // The first round of four vantage points 1 m from the start, the next 2 m.
+  for (std::size_t k = 0; k < goals.size(); ++k)
+    EXPECT_NEAR((goals[k] - start).norm(), k < 4 ? 1.0 : 2.0, 0.02) << k << run.eventLog();
   for (std::size_t k = 0; k + 1 < goals.size(); ++k)
     EXPECT_GT((goals[k + 1] - goals[k]).norm(), 0.5) << "no two walks to one place in a row";
   EXPECT_TRUE(run.hasEvent("searching", "no way to")) << "the place behind is in the counter";

@@ -30,6 +30,10 @@ constexpr double kWorkspaceMargin = 0.5;  // metres beyond the arms' reach and t
 // to another vantage point: an object right beside it (on a counter it stands at) can lie
 // below the lowest tilt of the nod, or keep being hidden.
 constexpr double kVantageStep = 1.0;
+// Each round of the four vantage points with nothing found, the next round goes a step
+// farther, up to this many steps: an object hidden from every place within a step of where
+// the search began (behind another) is seen from nearer or from the side.
+constexpr int kRounds = 3;
 
 std::string fixed(double x, int digits = 1) {
   std::ostringstream s;
@@ -203,8 +207,10 @@ struct Runner {
   // After each full turn of the sweep with nothing found (and no walk of the search under
   // way), walks to the next vantage point, kVantageStep metres from where the search began:
   // away from what was nearest then, a quarter turn left of that, right, behind, and round
-  // again. The searcher so stays within kVantageStep of where it began: far from everything
-  // a noisy eye recognises nothing. (It went back there between two vantage points until 22
+  // again, each round a step farther out, kRounds steps at most. The searcher so stays near
+  // where it began: far from everything a noisy eye recognises nothing; but what every place
+  // of the first round sees hidden behind something is seen from the side in the next.
+  // (It went back there between two vantage points until 22
   // December: a full turn more each time, from a place it had already looked from.) A
   // vantage point with no path is skipped (the next turn tries the next). The gaze goes on
   // sweeping meanwhile.
@@ -214,8 +220,10 @@ struct Runner {
     m.searchTurns = turns;
     static constexpr std::array<double, 4> kTurns = {0.0, 0.5 * M_PI, -0.5 * M_PI, M_PI};
     const double turn = kTurns[static_cast<std::size_t>(m.searchMoves) % kTurns.size()];
+    const double radius =
+        kVantageStep * std::min(1 + m.searchMoves / static_cast<int>(kTurns.size()), kRounds);
     const Vec3 goal =
-        m.searchFrom + kVantageStep * (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * m.searchAway);
+        m.searchFrom + radius * (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * m.searchAway);
     ++m.searchMoves;
     startWalk(model, state, agent, goal, std::nullopt, Vec3::Zero(), -1);
     emit(state, agent, "searching",
