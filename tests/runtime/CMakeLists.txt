@@ -12,6 +12,7 @@ add_executable(runtime_tests
   strip_features_test.cpp
   glimpse_features_test.cpp
   scenario_test.cpp
+  search_test.cpp
   service_test.cpp
   threads_test.cpp
 )

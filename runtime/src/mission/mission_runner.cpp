@@ -34,6 +34,12 @@ constexpr double kVantageStep = 1.0;
 // farther, up to this many steps: an object hidden from every place within a step of where
 // the search began (behind another) is seen from nearer or from the side.
 constexpr int kRounds = 3;
+// After a full turn with nothing found, something the eyes saw but could not classify
+// (an unknown percept) farther than kCloserFrom is walked up to, to kCloserTo from it, the
+// eyes on it: nearer, it fills more of the fovea and what hid part of it hides less. At most
+// kCloserLooks times a search, never twice to within kCloserApart of the same place.
+constexpr double kCloserFrom = 1.8, kCloserTo = 1.2, kCloserApart = 0.5;  // metres
+constexpr int kCloserLooks = 2;
 
 std::string fixed(double x, int digits = 1) {
   std::ostringstream s;
@@ -118,6 +124,8 @@ struct Runner {
       m.searchTurns = 0;
       m.searchFrom = Vec3(a.x, a.y, 0.0);
       m.searchAway = awayFromNearest();
+      m.closerLooks = 0;
+      m.goingCloser = false;
       emit(state, agent, "searching",
            "looking for a " + s.className + (s.tag.empty() ? "" : " tagged " + s.tag));
     }
@@ -158,8 +166,14 @@ struct Runner {
     }
     // Search: the gaze sweeps round; beyond the neck's range the body turns with it.
     m.searchClock += model.timeStep;
+    if (m.goingCloser && !a.walk.active) m.goingCloser = false;  // there, or no way there
+    goCloserToSomethingUnknown();
     moveOnAfterFullTurns();
     const EyePoses eyes = eyePoses(model, state, agent);
+    if (m.goingCloser) {  // the eyes on what it goes to look at
+      lookAt(state, agent, m.closerAt);
+      return Result::Blocked;
+    }
     const double heading = m.searchHeading + kSearchRate * m.searchClock;
     const double low = standingAtSomething() ? kSearchTiltLowAt : kSearchTiltLow;
     const double period = kSearchNod * (kSearchTiltHigh - low) / (kSearchTiltHigh - kSearchTiltLow);
@@ -201,7 +215,43 @@ struct Runner {
 
   // A search that ends stops the walk it started, if any.
   void stopVantageWalk() {
-    if (m.searchMoves > 0) a.walk.active = false;
+    if (m.searchMoves > 0 || m.closerLooks > 0) a.walk.active = false;
+    m.goingCloser = false;
+  }
+
+  // After the search's first full turn, and with no walk of it under way: the nearest
+  // unknown percept farther than kCloserFrom, not near the place of an earlier closer look,
+  // is walked up to, to kCloserTo from it on the line from the agent. The full turns count
+  // on from there, so that the next vantage point waits for a turn from the nearer place.
+  void goCloserToSomethingUnknown() {
+    const int turns = static_cast<int>(m.searchClock * kSearchRate / (2.0 * M_PI));
+    if (turns < 1 || a.walk.active || m.closerLooks >= kCloserLooks) return;
+    const Vec3 at(a.x, a.y, 0.0);
+    const Percept* nearest = nullptr;
+    double best = 1e18;
+    for (const Percept& p : a.percepts) {
+      const Vec3 floor(p.position.x(), p.position.y(), 0.0);
+      const double d = (floor - at).norm();
+      if (p.classIndex >= 0 || p.evidence.empty() || d <= kCloserFrom || d >= best) continue;
+      if (m.closerLooks > 0 &&
+          (floor - Vec3(m.closerAt.x(), m.closerAt.y(), 0.0)).norm() < kCloserApart)
+        continue;
+      best = d;
+      nearest = &p;
+    }
+    if (nearest == nullptr) return;
+    const Vec3 floor(nearest->position.x(), nearest->position.y(), 0.0);
+    const Vec3 goal = floor + kCloserTo * (at - floor).normalized();
+    ++m.closerLooks;
+    m.closerAt = nearest->position;
+    m.searchTurns = std::max(m.searchTurns, turns);
+    startWalk(model, state, agent, goal, std::nullopt, Vec3::Zero(), -1);
+    m.goingCloser = a.walk.active;
+    emit(state, agent, "searching",
+         a.walk.active ? "something unknown at " + where(floor) + ", " + fixed(best, 2) +
+                             " m away: going nearer to look at it"
+                       : "something unknown at " + where(floor) + ", and no way nearer (" +
+                             a.walk.failure + ")");
   }
 
   // After each full turn of the sweep with nothing found (and no walk of the search under

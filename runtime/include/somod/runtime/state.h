@@ -113,6 +113,9 @@ struct MissionState {
   int searchTurns = 0;             ///< full turns of the sweep the search has moved on after
   Vec3 searchFrom = Vec3::Zero();  ///< where the search began (x, y), metres
   Vec3 searchAway = Vec3::Zero();  ///< unit: away from what was nearest when it began
+  int closerLooks = 0;             ///< walks of this search nearer to something unknown
+  bool goingCloser = false;        ///< one of them is under way
+  Vec3 closerAt = Vec3::Zero();    ///< where the unknown thing of the last one is, metres
   std::string lastRefusal;
   std::string failure;
 };
