@@ -244,9 +244,9 @@ struct Runner {
     const Vec3 goal = floor + kCloserTo * (at - floor).normalized();
     ++m.closerLooks;
     m.closerAt = nearest->position;
-    m.searchTurns = std::max(m.searchTurns, turns);
     startWalk(model, state, agent, goal, std::nullopt, Vec3::Zero(), -1);
     m.goingCloser = a.walk.active;
+    if (m.goingCloser) m.searchTurns = std::max(m.searchTurns, turns);
     emit(state, agent, "searching",
          a.walk.active ? "something unknown at " + where(floor) + ", " + fixed(best, 2) +
                              " m away: going nearer to look at it"
@@ -259,11 +259,10 @@ struct Runner {
   // away from what was nearest then, a quarter turn left of that, right, behind, and round
   // again, each round a step farther out, kRounds steps at most. The searcher so stays near
   // where it began: far from everything a noisy eye recognises nothing; but what every place
-  // of the first round sees hidden behind something is seen from the side in the next.
-  // (It went back there between two vantage points until 22
-  // December: a full turn more each time, from a place it had already looked from.) A
-  // vantage point with no path is skipped (the next turn tries the next). The gaze goes on
-  // sweeping meanwhile.
+  // of the first round sees hidden behind something is seen from the side in the next. (It
+  // went back to where it began between two vantage points until 22 December: a full turn
+  // more each time, from a place it had already looked from.) A vantage point with no path
+  // is skipped (the next turn tries the next). The gaze goes on sweeping meanwhile.
   void moveOnAfterFullTurns() {
     const int turns = static_cast<int>(m.searchClock * kSearchRate / (2.0 * M_PI));
     if (turns <= m.searchTurns || a.walk.active) return;
