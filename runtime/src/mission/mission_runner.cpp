@@ -223,19 +223,19 @@ struct Runner {
   // unknown percept farther than kCloserFrom, not near the place of an earlier closer look,
   // is walked up to, to kCloserTo from it on the line from the agent. The full turns count
   // on from there, so that the next vantage point waits for a turn from the nearer place.
+  // Full turns of the sweep since the search began.
+  int fullTurns() const { return static_cast<int>(m.searchClock * kSearchRate / (2.0 * M_PI)); }
+
   void goCloserToSomethingUnknown() {
-    const int turns = static_cast<int>(m.searchClock * kSearchRate / (2.0 * M_PI));
+    const int turns = fullTurns();
     if (turns < 1 || a.walk.active || m.closerLooks >= kCloserLooks) return;
     const Vec3 at(a.x, a.y, 0.0);
     const Percept* nearest = nullptr;
     double best = 1e18;
     for (const Percept& p : a.percepts) {
-      const Vec3 floor(p.position.x(), p.position.y(), 0.0);
-      const double d = (floor - at).norm();
+      const double d = (p.position - at).head<2>().norm();  // on the floor
       if (p.classIndex >= 0 || p.evidence.empty() || d <= kCloserFrom || d >= best) continue;
-      if (m.closerLooks > 0 &&
-          (floor - Vec3(m.closerAt.x(), m.closerAt.y(), 0.0)).norm() < kCloserApart)
-        continue;
+      if (m.closerLooks > 0 && (p.position - m.closerAt).head<2>().norm() < kCloserApart) continue;
       best = d;
       nearest = &p;
     }
@@ -264,7 +264,7 @@ struct Runner {
   // more each time, from a place it had already looked from.) A vantage point with no path
   // is skipped (the next turn tries the next). The gaze goes on sweeping meanwhile.
   void moveOnAfterFullTurns() {
-    const int turns = static_cast<int>(m.searchClock * kSearchRate / (2.0 * M_PI));
+    const int turns = fullTurns();
     if (turns <= m.searchTurns || a.walk.active) return;
     m.searchTurns = turns;
     static constexpr std::array<double, 4> kTurns = {0.0, 0.5 * M_PI, -0.5 * M_PI, M_PI};
