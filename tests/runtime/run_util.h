@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "somod/runtime/compile.h"
 #include "somod/runtime/output.h"
@@ -38,6 +39,25 @@ struct WorldRun {
 /// Compiles a world (path relative to samples/ or absolute) and runs it until every mission
 /// ends or the tick limit, its agents perceiving with what `perceivers` makes of the model;
 /// watch (if given) sees the state after every tick.
+/// The oracle's percepts, then `edit` applied to them: a perceiver that errs in a given way
+/// (sees only parts, takes one class for another, recognises nothing far off).
+class EditedOracle : public runtime::Perceiver {
+ public:
+  using Edit = std::function<void(const runtime::Model&, const runtime::State&,
+                                  std::vector<runtime::Percept>&)>;
+  explicit EditedOracle(Edit edit) : edit_(std::move(edit)) {}
+  std::string name() const override { return "edited-oracle"; }
+  void perceive(const runtime::Model& model, const runtime::State& state, int agent,
+                runtime::Rng& rng, std::vector<runtime::Percept>& out) override {
+    oracle_.perceive(model, state, agent, rng, out);
+    edit_(model, state, out);
+  }
+
+ private:
+  Edit edit_;
+  runtime::OraclePerceiver oracle_;
+};
+
 inline WorldRun runWorldWith(
     const std::string& path, std::uint64_t seed, std::int64_t maxTicks,
     const std::function<void(const WorldRun&)>& watch,

@@ -89,60 +89,37 @@ TEST(Scenario, TheChairFollowsTheRobotsHand) {
 // The oracle's percepts, but every object of several parts is seen only by a part of it
 // (the first), classified as the object's own class: a chair's leg that the classifier
 // took for the chair.
-class PartsOnly : public Perceiver {
- public:
-  std::string name() const override { return "parts-only"; }
-  void perceive(const Model& model, const State& state, int agent, Rng& rng,
-                std::vector<Percept>& out) override {
-    oracle_.perceive(model, state, agent, rng, out);
-    for (Percept& p : out) {
-      if (p.instance < 0) continue;
-      const ObjectModel& om = model.objects[static_cast<std::size_t>(
-          model.instances[static_cast<std::size_t>(p.instance)].object)];
-      if (om.parts.size() < 2) continue;
-      p.whole = false;
-      p.part = 0;
-    }
+void partsOnly(const Model& model, const State&, std::vector<Percept>& out) {
+  for (Percept& p : out) {
+    if (p.instance < 0 || model.objectOf(p.instance).parts.size() < 2) continue;
+    p.whole = false;
+    p.part = 0;
   }
-
- private:
-  OraclePerceiver oracle_;
-};
+}
 
 // A mission's `find chair` is answered by a percept of a part of the chair classified as a
 // chair: the robot that only ever sees the chair's parts still finds it and tidies it.
 TEST(Scenario, APartClassifiedAsItsObjectsClassAnswersFind) {
-  const WorldRun run =
-      test::runWorldWith("worlds/chair.world.json", 0, 20000, {},
-                         [](const Model&, std::string&) { return std::make_unique<PartsOnly>(); });
+  const WorldRun run = test::runWorldWith(
+      "worlds/chair.world.json", 0, 20000, {},
+      [](const Model&, std::string&) { return std::make_unique<test::EditedOracle>(partsOnly); });
   ASSERT_TRUE(completed(run)) << run.eventLog();
   EXPECT_TRUE(run.hasEvent("object-found", "found chair")) << run.eventLog();
   EXPECT_EQ(std::get<bool>(test::variable(run, "chair", "out_of_place")), false);
 }
 
-// The oracle's percepts, but until `until` seconds the sphere is seen as a cylinder and the
-// cylinder is not seen at all: a look that took one object for another, as the retinas'
-// looks sometimes do (a sphere for a cylinder, a bottle for one).
-class SphereForCylinder : public Perceiver {
- public:
-  explicit SphereForCylinder(double until) : until_(until) {}
-  std::string name() const override { return "sphere-for-cylinder"; }
-  void perceive(const Model& model, const State& state, int agent, Rng& rng,
-                std::vector<Percept>& out) override {
-    oracle_.perceive(model, state, agent, rng, out);
-    if (state.time >= until_) return;
-    const int cylinder = model.classIndex("cylinder"), sphere = model.classIndex("sphere");
-    out.erase(std::remove_if(out.begin(), out.end(),
-                             [&](const Percept& p) { return p.classIndex == cylinder; }),
-              out.end());
-    for (Percept& p : out)
-      if (p.classIndex == sphere) p.classIndex = cylinder;  // still the sphere's instance
-  }
-
- private:
-  double until_;
-  OraclePerceiver oracle_;
-};
+// The oracle's percepts, but until 12 s the sphere is seen as a cylinder and the cylinder
+// is not seen at all: a look that took one object for another, as the retinas' looks
+// sometimes do (a sphere for a cylinder, a bottle for one).
+void sphereForCylinder(const Model& model, const State& state, std::vector<Percept>& out) {
+  if (state.time >= 12.0) return;
+  const int cylinder = model.classIndex("cylinder"), sphere = model.classIndex("sphere");
+  out.erase(std::remove_if(out.begin(), out.end(),
+                           [&](const Percept& p) { return p.classIndex == cylinder; }),
+            out.end());
+  for (Percept& p : out)
+    if (p.classIndex == sphere) p.classIndex = cylinder;  // still the sphere's instance
+}
 
 // A percept of one class whose place fetches a smart object of another class (the sphere,
 // seen as a cylinder) does not answer `find cylinder`: the fetched object's own description
@@ -159,7 +136,9 @@ TEST(Scenario, AnObjectTakenForAnotherClassDoesNotAnswerFind) {
           if (order.empty() || order.back() != name) order.push_back(name);
         }
       },
-      [](const Model&, std::string&) { return std::make_unique<SphereForCylinder>(12.0); });
+      [](const Model&, std::string&) {
+        return std::make_unique<test::EditedOracle>(sphereForCylinder);
+      });
   ASSERT_TRUE(completed(run)) << run.eventLog();
   EXPECT_EQ(order, (std::vector<std::string>{"cone", "cylinder", "sphere"})) << run.eventLog();
   EXPECT_FALSE(run.hasEvent("object-found", "found cylinder (sphere)")) << run.eventLog();

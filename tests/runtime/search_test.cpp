@@ -10,26 +10,15 @@
 namespace somod::runtime {
 namespace {
 
-// The oracle's percepts, but an object farther than `sharp` metres from the eyes is seen
-// and not recognised: an unknown percept with class evidence, as a retina's look at
-// something too small in the fovea gives.
-class Nearsighted : public Perceiver {
- public:
-  explicit Nearsighted(double sharp) : sharp_(sharp) {}
-  std::string name() const override { return "nearsighted"; }
-  void perceive(const Model& model, const State& state, int agent, Rng& rng,
-                std::vector<Percept>& out) override {
-    oracle_.perceive(model, state, agent, rng, out);
-    for (Percept& p : out) {
-      p.evidence.assign(model.classes.size(), 0.0);
-      if (p.distance > sharp_) p.classIndex = -1;
-    }
+// The oracle's percepts, but an object farther than 1.6 m from the eyes is seen and not
+// recognised: an unknown percept with class evidence, as a retina's look at something too
+// small in the fovea gives.
+void nearsighted(const Model& model, const State&, std::vector<Percept>& out) {
+  for (Percept& p : out) {
+    p.evidence.assign(model.classes.size(), 0.0);
+    if (p.distance > 1.6) p.classIndex = -1;
   }
-
- private:
-  double sharp_;
-  OraclePerceiver oracle_;
-};
+}
 
 // The sphere stands on a counter 3.35 m ahead; the agent recognises nothing farther than
 // 1.6 m. After a full turn with nothing found it walks up to the unknown thing, to 1.2 m
@@ -47,7 +36,7 @@ TEST(Search, SomethingUnknownIsLookedAtFromNearer) {
         const Vec3 to = (m.closerAt - eyes.center).normalized();
         eyesOff.push_back(std::acos(std::clamp(gaze.dot(to), -1.0, 1.0)) * 180.0 / M_PI);
       },
-      [](const Model&, std::string&) { return std::make_unique<Nearsighted>(1.6); });
+      [](const Model&, std::string&) { return std::make_unique<test::EditedOracle>(nearsighted); });
   ASSERT_EQ(run.state.agents.size(), 1u);
   EXPECT_EQ(run.state.agents[0].mission.status, MissionState::Status::Completed) << run.eventLog();
   EXPECT_TRUE(run.hasEvent("searching", "going nearer to look at it")) << run.eventLog();
